@@ -1,0 +1,24 @@
+# fx: the effect language. Parses .fx files and translates each pass to GLSL through glslang
+# and SPIRV-Cross. No GL here.
+add_library(fx
+  src/diagnostics.cpp
+  src/lexer.cpp
+  src/preprocessor.cpp
+  src/parser.cpp
+  src/ast.cpp
+  src/states.cpp
+  src/validate.cpp
+  src/hlsl_emitter.cpp
+  src/glslang_backend.cpp
+  src/glsl_backend.cpp
+  src/translator.cpp
+  src/effect_compiler.cpp)
+target_include_directories(fx PUBLIC include PRIVATE src)
+# glslang's headers declare the HLSL entry points only with ENABLE_HLSL.
+target_compile_definitions(fx PRIVATE ENABLE_HLSL ENABLE_OPT=1)
+target_link_libraries(fx
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE fx9_warnings
+          glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+          SPIRV-Tools-static
+          spirv-cross-glsl spirv-cross-core)

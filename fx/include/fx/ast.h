@@ -1,0 +1,204 @@
+// The effect AST: a plain data model of everything a D3D9 .fx file declares. It holds no GL
+// names and no compiled code. HLSL code (structs, functions, static globals) is kept as token
+// ranges into Effect::tokens, so the translator can re-emit exactly what the user wrote.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fx/diagnostics.h"
+#include "fx/token.h"
+
+namespace fx {
+
+struct TokenRange {
+  uint32_t begin = 0, end = 0;  // [begin, end) into Effect::tokens
+  bool empty() const { return begin >= end; }
+};
+
+// An expression as effect files write them in state values, initializers, annotations and
+// compile arguments.
+struct Expr {
+  enum class Kind {
+    Int, Float, Bool, String,  // literals; text holds the spelling (String: unquoted)
+    Name,                      // identifier: a parameter or an enum value
+    Unary, Binary, Ternary,    // text holds the operator
+    Call,                      // text(args): a constructor such as float4(...) or an intrinsic
+    Index, Member,             // children[0][children[1]], children[0].text
+    InitList,                  // { a, b, ... }
+    Compile,                   // compile <text=profile> <name>(children...)
+    TextureRef,                // <t> (children[0]) as in Texture = <t>
+    Null,                      // NULL
+    SamplerState,              // sampler_state { ... } (states in Expr::states)
+  };
+  Kind kind = Kind::Int;
+  std::string text;
+  std::string name;  // Compile: the function; Cast: the type
+  std::vector<std::unique_ptr<Expr>> children;
+  std::vector<struct StateAssignment> states;  // SamplerState only
+  SourceLoc loc;
+  SourceLoc name_loc;  // Compile: where the function name is
+
+  Expr();
+  ~Expr();
+  Expr(Expr&&) noexcept;
+  Expr& operator=(Expr&&) noexcept;
+  std::unique_ptr<Expr> clone() const;
+};
+
+// A state assignment inside a pass or a sampler_state block: Name[index] = value;
+struct StateAssignment {
+  std::string name;
+  std::unique_ptr<Expr> index;  // null when not indexed (ColorWriteEnable1 is its own state)
+  std::unique_ptr<Expr> value;
+  SourceLoc loc;        // the state name
+  SourceLoc value_loc;  // the value
+  StateAssignment();
+  ~StateAssignment();
+  StateAssignment(StateAssignment&&) noexcept;
+  StateAssignment& operator=(StateAssignment&&) noexcept;
+};
+
+enum class BaseType { Void, Bool, Int, Uint, Half, Float, Double, String, Texture, Sampler,
+                      VertexShader, PixelShader, Struct, Other };
+enum class TextureDim { None, Any, Tex1D, Tex2D, Tex3D, Cube };
+
+struct Type {
+  BaseType base = BaseType::Other;
+  uint32_t rows = 1, cols = 1;  // scalar 1x1, vector 1xN, matrix RxC
+  bool is_matrix = false;
+  TextureDim dim = TextureDim::None;  // textures and samplers
+  std::string name;                   // as written: float4x4, texture2D, MyStruct, ...
+  bool is_numeric() const {
+    return base == BaseType::Bool || base == BaseType::Int || base == BaseType::Uint ||
+           base == BaseType::Half || base == BaseType::Float || base == BaseType::Double;
+  }
+};
+
+struct Annotation {
+  Type type;
+  std::string name;
+  std::unique_ptr<Expr> value;
+  SourceLoc loc;
+};
+
+struct Variable {
+  std::string name;
+  Type type;
+  std::vector<uint32_t> array_dims;
+  std::vector<std::string> storage;    // static, const, uniform, shared, extern, volatile
+  std::vector<std::string> modifiers;  // row_major, column_major, precise, ...
+  std::string semantic;
+  std::string register_binding;  // register(...) contents, e.g. "c4" or "s0"
+  std::vector<Annotation> annotations;
+  std::unique_ptr<Expr> initializer;
+  TokenRange init_tokens;  // the initializer as written
+  std::string cbuffer;     // D3D10 cbuffer it sits in, if any
+  TokenRange tokens;       // the whole declaration (static globals are re-emitted from it)
+  TokenRange type_tokens;  // the type as written
+  SourceLoc loc;
+
+  bool has_storage(const char* s) const;
+  bool is_static() const { return has_storage("static"); }
+  // Effect parameters: the non-static globals the host can set.
+  bool is_parameter() const { return !is_static(); }
+};
+
+struct StructMember {
+  std::string name;
+  Type type;
+  std::vector<uint32_t> array_dims;
+  std::string semantic;
+  std::vector<std::string> modifiers;
+  SourceLoc loc;
+};
+
+struct Struct {
+  std::string name;
+  std::vector<StructMember> members;
+  TokenRange tokens;  // "struct ... };" as written
+  SourceLoc loc;
+};
+
+struct Param {
+  std::vector<std::string> qualifiers;  // in, out, inout, uniform, centroid, linear, ...
+  Type type;
+  TokenRange type_tokens;
+  std::string name;
+  std::vector<uint32_t> array_dims;
+  std::string semantic;
+  bool has_default = false;
+  TokenRange default_tokens;
+  SourceLoc loc;
+  bool is_uniform() const;
+  bool is_out() const;
+  bool is_in() const;
+};
+
+struct Function {
+  std::string name;
+  Type return_type;
+  TokenRange return_type_tokens;
+  std::string return_semantic;
+  std::vector<Param> params;
+  TokenRange tokens;         // the whole definition, attributes included
+  bool is_definition = true; // false for a prototype
+  std::vector<std::string> referenced;  // identifiers used in the body (for reachability)
+  SourceLoc loc;
+  size_t uniform_param_count() const;
+};
+
+struct Pass {
+  std::string name;  // may be empty
+  std::vector<Annotation> annotations;
+  std::vector<StateAssignment> states;
+  SourceLoc loc;
+};
+
+struct Technique {
+  std::string name;  // may be empty
+  std::vector<Annotation> annotations;
+  std::vector<Pass> passes;
+  SourceLoc loc;
+};
+
+// Top-level items in source order, so the translator can re-emit HLSL in the user's order.
+struct Item {
+  enum class Kind { Struct, Function, Variable, Typedef, Pragma, Technique };
+  Kind kind;
+  uint32_t index;       // into the vector of that kind (Typedef/Pragma: into raw_items)
+};
+
+struct Effect {
+  std::vector<Token> tokens;  // the preprocessed token stream all ranges point into
+  std::vector<Struct> structs;
+  std::vector<Function> functions;
+  std::vector<Variable> variables;
+  std::vector<Technique> techniques;
+  std::vector<TokenRange> raw_items;  // typedefs and #pragma lines, re-emitted verbatim
+  std::vector<Item> items;
+
+  const Variable* find_variable(const std::string& name) const;
+  const Struct* find_struct(const std::string& name) const;
+  std::vector<const Function*> find_functions(const std::string& name) const;
+  const Technique* find_technique(const std::string& name) const;
+};
+
+// Parses a preprocessed token stream. Syntax errors are collected; the parser recovers at the
+// next ';' or '}' so one mistake does not hide the next.
+std::unique_ptr<Effect> parse(std::vector<Token> tokens, Diagnostics& diags);
+
+// A readable dump of the AST, used by the golden tests and `fx9 translate --ast`.
+std::string dump_ast(const Effect& effect);
+// Re-spells an expression as HLSL (compile arguments, dumps).
+std::string expr_to_hlsl(const Expr& e);
+// Re-spells a token range with single spaces where the source had whitespace.
+std::string spell_tokens(const Effect& effect, TokenRange range);
+
+// Parses a type name such as float4x4, half3, texture2D, samplerCUBE.
+std::optional<Type> builtin_type(const std::string& name);
+
+}  // namespace fx

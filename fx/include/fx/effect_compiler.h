@@ -1,0 +1,53 @@
+// The fx library's front door: source in, parsed effect and translated passes (or located
+// diagnostics) out.
+//
+//   fx::CompileOptions options;
+//   options.preprocess.include_dirs.push_back("shaders");
+//   auto result = fx::compile_effect_file("blur.fx", options);
+//   if (!result->ok()) std::cerr << result->format_diagnostics();
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fx/ast.h"
+#include "fx/diagnostics.h"
+#include "fx/preprocessor.h"
+#include "fx/translator.h"
+
+namespace fx {
+
+struct CompileOptions {
+  PreprocessOptions preprocess;
+  TranslateOptions translate;
+  bool translate_passes = true;           // false: parse and validate only
+  std::optional<std::string> technique;   // translate only this technique (name)
+  std::optional<std::string> pass;        // and only this pass (name)
+};
+
+struct TechniqueResult {
+  std::string name;
+  bool valid = false;  // every pass translated (D3DX ValidateTechnique)
+  std::vector<std::optional<PassProgram>> passes;
+};
+
+struct CompiledEffect {
+  SourceManager sources;
+  std::unique_ptr<Effect> effect;  // null only when the file could not be read
+  Diagnostics diagnostics;
+  std::vector<TechniqueResult> techniques;  // in file order (filtered by CompileOptions)
+
+  bool ok() const { return effect && !diagnostics.has_errors(); }
+  std::string format_diagnostics(bool caret_lines = true) const {
+    return diagnostics.format(&sources, caret_lines);
+  }
+};
+
+std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
+                                                    const CompileOptions& options);
+std::unique_ptr<CompiledEffect> compile_effect_source(const std::string& name, std::string text,
+                                                      const CompileOptions& options);
+
+}  // namespace fx

@@ -1,0 +1,44 @@
+// Tokens of the effect language (HLSL's lexical grammar plus effect keywords, which are plain
+// identifiers here and recognised by the parser).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fx/diagnostics.h"
+
+namespace fx {
+
+enum class TokenKind {
+  Identifier,
+  IntLiteral,    // 12, 0x1F, 3u
+  FloatLiteral,  // 1.0, .5f, 2e3, 1.0h
+  StringLiteral, // "text" (spelling keeps the quotes)
+  Punct,         // operators and punctuation, spelling says which
+  Hash,          // '#' at the start of a line (directives; consumed by the preprocessor)
+  Pragma,        // a whole '#pragma ...' line, passed through to HLSL (spelling is the full line)
+  End,
+};
+
+struct Token {
+  TokenKind kind = TokenKind::End;
+  std::string text;
+  SourceLoc loc;             // where the user wrote it (a macro's tokens: the invocation)
+  bool line_start = false;   // first token on its source line
+  bool space_before = false; // whitespace precedes it (keeps "a -b" apart from "a-b")
+
+  bool is(std::string_view s) const {
+    return (kind == TokenKind::Punct || kind == TokenKind::Identifier) && text == s;
+  }
+  bool is_ident() const { return kind == TokenKind::Identifier; }
+};
+
+// Splits one file into tokens. Comments vanish; malformed input (an unterminated string or
+// comment, a stray character) is reported and skipped, so lexing always finishes.
+std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& diags);
+
+// Case-insensitive ASCII comparison, as effect state and enum names are matched.
+bool iequals(std::string_view a, std::string_view b);
+
+}  // namespace fx

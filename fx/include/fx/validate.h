@@ -1,0 +1,35 @@
+// Semantic checks of a parsed effect that need no compiler: every state assignment against the
+// state table, every value against its state's type, every `compile` against the profiles and
+// the functions the file defines. Errors point at the offending state or value.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "fx/ast.h"
+#include "fx/diagnostics.h"
+#include "fx/states.h"
+
+namespace fx {
+
+enum class Stage { Vertex, Pixel };
+
+struct Profile {
+  Stage stage;
+  int major = 0, minor = 0;
+  std::string name;
+  // vs_1_x and vs_2_x saturate COLOR outputs to [0,1]; vs_3_0 does not.
+  bool saturates_colors() const { return stage == Stage::Vertex && major < 3; }
+};
+
+std::optional<Profile> parse_profile(const std::string& name);
+
+// Checks every technique, pass and sampler_state. Returns false when errors were added.
+bool validate_effect(const Effect& effect, Diagnostics& diags);
+
+// Evaluates a constant numeric expression: literals, enum names of `state` (may be null),
+// parameters with numeric initializers, arithmetic, | & ~ ! comparisons and ?:. nullopt when
+// the expression depends on something without a known value.
+std::optional<double> eval_number(const Effect& effect, const Expr& e, const StateInfo* state);
+
+}  // namespace fx

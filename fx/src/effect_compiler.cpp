@@ -1,0 +1,68 @@
+#include "fx/effect_compiler.h"
+
+#include "fx/validate.h"
+
+namespace fx {
+
+namespace {
+
+void compile_loaded(CompiledEffect& out, uint32_t main_file, const CompileOptions& options) {
+  std::vector<Token> tokens = preprocess(out.sources, main_file, options.preprocess, out.diagnostics);
+  out.effect = parse(std::move(tokens), out.diagnostics);
+  if (out.diagnostics.has_errors()) return;
+  if (!validate_effect(*out.effect, out.diagnostics)) return;
+  if (options.technique && !out.effect->find_technique(*options.technique)) {
+    out.diagnostics.error({}, "no technique named '" + *options.technique + "'");
+    return;
+  }
+  for (size_t t = 0; t < out.effect->techniques.size(); ++t) {
+    const Technique& tech = out.effect->techniques[t];
+    if (options.technique && tech.name != *options.technique) continue;
+    TechniqueResult result;
+    result.name = tech.name;
+    result.valid = true;
+    bool pass_found = !options.pass;
+    for (size_t p = 0; p < tech.passes.size(); ++p) {
+      if (options.pass && tech.passes[p].name != *options.pass) {
+        result.passes.emplace_back();
+        continue;
+      }
+      pass_found = true;
+      if (!options.translate_passes) {
+        result.passes.emplace_back();
+        continue;
+      }
+      auto program = translate_pass(*out.effect, t, p, options.translate, out.diagnostics);
+      result.valid = result.valid && program.has_value();
+      result.passes.push_back(std::move(program));
+    }
+    if (!pass_found)
+      out.diagnostics.error(tech.loc, "technique '" + tech.name + "' has no pass named '" + *options.pass + "'");
+    out.techniques.push_back(std::move(result));
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
+                                                    const CompileOptions& options) {
+  auto out = std::make_unique<CompiledEffect>();
+  auto text = options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);
+  if (!text) {
+    out->diagnostics.error({}, "cannot read effect file '" + path + "'");
+    return out;
+  }
+  uint32_t id = out->sources.add(path, std::move(*text));
+  compile_loaded(*out, id, options);
+  return out;
+}
+
+std::unique_ptr<CompiledEffect> compile_effect_source(const std::string& name, std::string text,
+                                                      const CompileOptions& options) {
+  auto out = std::make_unique<CompiledEffect>();
+  uint32_t id = out->sources.add(name, std::move(text));
+  compile_loaded(*out, id, options);
+  return out;
+}
+
+}  // namespace fx

@@ -1,0 +1,121 @@
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include <mutex>
+#include <regex>
+#include <sstream>
+
+#include <spirv-tools/libspirv.hpp>
+
+#include "spirv_backends.h"
+
+namespace fx {
+
+namespace {
+
+void init_glslang() {
+  static std::once_flag once;
+  std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+// glslang messages look like "ERROR: fx9:12: 'name' : undeclared identifier".
+void map_log(const std::string& log, const StageSource& source, SourceLoc fallback,
+             Diagnostics& diags, bool warnings) {
+  static const std::regex kLine(R"(^(ERROR|WARNING): (?:[^:]*):(\d+): (.*)$)");
+  static const std::regex kToken(R"('([^']*)')");
+  std::istringstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (!std::regex_match(line, m, kLine)) {
+      // "ERROR: N compilation errors" and similar summaries carry no location.
+      if (line.rfind("ERROR: ", 0) == 0 && line.find("compilation errors") == std::string::npos &&
+          line.find("No code generated") == std::string::npos)
+        diags.error(fallback, "HLSL compiler: " + line.substr(7));
+      continue;
+    }
+    bool is_error = m[1] == "ERROR";
+    if (!is_error && !warnings) continue;
+    uint32_t gen_line = uint32_t(std::stoul(m[2]));
+    std::string message = m[3];
+    std::smatch t;
+    std::string token;
+    if (std::regex_search(message, t, kToken)) token = t[1];
+    SourceLoc loc = source.map.locate(gen_line, token);
+    if (!loc.valid()) loc = fallback;
+    // Tidy glslang's "'x' : message" into "message ('x')"-like text users read easily.
+    std::string text = message;
+    while (text.size() && text.back() == ' ') text.pop_back();
+    if (is_error) diags.error(loc, text);
+    else diags.warning(loc, text);
+  }
+}
+
+}  // namespace
+
+std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& source, Stage stage,
+                                                            bool validate, SourceLoc fallback,
+                                                            Diagnostics& diags) {
+  init_glslang();
+  EShLanguage lang = stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
+  glslang::TShader shader(lang);
+  const char* text = source.text.c_str();
+  const char* name = "fx9";
+  int length = int(source.text.size());
+  shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
+  shader.setEntryPoint("main");
+  shader.setSourceEntryPoint(source.entry.c_str());
+  shader.setEnvInput(glslang::EShSourceHlsl, lang, glslang::EShClientVulkan, 100);
+  shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+  shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+  shader.setEnvTargetHlslFunctionality1();  // keeps each interface variable's semantic
+  shader.setAutoMapBindings(true);
+  shader.setAutoMapLocations(true);
+  auto messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules | EShMsgReadHlsl |
+                              EShMsgHlslOffsets | EShMsgHlslLegalization | EShMsgHlslDX9Compatible);
+  bool parsed = shader.parse(GetDefaultResources(), 100, false, messages);
+  map_log(shader.getInfoLog(), source, fallback, diags, false);
+  if (!parsed) {
+    if (!diags.has_errors()) diags.error(fallback, "HLSL compilation failed");
+    return std::nullopt;
+  }
+  glslang::TProgram program;
+  program.addShader(&shader);
+  if (!program.link(messages) || !program.mapIO()) {
+    map_log(program.getInfoLog(), source, fallback, diags, false);
+    if (!diags.has_errors()) diags.error(fallback, "HLSL link failed");
+    return std::nullopt;
+  }
+  glslang::TIntermediate* ir = program.getIntermediate(lang);
+  if (!ir) {
+    diags.error(fallback, "HLSL compilation produced no code");
+    return std::nullopt;
+  }
+  std::vector<uint32_t> spirv;
+  spv::SpvBuildLogger logger;
+  glslang::SpvOptions spv_options;
+  spv_options.disableOptimizer = false;  // HLSL needs legalization passes
+  spv_options.validate = false;
+  glslang::GlslangToSpv(*ir, spirv, &logger, &spv_options);
+  std::string build_log = logger.getAllMessages();
+  if (build_log.find("error") != std::string::npos) {
+    diags.error(fallback, "SPIR-V generation failed: " + build_log);
+    return std::nullopt;
+  }
+  if (validate) {
+    spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
+    std::string problems;
+    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* m) {
+      problems += std::string(m) + "\n";
+    });
+    if (!tools.Validate(spirv)) {
+      diags.error(fallback, "glslang produced invalid SPIR-V for this shader (a glslang bug; the "
+                            "construct is not supported): " + problems);
+      return std::nullopt;
+    }
+  }
+  return spirv;
+}
+
+}  // namespace fx

@@ -1,0 +1,210 @@
+#include <cctype>
+#include <cstring>
+
+#include "fx/token.h"
+
+namespace fx {
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
+  return true;
+}
+
+namespace {
+
+bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Longest match first.
+constexpr std::string_view kPuncts[] = {
+    "<<=", ">>=", "...", "::", "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||",
+    "+=",  "-=",  "*=",  "/=", "%=", "&=", "|=", "^=", "##", "+",  "-",  "*",  "/",  "%",
+    "<",   ">",   "=",   "!",  "~",  "&",  "|",  "^",  "?",  ":",  ";",  ",",  ".",  "(",
+    ")",   "[",   "]",   "{",  "}",  "#",  "@",  "\\"};
+
+class Lexer {
+ public:
+  Lexer(const SourceFile& f, uint32_t id, Diagnostics& d) : file_(f), id_(id), diags_(d) {}
+
+  std::vector<Token> run() {
+    std::vector<Token> out;
+    const std::string& s = file_.text;
+    bool line_start = true, space = false;
+    while (pos_ < s.size()) {
+      char c = s[pos_];
+      if (c == '\n') {
+        newline();
+        line_start = true;
+        space = true;
+        continue;
+      }
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+        advance();
+        space = true;
+        continue;
+      }
+      if (c == '\\' && pos_ + 1 < s.size() && (s[pos_ + 1] == '\n' || s[pos_ + 1] == '\r')) {
+        // Line continuation: joins lines without starting a new logical line.
+        advance();
+        if (s[pos_] == '\r') advance();
+        if (pos_ < s.size() && s[pos_] == '\n') newline();
+        space = true;
+        continue;
+      }
+      if (c == '/' && pos_ + 1 < s.size() && s[pos_ + 1] == '/') {
+        while (pos_ < s.size() && s[pos_] != '\n') advance();
+        space = true;
+        continue;
+      }
+      if (c == '/' && pos_ + 1 < s.size() && s[pos_ + 1] == '*') {
+        SourceLoc start = loc();
+        advance();
+        advance();
+        bool closed = false;
+        while (pos_ < s.size()) {
+          if (s[pos_] == '*' && pos_ + 1 < s.size() && s[pos_ + 1] == '/') {
+            advance();
+            advance();
+            closed = true;
+            break;
+          }
+          if (s[pos_] == '\n') newline();
+          else advance();
+        }
+        if (!closed) diags_.error(start, "unterminated /* comment");
+        space = true;
+        continue;
+      }
+      Token t;
+      t.loc = loc();
+      t.line_start = line_start;
+      t.space_before = space;
+      line_start = false;
+      space = false;
+      size_t begin = pos_;
+      if (is_ident_start(c)) {
+        while (pos_ < s.size() && is_ident_char(s[pos_])) advance();
+        t.kind = TokenKind::Identifier;
+      } else if (is_digit(c) || (c == '.' && pos_ + 1 < s.size() && is_digit(s[pos_ + 1]))) {
+        t.kind = lex_number();
+      } else if (c == '"') {
+        advance();
+        bool closed = false;
+        while (pos_ < s.size() && s[pos_] != '\n') {
+          if (s[pos_] == '\\' && pos_ + 1 < s.size() && s[pos_ + 1] != '\n') advance();
+          else if (s[pos_] == '"') {
+            advance();
+            closed = true;
+            break;
+          }
+          advance();
+        }
+        if (!closed) diags_.error(t.loc, "unterminated string literal");
+        t.kind = TokenKind::StringLiteral;
+      } else {
+        std::string_view rest(s.data() + pos_, s.size() - pos_);
+        std::string_view match;
+        for (std::string_view p : kPuncts)
+          if (rest.substr(0, p.size()) == p) {
+            match = p;
+            break;
+          }
+        if (match.empty()) {
+          diags_.error(t.loc, std::string("unexpected character '") +
+                                  (std::isprint(static_cast<unsigned char>(c))
+                                       ? std::string(1, c)
+                                       : "\\x" + hex(static_cast<unsigned char>(c))) +
+                                  "'");
+          advance();
+          continue;
+        }
+        for (size_t i = 0; i < match.size(); ++i) advance();
+        t.kind = (match == "#") ? TokenKind::Hash : TokenKind::Punct;
+      }
+      t.text.assign(s, begin, pos_ - begin);
+      if (!closed_string(t)) t.text += '"';
+      out.push_back(std::move(t));
+    }
+    Token end;
+    end.kind = TokenKind::End;
+    end.loc = loc();
+    end.line_start = true;
+    out.push_back(end);
+    return out;
+  }
+
+ private:
+  static std::string hex(unsigned v) {
+    const char* d = "0123456789abcdef";
+    return {d[v >> 4], d[v & 15]};
+  }
+  // An unterminated string is closed so later stages never see a malformed literal.
+  static bool closed_string(const Token& t) {
+    return t.kind != TokenKind::StringLiteral || (t.text.size() >= 2 && t.text.back() == '"');
+  }
+
+  TokenKind lex_number() {
+    const std::string& s = file_.text;
+    bool is_float = false;
+    if (s[pos_] == '0' && pos_ + 1 < s.size() && (s[pos_ + 1] == 'x' || s[pos_ + 1] == 'X')) {
+      advance();
+      advance();
+      while (pos_ < s.size() && std::isxdigit(static_cast<unsigned char>(s[pos_]))) advance();
+    } else {
+      while (pos_ < s.size() && is_digit(s[pos_])) advance();
+      if (pos_ < s.size() && s[pos_] == '.') {
+        is_float = true;
+        advance();
+        while (pos_ < s.size() && is_digit(s[pos_])) advance();
+      }
+      if (pos_ < s.size() && (s[pos_] == 'e' || s[pos_] == 'E')) {
+        size_t save = pos_;
+        advance();
+        if (pos_ < s.size() && (s[pos_] == '+' || s[pos_] == '-')) advance();
+        if (pos_ < s.size() && is_digit(s[pos_])) {
+          is_float = true;
+          while (pos_ < s.size() && is_digit(s[pos_])) advance();
+        } else {
+          col_ -= uint32_t(pos_ - save);
+          pos_ = save;
+        }
+      }
+    }
+    // Suffixes: f h F H l L (float), u U l L (int).
+    while (pos_ < s.size() && std::strchr("fFhHuUlL", s[pos_]) && s[pos_] != '\0') {
+      if (std::strchr("fFhH", s[pos_])) is_float = true;
+      advance();
+    }
+    return is_float ? TokenKind::FloatLiteral : TokenKind::IntLiteral;
+  }
+
+  SourceLoc loc() const { return SourceLoc{id_, line_, col_}; }
+  void advance() {
+    ++pos_;
+    ++col_;
+  }
+  void newline() {
+    ++pos_;
+    ++line_;
+    col_ = 1;
+  }
+
+  const SourceFile& file_;
+  uint32_t id_;
+  Diagnostics& diags_;
+  size_t pos_ = 0;
+  uint32_t line_ = 1, col_ = 1;
+};
+
+}  // namespace
+
+std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& diags) {
+  return Lexer(file, file_id, diags).run();
+}
+
+}  // namespace fx

@@ -1,0 +1,755 @@
+// Recursive-descent parser for the effect language. HLSL bodies are not parsed here (glslang
+// does that); the parser records where they are and what they reference.
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+#include "fx/ast.h"
+
+namespace fx {
+
+namespace {
+
+struct ParseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const std::set<std::string> kStorage = {"static", "const", "uniform", "shared", "extern",
+                                        "volatile", "inline", "groupshared"};
+const std::set<std::string> kTypeModifiers = {"row_major", "column_major", "precise", "snorm",
+                                              "unorm", "nointerpolation", "linear", "centroid",
+                                              "noperspective", "sample"};
+const std::set<std::string> kParamQualifiers = {"in", "out", "inout", "uniform", "const",
+                                                "centroid", "linear", "nointerpolation",
+                                                "noperspective", "sample", "precise",
+                                                "row_major", "column_major", "point", "line",
+                                                "triangle", "lineadj", "triangleadj"};
+
+bool is_technique_keyword(const std::string& s) {
+  return s == "technique" || s == "technique9" || s == "technique10" || s == "technique11" ||
+         s == "Technique";
+}
+
+class Parser {
+ public:
+  Parser(Effect& fx, Diagnostics& d) : fx_(fx), t_(fx.tokens), diags_(d) {}
+
+  void run() {
+    while (!at_end()) {
+      size_t start = pos_;
+      try {
+        top_level();
+      } catch (const ParseError&) {
+        if (pos_ == start) ++pos_;
+        sync();
+      }
+    }
+  }
+
+ private:
+  // ---- token helpers ----
+  const Token& peek(size_t ahead = 0) const {
+    size_t i = std::min(pos_ + ahead, t_.size() - 1);
+    return t_[i];
+  }
+  bool at_end() const { return peek().kind == TokenKind::End; }
+  bool check(const char* s) const { return peek().is(s); }
+  bool accept(const char* s) {
+    if (!check(s)) return false;
+    ++pos_;
+    return true;
+  }
+  const Token& next() {
+    const Token& t = peek();
+    if (!at_end()) ++pos_;
+    return t;
+  }
+  [[noreturn]] void fail(const Token& at, const std::string& msg) {
+    diags_.error(at.loc, msg);
+    throw ParseError(msg);
+  }
+  static std::string describe(const Token& t) {
+    if (t.kind == TokenKind::End) return "end of file";
+    return "'" + t.text + "'";
+  }
+  void expect(const char* s, const char* context) {
+    if (!accept(s))
+      fail(peek(), std::string("expected '") + s + "' " + context + ", found " + describe(peek()));
+  }
+  const Token& expect_ident(const char* what) {
+    if (!peek().is_ident()) fail(peek(), std::string("expected ") + what + ", found " + describe(peek()));
+    return next();
+  }
+  // Skips to just after the next ';' at nesting depth 0, or after the '}' closing the current
+  // block, whichever comes first.
+  void sync() {
+    int depth = 0;
+    while (!at_end()) {
+      const Token& t = next();
+      if (t.is("{")) ++depth;
+      else if (t.is("}")) {
+        if (--depth <= 0) {
+          accept(";");
+          return;
+        }
+      } else if (t.is(";") && depth <= 0) return;
+    }
+  }
+  // Skips a balanced (), [] or {} group starting at the current token.
+  void skip_group() {
+    const Token& open = peek();
+    std::string o = open.text;
+    std::string c = o == "(" ? ")" : o == "[" ? "]" : "}";
+    int depth = 0;
+    while (!at_end()) {
+      const Token& t = next();
+      if (t.is(o.c_str())) ++depth;
+      else if (t.is(c.c_str()) && --depth == 0) return;
+    }
+    fail(open, "unbalanced '" + o + "': no matching '" + c + "' before the end of the file");
+  }
+
+  // ---- top level ----
+  void top_level() {
+    const Token& t = peek();
+    if (t.kind == TokenKind::Pragma) {
+      fx_.raw_items.push_back({uint32_t(pos_), uint32_t(pos_ + 1)});
+      fx_.items.push_back({Item::Kind::Pragma, uint32_t(fx_.raw_items.size() - 1)});
+      ++pos_;
+      return;
+    }
+    if (accept(";")) return;
+    if (t.is_ident() && is_technique_keyword(t.text)) return technique();
+    if (t.is("struct") && peek(1).is_ident() && peek(2).is("{")) return struct_decl();
+    if (t.is("typedef")) return typedef_decl();
+    if ((t.is("cbuffer") || t.is("tbuffer")) && peek(1).is_ident()) return cbuffer();
+    if (t.is("}")) fail(t, "unexpected '}' at file scope (unbalanced braces?)");
+    if (t.is("pass")) fail(t, "'pass' outside a technique");
+    declaration(pos_, "");
+  }
+
+  void typedef_decl() {
+    size_t begin = pos_;
+    next();
+    std::string last;
+    while (!at_end() && !check(";")) {
+      if (peek().is_ident()) last = peek().text;
+      if (check("{")) skip_group();
+      else next();
+    }
+    expect(";", "after typedef");
+    if (!last.empty()) types_.insert(last);
+    fx_.raw_items.push_back({uint32_t(begin), uint32_t(pos_)});
+    fx_.items.push_back({Item::Kind::Typedef, uint32_t(fx_.raw_items.size() - 1)});
+  }
+
+  void cbuffer() {
+    next();
+    std::string name = next().text;
+    while (accept(":")) {
+      expect_ident("a register");
+      if (check("(")) skip_group();
+    }
+    expect("{", "to open the cbuffer");
+    while (!at_end() && !check("}")) {
+      size_t start = pos_;
+      try {
+        declaration(pos_, name);
+      } catch (const ParseError&) {
+        if (pos_ == start) ++pos_;
+        sync();
+      }
+    }
+    expect("}", "to close the cbuffer");
+    accept(";");
+  }
+
+  void struct_decl() {
+    Struct s;
+    size_t begin = pos_;
+    s.loc = next().loc;  // struct
+    s.name = next().text;
+    types_.insert(s.name);
+    expect("{", "to open the struct");
+    while (!at_end() && !check("}")) {
+      std::vector<std::string> mods;
+      while (peek().is_ident() && (kTypeModifiers.count(peek().text) || kStorage.count(peek().text)))
+        mods.push_back(next().text);
+      Type type = parse_type();
+      for (;;) {
+        StructMember m;
+        m.type = type;
+        m.modifiers = mods;
+        const Token& n = expect_ident("a member name");
+        m.name = n.text;
+        m.loc = n.loc;
+        m.array_dims = array_dims();
+        if (accept(":")) m.semantic = expect_ident("a semantic").text;
+        s.members.push_back(std::move(m));
+        if (!accept(",")) break;
+      }
+      expect(";", "after a struct member");
+    }
+    expect("}", "to close the struct");
+    if (peek().is_ident()) {
+      // struct S { ... } var;  declares a variable too; re-emit the struct alone.
+      s.tokens = {uint32_t(begin), uint32_t(pos_)};
+      fx_.structs.push_back(std::move(s));
+      fx_.items.push_back({Item::Kind::Struct, uint32_t(fx_.structs.size() - 1)});
+      Type vt;
+      vt.base = BaseType::Struct;
+      vt.name = fx_.structs.back().name;
+      declarators(vt, {}, {}, {uint32_t(begin), uint32_t(begin)}, "", begin);
+      return;
+    }
+    expect(";", "after the struct");
+    s.tokens = {uint32_t(begin), uint32_t(pos_)};
+    fx_.structs.push_back(std::move(s));
+    fx_.items.push_back({Item::Kind::Struct, uint32_t(fx_.structs.size() - 1)});
+  }
+
+  std::vector<uint32_t> array_dims() {
+    std::vector<uint32_t> dims;
+    while (check("[")) {
+      const Token& open = next();
+      if (accept("]")) {
+        dims.push_back(0);  // unsized: from the initializer
+        continue;
+      }
+      auto e = expression(false);
+      long long v = 0;
+      if (!const_int(*e, v) || v <= 0 || v > 65536)
+        fail(open, "array size must be a positive integer constant");
+      dims.push_back(uint32_t(v));
+      expect("]", "after the array size");
+    }
+    return dims;
+  }
+
+  static bool const_int(const Expr& e, long long& v) {
+    if (e.kind == Expr::Kind::Int) {
+      try {
+        v = std::stoll(e.text, nullptr, 0);
+        return true;
+      } catch (...) {
+        return false;
+      }
+    }
+    if (e.kind == Expr::Kind::Binary) {
+      long long a, b;
+      if (!const_int(*e.children[0], a) || !const_int(*e.children[1], b)) return false;
+      if (e.text == "+") v = a + b;
+      else if (e.text == "-") v = a - b;
+      else if (e.text == "*") v = a * b;
+      else if (e.text == "/" && b != 0) v = a / b;
+      else return false;
+      return true;
+    }
+    return false;
+  }
+
+  Type parse_type() {
+    const Token& t = peek();
+    if (!t.is_ident()) fail(t, "expected a type, found " + describe(t));
+    if ((t.text == "vector" || t.text == "matrix") && peek(1).is("<")) {
+      next();
+      next();
+      Type elem = parse_type();
+      Type r = elem;
+      r.name = t.text + "<" + elem.name;
+      auto dim = [&]() {
+        expect(",", "in the template argument list");
+        const Token& n = next();
+        if (n.kind != TokenKind::IntLiteral) fail(n, "expected a dimension");
+        r.name += "," + n.text;
+        return uint32_t(std::stoul(n.text));
+      };
+      if (t.text == "vector") {
+        r.cols = dim();
+      } else {
+        r.is_matrix = true;
+        r.rows = dim();
+        r.cols = dim();
+      }
+      r.name += ">";
+      expect(">", "to close the template argument list");
+      return r;
+    }
+    if (auto b = builtin_type(t.text)) {
+      next();
+      // D3D10 Texture2D<float4>: skip the element type.
+      if (b->base == BaseType::Texture && check("<")) {
+        int depth = 0;
+        do {
+          if (check("<")) ++depth;
+          if (check(">")) --depth;
+          next();
+        } while (depth > 0 && !at_end());
+      }
+      return *b;
+    }
+    if (types_.count(t.text)) {
+      next();
+      Type s;
+      s.base = BaseType::Struct;
+      s.name = t.text;
+      return s;
+    }
+    fail(t, "unknown type '" + t.text + "'");
+  }
+
+  // A global declaration: variables or a function.
+  void declaration(size_t begin, const std::string& cbuffer_name) {
+    // Function attributes such as [numthreads(...)] or [maxvertexcount(3)].
+    while (check("[")) skip_group();
+    std::vector<std::string> storage, mods;
+    for (;;) {
+      const Token& t = peek();
+      if (!t.is_ident()) break;
+      if (kStorage.count(t.text)) storage.push_back(next().text);
+      else if (kTypeModifiers.count(t.text)) mods.push_back(next().text);
+      else break;
+    }
+    if (check("struct") && peek(1).is_ident() && !peek(2).is("{")) next();  // "struct S var;"
+    size_t type_begin = pos_;
+    const Token& type_tok = peek();
+    Type type = parse_type();
+    TokenRange type_range{uint32_t(type_begin), uint32_t(pos_)};
+    if (peek().is_ident() && peek(1).is("(")) return function(begin, type, type_range, type_tok);
+    declarators(type, storage, mods, type_range, cbuffer_name, begin);
+  }
+
+  void declarators(const Type& type, const std::vector<std::string>& storage,
+                   const std::vector<std::string>& mods, TokenRange type_range,
+                   const std::string& cbuffer_name, size_t begin) {
+    size_t first = fx_.variables.size();
+    for (;;) {
+      Variable v;
+      v.type = type;
+      v.storage = storage;
+      v.modifiers = mods;
+      v.type_tokens = type_range;
+      v.cbuffer = cbuffer_name;
+      const Token& n = expect_ident("a variable name");
+      v.name = n.text;
+      v.loc = n.loc;
+      v.array_dims = array_dims();
+      while (accept(":")) {
+        const Token& s = expect_ident("a semantic or register");
+        if ((s.text == "register" || s.text == "packoffset") && check("(")) {
+          size_t b = pos_;
+          skip_group();
+          std::string r;
+          for (size_t i = b + 1; i + 1 < pos_; ++i) r += t_[i].text;
+          if (s.text == "register") v.register_binding = r;
+        } else {
+          v.semantic = s.text;
+        }
+      }
+      if (check("<")) v.annotations = annotations();
+      if (accept("=")) {
+        size_t ib = pos_;
+        v.initializer = initializer(v);
+        v.init_tokens = {uint32_t(ib), uint32_t(pos_)};
+      }
+      else if (check("{") && (type.base == BaseType::Sampler)) {
+        // D3D10: SamplerState s { Filter = ...; };
+        auto e = std::make_unique<Expr>();
+        e->kind = Expr::Kind::SamplerState;
+        e->loc = peek().loc;
+        e->states = state_block("sampler state");
+        v.initializer = std::move(e);
+      }
+      fx_.variables.push_back(std::move(v));
+      fx_.items.push_back({Item::Kind::Variable, uint32_t(fx_.variables.size() - 1)});
+      if (!accept(",")) break;
+    }
+    expect(";", "after the declaration");
+    for (size_t i = first; i < fx_.variables.size(); ++i)
+      fx_.variables[i].tokens = {uint32_t(begin), uint32_t(pos_)};
+  }
+
+  std::unique_ptr<Expr> initializer(const Variable& v) {
+    if (check("sampler_state")) {
+      auto e = std::make_unique<Expr>();
+      e->kind = Expr::Kind::SamplerState;
+      e->loc = next().loc;
+      e->states = state_block("sampler_state");
+      return e;
+    }
+    if (v.type.base == BaseType::Texture) fail(peek(), "a texture cannot have an initializer");
+    return expression(false);
+  }
+
+  std::vector<Annotation> annotations() {
+    expect("<", "to open annotations");
+    std::vector<Annotation> out;
+    while (!at_end() && !check(">")) {
+      Annotation a;
+      a.type = parse_type();
+      const Token& n = expect_ident("an annotation name");
+      a.name = n.text;
+      a.loc = n.loc;
+      array_dims();
+      expect("=", "after the annotation name");
+      a.value = expression(true);
+      expect(";", "after the annotation value");
+      out.push_back(std::move(a));
+    }
+    expect(">", "to close annotations");
+    return out;
+  }
+
+  void function(size_t begin, const Type& ret, TokenRange ret_range, const Token& type_tok) {
+    Function f;
+    f.return_type = ret;
+    f.return_type_tokens = ret_range;
+    const Token& n = next();
+    f.name = n.text;
+    f.loc = n.loc;
+    (void)type_tok;
+    expect("(", "to open the parameter list");
+    if (check("void") && peek(1).is(")")) next();
+    while (!at_end() && !check(")")) {
+      Param p;
+      while (peek().is_ident() && kParamQualifiers.count(peek().text)) p.qualifiers.push_back(next().text);
+      size_t tb = pos_;
+      p.type = parse_type();
+      p.type_tokens = {uint32_t(tb), uint32_t(pos_)};
+      const Token& pn = expect_ident("a parameter name");
+      p.name = pn.text;
+      p.loc = pn.loc;
+      p.array_dims = array_dims();
+      while (accept(":")) {
+        const Token& s = expect_ident("a semantic");
+        if (s.text == "register" && check("(")) skip_group();
+        else p.semantic = s.text;
+      }
+      if (accept("=")) {
+        size_t db = pos_;
+        expression(false);
+        p.has_default = true;
+        p.default_tokens = {uint32_t(db), uint32_t(pos_)};
+      }
+      f.params.push_back(std::move(p));
+      if (!accept(",")) break;
+      if (check(")")) fail(peek(), "expected a parameter after ','");
+    }
+    expect(")", "to close the parameter list");
+    if (accept(":")) f.return_semantic = expect_ident("a semantic").text;
+    if (accept(";")) {
+      f.is_definition = false;
+    } else {
+      if (!check("{")) fail(peek(), "expected '{' to open the body of '" + f.name + "', found " + describe(peek()));
+      size_t body = pos_;
+      skip_group();
+      std::set<std::string> seen;
+      for (size_t i = body; i < pos_; ++i)
+        if (t_[i].is_ident() && seen.insert(t_[i].text).second) f.referenced.push_back(t_[i].text);
+    }
+    f.tokens = {uint32_t(begin), uint32_t(pos_)};
+    fx_.functions.push_back(std::move(f));
+    fx_.items.push_back({Item::Kind::Function, uint32_t(fx_.functions.size() - 1)});
+  }
+
+  // ---- techniques ----
+  void technique() {
+    Technique tech;
+    tech.loc = next().loc;
+    if (peek().is_ident()) tech.name = next().text;
+    if (check("<")) tech.annotations = annotations();
+    expect("{", "to open the technique");
+    while (!at_end() && !check("}")) {
+      if (!check("pass"))
+        fail(peek(), "expected 'pass' inside technique, found " + describe(peek()));
+      Pass p;
+      p.loc = next().loc;
+      if (peek().is_ident()) p.name = next().text;
+      if (check("<")) p.annotations = annotations();
+      p.states = state_block("pass");
+      accept(";");
+      tech.passes.push_back(std::move(p));
+    }
+    expect("}", "to close the technique");
+    accept(";");
+    fx_.techniques.push_back(std::move(tech));
+    fx_.items.push_back({Item::Kind::Technique, uint32_t(fx_.techniques.size() - 1)});
+  }
+
+  std::vector<StateAssignment> state_block(const char* what) {
+    expect("{", (std::string("to open the ") + what).c_str());
+    std::vector<StateAssignment> out;
+    while (!at_end() && !check("}")) {
+      StateAssignment s;
+      const Token& n = peek();
+      if (!n.is_ident()) fail(n, std::string("expected a state name in ") + what + ", found " + describe(n));
+      next();
+      s.name = n.text;
+      s.loc = n.loc;
+      if (check("(") && n.text.rfind("Set", 0) == 0) {
+        out.push_back(d3d10_call(n));
+        continue;
+      }
+      if (accept("[")) {
+        s.index = expression(false);
+        expect("]", "after the state index");
+      }
+      expect("=", ("after state '" + s.name + "'").c_str());
+      s.value_loc = peek().loc;
+      if (check("asm")) fail(peek(), "asm shader blocks are not supported; write the shader in HLSL");
+      s.value = expression(false);
+      expect(";", ("after the value of state '" + s.name + "'").c_str());
+      out.push_back(std::move(s));
+    }
+    expect("}", (std::string("to close the ") + what).c_str());
+    return out;
+  }
+
+  // D3D10 spellings: SetVertexShader(CompileShader(vs_4_0, VS())); SetPixelShader(NULL);
+  StateAssignment d3d10_call(const Token& n) {
+    StateAssignment s;
+    s.loc = n.loc;
+    expect("(", "after the state call");
+    s.value_loc = peek().loc;
+    if (n.text == "SetVertexShader" || n.text == "SetPixelShader" ||
+        n.text == "SetGeometryShader") {
+      s.name = n.text.substr(3);
+      if (accept("NULL")) {
+        s.value = std::make_unique<Expr>();
+        s.value->kind = Expr::Kind::Null;
+        s.value->loc = s.value_loc;
+      } else if (check("CompileShader")) {
+        auto e = std::make_unique<Expr>();
+        e->kind = Expr::Kind::Compile;
+        e->loc = next().loc;
+        expect("(", "after CompileShader");
+        e->text = expect_ident("a shader profile").text;
+        expect(",", "after the profile");
+        e->name_loc = peek().loc;
+        e->name = expect_ident("a function name").text;
+        call_args(*e);
+        expect(")", "to close CompileShader");
+        s.value = std::move(e);
+      } else {
+        s.value = expression(false);
+      }
+    } else {
+      // SetBlendState / SetDepthStencilState / SetRasterizerState: recorded, decided later.
+      s.name = n.text;
+      s.value = std::make_unique<Expr>();
+      s.value->kind = Expr::Kind::Null;
+      int depth = 1;
+      while (!at_end() && depth > 0) {
+        if (check("(")) ++depth;
+        if (check(")") && --depth == 0) break;
+        next();
+      }
+    }
+    expect(")", "to close the state call");
+    expect(";", "after the state call");
+    return s;
+  }
+
+  void call_args(Expr& e) {
+    expect("(", "to open the argument list");
+    while (!at_end() && !check(")")) {
+      e.children.push_back(expression(false));
+      if (!accept(",")) break;
+    }
+    expect(")", "to close the argument list");
+  }
+
+  // ---- expressions ----
+  std::unique_ptr<Expr> make(Expr::Kind k, const Token& t, std::string text) {
+    auto e = std::make_unique<Expr>();
+    e->kind = k;
+    e->loc = t.loc;
+    e->text = std::move(text);
+    return e;
+  }
+
+  std::unique_ptr<Expr> expression(bool no_gt) {
+    auto c = binary(0, no_gt);
+    if (check("?")) {
+      const Token& q = next();
+      auto e = make(Expr::Kind::Ternary, q, "?");
+      e->children.push_back(std::move(c));
+      e->children.push_back(expression(no_gt));
+      expect(":", "in the conditional expression");
+      e->children.push_back(expression(no_gt));
+      return e;
+    }
+    return c;
+  }
+
+  std::unique_ptr<Expr> binary(int level, bool no_gt) {
+    static const std::vector<std::vector<std::string>> kLevels = {
+        {"||"}, {"&&"}, {"|"}, {"^"}, {"&"}, {"==", "!="}, {"<", ">", "<=", ">="},
+        {"<<", ">>"}, {"+", "-"}, {"*", "/", "%"}};
+    if (level == int(kLevels.size())) return unary(no_gt);
+    auto lhs = binary(level + 1, no_gt);
+    for (;;) {
+      const Token& t = peek();
+      if (t.kind != TokenKind::Punct) return lhs;
+      const auto& ops = kLevels[size_t(level)];
+      if (std::find(ops.begin(), ops.end(), t.text) == ops.end()) return lhs;
+      if (no_gt && (t.text == ">" || t.text == ">=" || t.text == ">>")) return lhs;
+      next();
+      auto e = make(Expr::Kind::Binary, t, t.text);
+      e->children.push_back(std::move(lhs));
+      e->children.push_back(binary(level + 1, no_gt));
+      lhs = std::move(e);
+    }
+  }
+
+  std::unique_ptr<Expr> unary(bool no_gt) {
+    const Token& t = peek();
+    if (t.kind == TokenKind::Punct && (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~")) {
+      next();
+      auto e = make(Expr::Kind::Unary, t, t.text);
+      e->children.push_back(unary(no_gt));
+      return e;
+    }
+    // C-style cast: (float)x, (float4)0
+    if (t.is("(") && peek(1).is_ident() && peek(2).is(")") && builtin_type(peek(1).text)) {
+      next();
+      const Token& ty = next();
+      next();
+      auto e = make(Expr::Kind::Call, ty, ty.text);
+      e->name = "cast";
+      e->children.push_back(unary(no_gt));
+      return e;
+    }
+    return postfix(primary(no_gt), no_gt);
+  }
+
+  std::unique_ptr<Expr> postfix(std::unique_ptr<Expr> e, bool no_gt) {
+    for (;;) {
+      if (check("[")) {
+        const Token& b = next();
+        auto ix = make(Expr::Kind::Index, b, "[]");
+        ix->children.push_back(std::move(e));
+        ix->children.push_back(expression(false));
+        expect("]", "after the index");
+        e = std::move(ix);
+      } else if (check(".")) {
+        const Token& d = next();
+        auto m = make(Expr::Kind::Member, d, expect_ident("a member name").text);
+        m->children.push_back(std::move(e));
+        e = std::move(m);
+      } else {
+        (void)no_gt;
+        return e;
+      }
+    }
+  }
+
+  std::unique_ptr<Expr> primary(bool no_gt) {
+    const Token& t = peek();
+    switch (t.kind) {
+      case TokenKind::IntLiteral: next(); return make(Expr::Kind::Int, t, t.text);
+      case TokenKind::FloatLiteral: next(); return make(Expr::Kind::Float, t, t.text);
+      case TokenKind::StringLiteral: {
+        std::string s;
+        const Token& first = t;
+        while (peek().kind == TokenKind::StringLiteral) s += unquote(next().text);
+        return make(Expr::Kind::String, first, s);
+      }
+      default: break;
+    }
+    if (t.is("(")) {
+      next();
+      auto e = expression(false);
+      expect(")", "to close the parenthesis");
+      return e;
+    }
+    if (t.is("{")) {
+      next();
+      auto e = make(Expr::Kind::InitList, t, "{}");
+      while (!at_end() && !check("}")) {
+        e->children.push_back(expression(false));
+        if (!accept(",")) break;
+      }
+      expect("}", "to close the initializer list");
+      return e;
+    }
+    if (t.is("<")) {
+      next();
+      auto e = make(Expr::Kind::TextureRef, t, "<>");
+      const Token& n = expect_ident("a texture name");
+      e->children.push_back(make(Expr::Kind::Name, n, n.text));
+      expect(">", "after the texture name");
+      return e;
+    }
+    if (t.is_ident()) {
+      if (t.text == "compile") {
+        next();
+        auto e = make(Expr::Kind::Compile, t, expect_ident("a shader profile after 'compile'").text);
+        e->name_loc = peek().loc;
+        e->name = expect_ident("a function name after the profile").text;
+        if (!check("(")) fail(peek(), "expected '(' after the function name in 'compile', found " + describe(peek()));
+        call_args(*e);
+        return e;
+      }
+      if (t.text == "NULL") {
+        next();
+        return make(Expr::Kind::Null, t, "NULL");
+      }
+      if (t.text == "true" || t.text == "false") {
+        next();
+        return make(Expr::Kind::Bool, t, t.text);
+      }
+      if (t.text == "sampler_state") {
+        next();
+        auto e = make(Expr::Kind::SamplerState, t, "sampler_state");
+        e->states = state_block("sampler_state");
+        return e;
+      }
+      next();
+      if (check("(")) {
+        auto e = make(Expr::Kind::Call, t, t.text);
+        call_args(*e);
+        return e;
+      }
+      return make(Expr::Kind::Name, t, t.text);
+    }
+    (void)no_gt;
+    fail(t, "expected a value, found " + describe(t));
+  }
+
+  static std::string unquote(const std::string& s) {
+    std::string out;
+    for (size_t i = 1; i + 1 < s.size(); ++i) {
+      if (s[i] == '\\' && i + 2 < s.size()) {
+        char c = s[++i];
+        out += c == 'n' ? '\n' : c == 't' ? '\t' : c;
+      } else {
+        out += s[i];
+      }
+    }
+    return out;
+  }
+
+  Effect& fx_;
+  const std::vector<Token>& t_;
+  Diagnostics& diags_;
+  size_t pos_ = 0;
+  std::set<std::string> types_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> parse(std::vector<Token> tokens, Diagnostics& diags) {
+  auto fx = std::make_unique<Effect>();
+  fx->tokens = std::move(tokens);
+  if (fx->tokens.empty() || fx->tokens.back().kind != TokenKind::End) {
+    Token end;
+    end.kind = TokenKind::End;
+    if (!fx->tokens.empty()) end.loc = fx->tokens.back().loc;
+    fx->tokens.push_back(end);
+  }
+  Parser(*fx, diags).run();
+  return fx;
+}
+
+}  // namespace fx

@@ -1,0 +1,357 @@
+#include "fx/translator.h"
+
+#include <map>
+#include <mutex>
+
+#include <nlohmann/json.hpp>
+
+#include "hlsl_emitter.h"
+#include "spirv_backends.h"
+
+namespace fx {
+
+// ---- reflection <-> JSON (for `fx9 translate --json` and tooling) ----
+
+namespace {
+const char* scalar_name(ScalarKind k) {
+  switch (k) {
+    case ScalarKind::Float: return "float";
+    case ScalarKind::Int: return "int";
+    case ScalarKind::Uint: return "uint";
+    case ScalarKind::Bool: return "bool";
+    case ScalarKind::Struct: return "struct";
+  }
+  return "";
+}
+ScalarKind scalar_from(const std::string& s) {
+  if (s == "int") return ScalarKind::Int;
+  if (s == "uint") return ScalarKind::Uint;
+  if (s == "bool") return ScalarKind::Bool;
+  if (s == "struct") return ScalarKind::Struct;
+  return ScalarKind::Float;
+}
+}  // namespace
+
+void to_json(nlohmann::json& j, const UniformField& f) {
+  j = {{"name", f.name},           {"scalar", scalar_name(f.scalar)}, {"rows", f.rows},
+       {"cols", f.cols},           {"matrix", f.is_matrix},           {"offset", f.offset},
+       {"size", f.size},           {"array_size", f.array_size},      {"array_stride", f.array_stride},
+       {"matrix_stride", f.matrix_stride}, {"row_major", f.row_major}, {"internal", f.internal}};
+  if (!f.members.empty()) j["members"] = f.members;
+}
+void from_json(const nlohmann::json& j, UniformField& f) {
+  f.name = j.at("name");
+  f.scalar = scalar_from(j.at("scalar"));
+  f.rows = j.at("rows");
+  f.cols = j.at("cols");
+  f.is_matrix = j.at("matrix");
+  f.offset = j.at("offset");
+  f.size = j.at("size");
+  f.array_size = j.at("array_size");
+  f.array_stride = j.at("array_stride");
+  f.matrix_stride = j.at("matrix_stride");
+  f.row_major = j.at("row_major");
+  f.internal = j.at("internal");
+  if (j.contains("members")) f.members = j.at("members").get<std::vector<UniformField>>();
+}
+void to_json(nlohmann::json& j, const StageReflection& r) {
+  j = nlohmann::json::object();
+  if (r.has_globals)
+    j["uniform_block"] = {{"name", r.globals.name}, {"binding", r.globals.binding},
+                          {"size", r.globals.size}, {"fields", r.globals.fields}};
+  j["samplers"] = nlohmann::json::array();
+  for (const auto& s : r.samplers)
+    j["samplers"].push_back({{"name", s.name}, {"type", s.glsl_type}, {"unit", s.unit}, {"array_size", s.array_size}});
+  j["inputs"] = nlohmann::json::array();
+  for (const auto& a : r.inputs)
+    j["inputs"].push_back({{"semantic", a.semantic}, {"name", a.glsl_name}, {"location", a.location}, {"components", a.components}});
+  auto varyings = [](const std::vector<Varying>& vs) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& v : vs) a.push_back({{"semantic", v.semantic}, {"name", v.glsl_name}});
+    return a;
+  };
+  j["varyings_in"] = varyings(r.varyings_in);
+  j["varyings_out"] = varyings(r.varyings_out);
+  j["color_outputs"] = r.color_outputs;
+  j["writes_depth"] = r.writes_depth;
+}
+void from_json(const nlohmann::json& j, StageReflection& r) {
+  r = StageReflection{};
+  if (j.contains("uniform_block")) {
+    const auto& b = j.at("uniform_block");
+    r.has_globals = true;
+    r.globals.name = b.at("name");
+    r.globals.binding = b.at("binding");
+    r.globals.size = b.at("size");
+    r.globals.fields = b.at("fields").get<std::vector<UniformField>>();
+  }
+  for (const auto& s : j.at("samplers"))
+    r.samplers.push_back({s.at("name"), s.at("type"), s.at("unit"), s.at("array_size")});
+  for (const auto& a : j.at("inputs"))
+    r.inputs.push_back({a.at("semantic"), a.at("name"), a.at("location"), a.at("components")});
+  for (const auto& v : j.at("varyings_in")) r.varyings_in.push_back({v.at("semantic"), v.at("name")});
+  for (const auto& v : j.at("varyings_out")) r.varyings_out.push_back({v.at("semantic"), v.at("name")});
+  r.color_outputs = j.at("color_outputs").get<std::vector<uint32_t>>();
+  r.writes_depth = j.at("writes_depth");
+}
+
+// ---- the stage cache ----
+
+namespace {
+
+struct CacheEntry {
+  std::string glsl;
+  StageReflection reflection;
+  std::vector<Diagnostic> warnings;
+};
+
+struct StageCache {
+  std::mutex mutex;
+  std::map<std::string, CacheEntry> entries;
+  size_t hits = 0, misses = 0;
+};
+
+StageCache& cache() {
+  static StageCache c;
+  return c;
+}
+
+// What a compiled stage depends on: the exact HLSL glslang sees (preprocessed effect source
+// re-emitted, wrapper included, so profile and compile arguments are in it), the stage, the
+// options that change code generation, and the sampler units.
+std::string cache_key(const StageSource& src, Stage stage, const TranslateOptions& o,
+                      const std::vector<std::pair<std::string, uint32_t>>& units) {
+  std::string key = stage == Stage::Vertex ? "vs|" : "ps|";
+  key += o.validate_spirv ? "v" : "-";
+  for (const auto& [name, unit] : units) key += "|" + name + "=" + std::to_string(unit);
+  key += "\n" + src.text;
+  return key;
+}
+
+// Copies HLSL-level facts the SPIR-V no longer has: matrix rows and columns as declared, bools.
+void annotate_fields(const Effect& fx, StageReflection& r) {
+  for (UniformField& f : r.globals.fields) {
+    const Variable* v = fx.find_variable(f.name);
+    if (!v || !v->type.is_numeric()) continue;
+    f.rows = v->type.is_matrix ? v->type.rows : 1;
+    f.cols = v->type.cols;
+    f.is_matrix = v->type.is_matrix;
+    if (v->type.base == BaseType::Bool) f.scalar = ScalarKind::Bool;
+  }
+}
+
+struct ShaderChoice {
+  const Expr* compile = nullptr;  // null: no shader (NULL or not assigned)
+  bool assigned = false;
+  SourceLoc loc;
+};
+
+std::optional<ShaderChoice> choose_shader(const Effect& fx, const Pass& pass, const char* state,
+                                          const TranslateOptions& opt, Diagnostics& diags) {
+  ShaderChoice choice;
+  for (const StateAssignment& s : pass.states) {
+    if (!iequals(s.name, state)) continue;
+    choice = {};
+    choice.assigned = true;
+    choice.loc = s.loc;
+    const Expr* e = s.value.get();
+    if (e->kind == Expr::Kind::Null) continue;
+    if (e->kind == Expr::Kind::Compile) {
+      choice.compile = e;
+      continue;
+    }
+    // A shader variable, or an element of a shader array chosen by a parameter expression.
+    const Expr* base = e->kind == Expr::Kind::Index ? e->children[0].get() : e;
+    const Variable* v = base->kind == Expr::Kind::Name ? fx.find_variable(base->text) : nullptr;
+    if (!v || !v->initializer) {
+      diags.error(e->loc, "'" + expr_to_hlsl(*e) + "' does not name a compiled shader");
+      return std::nullopt;
+    }
+    const Expr* init = v->initializer.get();
+    if (e->kind == Expr::Kind::Index) {
+      std::function<std::optional<double>(const Expr&)> eval = [&](const Expr& x) -> std::optional<double> {
+        if (x.kind == Expr::Kind::Name && opt.parameter_value)
+          if (auto value = opt.parameter_value(x.text)) return value;
+        return eval_number(fx, x, nullptr);
+      };
+      // Parameter lookups first go through the host's values, then the initializers.
+      std::optional<double> index;
+      const Expr& ix = *e->children[1];
+      if (opt.parameter_value) {
+        // Substitute simple names; fall back to constant folding for the rest.
+        if (ix.kind == Expr::Kind::Name) index = eval(ix);
+        else if (ix.kind == Expr::Kind::Binary && ix.children[0]->kind == Expr::Kind::Name) {
+          auto a = eval(*ix.children[0]);
+          auto b = eval_number(fx, *ix.children[1], nullptr);
+          if (a && b) {
+            if (ix.text == "+") index = *a + *b;
+            else if (ix.text == "-") index = *a - *b;
+            else if (ix.text == "*") index = *a * *b;
+          }
+        }
+      }
+      if (!index) index = eval_number(fx, ix, nullptr);
+      if (!index) {
+        diags.error(ix.loc, "the shader index '" + expr_to_hlsl(ix) + "' has no value (give the parameters it uses a value)");
+        return std::nullopt;
+      }
+      if (init->kind != Expr::Kind::InitList || *index < 0 || size_t(*index) >= init->children.size()) {
+        diags.error(ix.loc, "shader index " + std::to_string(int64_t(*index)) + " is outside '" + v->name + "'");
+        return std::nullopt;
+      }
+      init = init->children[size_t(*index)].get();
+    }
+    if (init->kind == Expr::Kind::Null) continue;
+    if (init->kind != Expr::Kind::Compile) {
+      diags.error(e->loc, "'" + expr_to_hlsl(*e) + "' does not name a compiled shader");
+      return std::nullopt;
+    }
+    choice.compile = init;
+  }
+  return choice;
+}
+
+std::optional<StageProgram> compile_stage(const Effect& fx, const StageRequest& req,
+                                          const TranslateOptions& opt,
+                                          const std::vector<std::pair<std::string, uint32_t>>& units,
+                                          Diagnostics& diags) {
+  std::optional<StageSource> src = emit_stage_hlsl(fx, req, opt, diags);
+  if (!src) return std::nullopt;
+  StageProgram p;
+  p.stage = req.stage;
+  p.profile = req.compile ? req.compile->text : "generated";
+  p.function = req.compile ? req.compile->name : "fx9_entry";
+  p.hlsl = src->text;
+  SourceLoc fallback = req.compile ? req.compile->loc : req.pass_loc;
+  std::string key;
+  if (opt.use_cache) {
+    key = cache_key(*src, req.stage, opt, units);
+    StageCache& c = cache();
+    std::lock_guard<std::mutex> lock(c.mutex);
+    auto it = c.entries.find(key);
+    if (it != c.entries.end()) {
+      ++c.hits;
+      p.glsl = it->second.glsl;
+      p.reflection = it->second.reflection;
+      p.from_cache = true;
+      for (const Diagnostic& d : it->second.warnings) diags.add(d);
+      return p;
+    }
+    ++c.misses;
+  }
+  Diagnostics local;
+  auto spirv = compile_hlsl_to_spirv(*src, req.stage, opt.validate_spirv, fallback, local);
+  std::optional<GlslOutput> glsl;
+  if (spirv) glsl = spirv_to_glsl(std::move(*spirv), req.stage, units, fallback, local);
+  diags.append(local);
+  if (!glsl) return std::nullopt;
+  p.glsl = std::move(glsl->glsl);
+  p.reflection = std::move(glsl->reflection);
+  annotate_fields(fx, p.reflection);
+  if (opt.use_cache) {
+    StageCache& c = cache();
+    std::lock_guard<std::mutex> lock(c.mutex);
+    c.entries[key] = {p.glsl, p.reflection, local.list()};
+  }
+  return p;
+}
+
+}  // namespace
+
+CacheStats translation_cache_stats() {
+  StageCache& c = cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  return {c.hits, c.misses, c.entries.size()};
+}
+
+void clear_translation_cache() {
+  StageCache& c = cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  c.entries.clear();
+  c.hits = c.misses = 0;
+}
+
+std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_index,
+                                          size_t pass_index, const TranslateOptions& opt,
+                                          Diagnostics& diags) {
+  const Technique& tech = fx.techniques.at(technique_index);
+  const Pass& pass = tech.passes.at(pass_index);
+  auto vs = choose_shader(fx, pass, "VertexShader", opt, diags);
+  auto ps = choose_shader(fx, pass, "PixelShader", opt, diags);
+  if (!vs || !ps) return std::nullopt;
+  if (!ps->compile) {
+    diags.error(ps->assigned ? ps->loc : pass.loc,
+                "pass '" + pass.name + "' has no pixel shader; fixed-function pixel processing is not emulated");
+    return std::nullopt;
+  }
+  // Texture units: the effect's samplers in declaration order; arrays take consecutive units.
+  std::vector<std::pair<std::string, uint32_t>> units;
+  uint32_t next_unit = 0;
+  for (const Variable& v : fx.variables) {
+    if (v.type.base != BaseType::Sampler || v.is_static()) continue;
+    units.push_back({v.name, next_unit});
+    next_unit += v.array_dims.empty() ? 1 : v.array_dims[0];
+  }
+
+  PassProgram out;
+  out.technique = tech.name;
+  out.pass = pass.name;
+  const Function* ps_fn = compile_target(fx, *ps->compile);
+  if (!ps_fn) {
+    diags.error(ps->compile->name_loc, "unknown function '" + ps->compile->name + "'");
+    return std::nullopt;
+  }
+  std::vector<InterfaceLeaf> ps_inputs;
+  if (!entry_interface(fx, *ps_fn, false, ps_inputs, diags)) return std::nullopt;
+
+  StageRequest vreq;
+  vreq.stage = Stage::Vertex;
+  vreq.pass_loc = pass.loc;
+  std::set<std::string> vs_outputs;
+  if (vs->compile) {
+    vreq.compile = vs->compile;
+    auto profile = parse_profile(vs->compile->text);
+    if (!profile) {
+      diags.error(vs->compile->loc, "unknown shader profile '" + vs->compile->text + "'");
+      return std::nullopt;
+    }
+    vreq.profile = *profile;
+    const Function* vs_fn = compile_target(fx, *vs->compile);
+    if (!vs_fn) {
+      diags.error(vs->compile->name_loc, "unknown function '" + vs->compile->name + "'");
+      return std::nullopt;
+    }
+    std::vector<InterfaceLeaf> vs_out;
+    if (!entry_interface(fx, *vs_fn, true, vs_out, diags)) return std::nullopt;
+    for (const InterfaceLeaf& l : vs_out) vs_outputs.insert(l.semantic);
+  } else {
+    out.generated_vertex = true;
+    vreq.profile = Profile{Stage::Vertex, 3, 0, "vs_3_0"};
+    for (const InterfaceLeaf& l : ps_inputs) {
+      if (std::find(vreq.passthrough_semantics.begin(), vreq.passthrough_semantics.end(), l.semantic) ==
+          vreq.passthrough_semantics.end())
+        vreq.passthrough_semantics.push_back(l.semantic);
+      vs_outputs.insert(l.semantic);
+    }
+  }
+  StageRequest preq;
+  preq.stage = Stage::Pixel;
+  preq.compile = ps->compile;
+  preq.pass_loc = pass.loc;
+  auto pprofile = parse_profile(ps->compile->text);
+  if (!pprofile) {
+    diags.error(ps->compile->loc, "unknown shader profile '" + ps->compile->text + "'");
+    return std::nullopt;
+  }
+  preq.profile = *pprofile;
+  preq.available_varyings = vs_outputs;
+
+  auto vprog = compile_stage(fx, vreq, opt, units, diags);
+  auto pprog = compile_stage(fx, preq, opt, units, diags);
+  if (!vprog || !pprog) return std::nullopt;
+  out.vertex = std::move(*vprog);
+  out.pixel = std::move(*pprog);
+  return out;
+}
+
+}  // namespace fx

@@ -1,0 +1,411 @@
+#include "fx/validate.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+namespace fx {
+
+std::optional<Profile> parse_profile(const std::string& name) {
+  // vs_1_1 vs_2_0 vs_2_a vs_2_sw vs_3_0 vs_3_sw ps_1_1..ps_1_4 ps_2_0 ps_2_a ps_2_b ps_2_sw
+  // ps_3_0 ps_3_sw, and the D3D10+ spellings vs_4_0 vs_4_1 vs_5_0 (and *_level_9_x).
+  static const std::set<std::string> kKnown = {
+      "vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_3_sw", "ps_1_1", "ps_1_2",
+      "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2_b", "ps_2_sw", "ps_3_0", "ps_3_sw",
+      "vs_4_0", "vs_4_1", "vs_5_0", "ps_4_0", "ps_4_1", "ps_5_0", "vs_4_0_level_9_1",
+      "vs_4_0_level_9_3", "ps_4_0_level_9_1", "ps_4_0_level_9_3"};
+  if (!kKnown.count(name)) return std::nullopt;
+  Profile p;
+  p.name = name;
+  p.stage = name[0] == 'v' ? Stage::Vertex : Stage::Pixel;
+  p.major = name[3] - '0';
+  p.minor = std::isdigit(static_cast<unsigned char>(name[5])) ? name[5] - '0' : 0;
+  return p;
+}
+
+std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateInfo* state) {
+  auto sub = [&](size_t i) { return eval_number(fx, *e.children[i], state); };
+  switch (e.kind) {
+    case Expr::Kind::Int: {
+      const char* s = e.text.c_str();
+      char* end = nullptr;
+      unsigned long long v = std::strtoull(s, &end, 0);
+      return double(v);
+    }
+    case Expr::Kind::Float: return std::strtod(e.text.c_str(), nullptr);
+    case Expr::Kind::Bool: return e.text == "true" ? 1.0 : 0.0;
+    case Expr::Kind::Name: {
+      if (state) {
+        if (auto v = find_state_value(*state, e.text)) return double(*v);
+      }
+      if (iequals(e.text, "TRUE")) return 1.0;
+      if (iequals(e.text, "FALSE")) return 0.0;
+      const Variable* v = fx.find_variable(e.text);
+      if (v && v->initializer && v->type.is_numeric() && v->array_dims.empty() &&
+          v->type.rows * v->type.cols == 1)
+        return eval_number(fx, *v->initializer, nullptr);
+      return std::nullopt;
+    }
+    case Expr::Kind::Unary: {
+      auto a = sub(0);
+      if (!a) return std::nullopt;
+      if (e.text == "-") return -*a;
+      if (e.text == "+") return *a;
+      if (e.text == "!") return *a == 0 ? 1.0 : 0.0;
+      if (e.text == "~") return double(~uint32_t(int64_t(*a)));
+      return std::nullopt;
+    }
+    case Expr::Kind::Binary: {
+      auto a = sub(0), b = sub(1);
+      if (!a || !b) return std::nullopt;
+      const std::string& op = e.text;
+      uint32_t ia = uint32_t(int64_t(*a)), ib = uint32_t(int64_t(*b));
+      if (op == "+") return *a + *b;
+      if (op == "-") return *a - *b;
+      if (op == "*") return *a * *b;
+      if (op == "/") return *b == 0 ? std::nullopt : std::optional<double>(*a / *b);
+      if (op == "%") return ib == 0 ? std::nullopt : std::optional<double>(double(ia % ib));
+      if (op == "|") return double(ia | ib);
+      if (op == "&") return double(ia & ib);
+      if (op == "^") return double(ia ^ ib);
+      if (op == "<<") return ib < 32 ? std::optional<double>(double(ia << ib)) : std::nullopt;
+      if (op == ">>") return ib < 32 ? std::optional<double>(double(ia >> ib)) : std::nullopt;
+      if (op == "==") return double(*a == *b);
+      if (op == "!=") return double(*a != *b);
+      if (op == "<") return double(*a < *b);
+      if (op == ">") return double(*a > *b);
+      if (op == "<=") return double(*a <= *b);
+      if (op == ">=") return double(*a >= *b);
+      if (op == "&&") return double(*a != 0 && *b != 0);
+      if (op == "||") return double(*a != 0 || *b != 0);
+      return std::nullopt;
+    }
+    case Expr::Kind::Ternary: {
+      auto c = sub(0);
+      if (!c) return std::nullopt;
+      return *c != 0 ? sub(1) : sub(2);
+    }
+    case Expr::Kind::Call:
+      if (e.name == "cast" || (e.children.size() == 1 && builtin_type(e.text))) return sub(0);
+      return std::nullopt;
+    default: return std::nullopt;
+  }
+}
+
+namespace {
+
+class Validator {
+ public:
+  Validator(const Effect& fx, Diagnostics& d) : fx_(fx), diags_(d) {}
+
+  void run() {
+    for (const Variable& v : fx_.variables) {
+      if (v.initializer && v.initializer->kind == Expr::Kind::SamplerState) {
+        if (v.type.base != BaseType::Sampler)
+          diags_.error(v.initializer->loc, "sampler_state initializes '" + v.name +
+                                               "', which is a " + v.type.name + ", not a sampler");
+        for (const StateAssignment& s : v.initializer->states) sampler_block_state(s);
+      }
+      if ((v.type.base == BaseType::VertexShader || v.type.base == BaseType::PixelShader) &&
+          v.initializer)
+        shader_variable(v);
+    }
+    std::set<std::string> technique_names;
+    for (const Technique& t : fx_.techniques) {
+      if (!t.name.empty() && !technique_names.insert(t.name).second)
+        diags_.error(t.loc, "technique '" + t.name + "' is defined twice");
+      for (const Pass& p : t.passes)
+        for (const StateAssignment& s : p.states) pass_state(s);
+    }
+    std::set<std::string> globals;
+    for (const Variable& v : fx_.variables)
+      if (!globals.insert(v.name).second)
+        diags_.error(v.loc, "'" + v.name + "' is declared twice at file scope");
+  }
+
+ private:
+  void sampler_block_state(const StateAssignment& s) {
+    const StateInfo* info = find_sampler_state(s.name);
+    if (!info) {
+      unknown_state(s, "sampler state", true);
+      return;
+    }
+    if (s.index) diags_.error(s.loc, "sampler state '" + s.name + "' takes no index inside sampler_state");
+    value(*info, s);
+  }
+
+  void pass_state(const StateAssignment& s) {
+    const StateInfo* info = find_pass_state(s.name);
+    if (!info) {
+      unknown_state(s, "state", false);
+      return;
+    }
+    if (s.index) {
+      if (info->index_limit == 0) {
+        diags_.error(s.loc, "state '" + std::string(info->name) + "' takes no index");
+      } else if (auto ix = eval_number(fx_, *s.index, nullptr)) {
+        if (*ix < 0 || *ix >= info->index_limit || *ix != std::floor(*ix))
+          diags_.error(s.index->loc, "index " + format(*ix) + " of state '" + std::string(info->name) +
+                                         "' is out of range 0.." + std::to_string(info->index_limit - 1));
+      } else {
+        diags_.error(s.index->loc, "the index of state '" + std::string(info->name) + "' must be a constant");
+      }
+    }
+    value(*info, s);
+  }
+
+  void unknown_state(const StateAssignment& s, const char* what, bool sampler_block) {
+    std::string msg = std::string("unknown ") + what + " '" + s.name + "'";
+    std::string hint = suggest_state(s.name, sampler_block);
+    if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
+    diags_.error(s.loc, msg);
+  }
+
+  static std::string format(double v) {
+    if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(int64_t(v));
+    return std::to_string(v);
+  }
+
+  void value(const StateInfo& info, const StateAssignment& s) {
+    const Expr& e = *s.value;
+    const std::string name(info.name);
+    switch (info.kind) {
+      case ValueKind::VertexShader:
+      case ValueKind::PixelShader:
+      case ValueKind::GeometryShader: shader_value(info, e); break;
+      case ValueKind::Texture: texture_value(e, name); break;
+      case ValueKind::Sampler: {
+        const Expr* n = &e;
+        if (n->kind != Expr::Kind::Name) {
+          diags_.error(e.loc, "state '" + name + "' expects a sampler, found '" + expr_to_hlsl(e) + "'");
+          break;
+        }
+        const Variable* v = fx_.find_variable(n->text);
+        if (!v || v->type.base != BaseType::Sampler)
+          diags_.error(e.loc, "'" + n->text + "' is not a sampler");
+        break;
+      }
+      case ValueKind::Enum:
+      case ValueKind::Flags:
+      case ValueKind::Bool:
+      case ValueKind::Dword:
+      case ValueKind::Float:
+      case ValueKind::Color: scalar_value(info, e); break;
+      case ValueKind::Float4:
+      case ValueKind::Matrix: vector_value(info, e); break;
+    }
+    if (info.support == Support::Rejected && info.kind != ValueKind::GeometryShader) {
+      auto v = eval_number(fx_, e, &info);
+      bool is_default = v && uint32_t(int64_t(*v)) == info.default_value;
+      if (info.kind == ValueKind::Float && v) is_default = *v == 0 && info.default_value == 0;
+      if (!is_default)
+        diags_.error(s.loc, "state '" + name + "' is not supported: " + std::string(info.reason));
+    }
+    if (info.kind == ValueKind::GeometryShader && e.kind != Expr::Kind::Null)
+      diags_.error(s.loc, "state 'GeometryShader' is not supported: " + std::string(info.reason));
+  }
+
+  // Names used in a value expression must be enum values of the state or parameters.
+  void check_names(const StateInfo& info, const Expr& e) {
+    if (e.kind == Expr::Kind::Name) {
+      if (find_state_value(info, e.text) || iequals(e.text, "TRUE") || iequals(e.text, "FALSE"))
+        return;
+      const Variable* v = fx_.find_variable(e.text);
+      if (v && v->type.is_numeric()) return;
+      std::string msg = "unknown value '" + e.text + "' for state '" + std::string(info.name) + "'";
+      if (!info.values.empty()) msg += " (expected " + list_state_values(info) + ")";
+      else if (v) msg += ": '" + e.text + "' is a " + v->type.name + ", not a number";
+      diags_.error(e.loc, msg);
+      return;
+    }
+    if (e.kind == Expr::Kind::String || e.kind == Expr::Kind::Compile ||
+        e.kind == Expr::Kind::TextureRef || e.kind == Expr::Kind::SamplerState ||
+        e.kind == Expr::Kind::Null) {
+      diags_.error(e.loc, "state '" + std::string(info.name) + "' expects a " +
+                              std::string(value_kind_name(info.kind)) + ", found '" +
+                              expr_to_hlsl(e) + "'");
+      return;
+    }
+    if (e.kind == Expr::Kind::Call && !builtin_type(e.text)) {
+      diags_.error(e.loc, "'" + e.text + "' cannot be evaluated in a state value");
+      return;
+    }
+    if (e.kind == Expr::Kind::Binary && e.text == "|" && info.kind == ValueKind::Enum) {
+      diags_.error(e.loc, "state '" + std::string(info.name) + "' takes one value; '|' combines flags only");
+      return;
+    }
+    for (const auto& c : e.children) check_names(info, *c);
+  }
+
+  void scalar_value(const StateInfo& info, const Expr& e) {
+    if (info.kind == ValueKind::Color && (e.kind == Expr::Kind::InitList || e.kind == Expr::Kind::Call)) {
+      return vector_value(info, e);
+    }
+    size_t before = diags_.error_count();
+    check_names(info, e);
+    if (diags_.error_count() != before) return;
+    if (info.kind == ValueKind::Enum) {
+      if (auto v = eval_number(fx_, e, &info)) {
+        bool known = false;
+        for (const EnumValue& ev : info.values) known = known || ev.value == uint32_t(int64_t(*v));
+        if (!known)
+          diags_.error(e.loc, "value " + format(*v) + " is not valid for state '" +
+                                  std::string(info.name) + "' (expected " + list_state_values(info) + ")");
+      }
+    }
+  }
+
+  void vector_value(const StateInfo& info, const Expr& e) {
+    if (e.kind == Expr::Kind::Name) {
+      const Variable* v = fx_.find_variable(e.text);
+      if (!v || !v->type.is_numeric())
+        diags_.error(e.loc, "state '" + std::string(info.name) + "' expects a " +
+                                std::string(value_kind_name(info.kind)) + " value or parameter, found '" +
+                                e.text + "'");
+      return;
+    }
+    if (e.kind == Expr::Kind::InitList || e.kind == Expr::Kind::Call) {
+      if (e.kind == Expr::Kind::Call && !builtin_type(e.text)) {
+        diags_.error(e.loc, "'" + e.text + "' cannot be evaluated in a state value");
+        return;
+      }
+      for (const auto& c : e.children)
+        if (!eval_number(fx_, *c, nullptr) && c->kind != Expr::Kind::Name)
+          diags_.error(c->loc, "expected a number in the value of state '" + std::string(info.name) + "'");
+      return;
+    }
+    if (!eval_number(fx_, e, nullptr))
+      diags_.error(e.loc, "state '" + std::string(info.name) + "' expects a " +
+                              std::string(value_kind_name(info.kind)) + ", found '" + expr_to_hlsl(e) + "'");
+  }
+
+  void texture_value(const Expr& e, const std::string& state) {
+    const Expr* n = &e;
+    if (n->kind == Expr::Kind::Null) return;
+    if (n->kind == Expr::Kind::TextureRef) n = n->children[0].get();
+    if (n->kind == Expr::Kind::Index) n = n->children[0].get();
+    if (n->kind != Expr::Kind::Name) {
+      diags_.error(e.loc, "state '" + state + "' expects a texture such as <tex>, found '" +
+                              expr_to_hlsl(e) + "'");
+      return;
+    }
+    const Variable* v = fx_.find_variable(n->text);
+    if (!v) diags_.error(n->loc, "unknown texture '" + n->text + "'");
+    else if (v->type.base != BaseType::Texture)
+      diags_.error(n->loc, "'" + n->text + "' is a " + v->type.name + ", not a texture");
+  }
+
+  void shader_value(const StateInfo& info, const Expr& e) {
+    Stage want = info.kind == ValueKind::VertexShader ? Stage::Vertex : Stage::Pixel;
+    if (info.kind == ValueKind::GeometryShader) return;
+    switch (e.kind) {
+      case Expr::Kind::Null: return;
+      case Expr::Kind::Compile: return compile(e, want);
+      case Expr::Kind::Name:
+      case Expr::Kind::Index: {
+        const Expr& base = e.kind == Expr::Kind::Index ? *e.children[0] : e;
+        const Variable* v = base.kind == Expr::Kind::Name ? fx_.find_variable(base.text) : nullptr;
+        BaseType bt = want == Stage::Vertex ? BaseType::VertexShader : BaseType::PixelShader;
+        if (!v || v->type.base != bt) {
+          diags_.error(e.loc, "state '" + std::string(info.name) + "' expects 'compile <profile> fn(...)', NULL or a " +
+                                  (want == Stage::Vertex ? "VertexShader" : "PixelShader") +
+                                  " variable, found '" + expr_to_hlsl(e) + "'");
+          return;
+        }
+        if (e.kind == Expr::Kind::Index) {
+          if (v->array_dims.empty()) diags_.error(e.loc, "'" + v->name + "' is not an array");
+          check_names_in_index(*e.children[1]);
+        }
+        return;
+      }
+      default:
+        diags_.error(e.loc, "state '" + std::string(info.name) + "' expects 'compile <profile> fn(...)' or NULL, found '" +
+                                expr_to_hlsl(e) + "'");
+    }
+  }
+
+  void check_names_in_index(const Expr& e) {
+    if (e.kind == Expr::Kind::Name && !fx_.find_variable(e.text))
+      diags_.error(e.loc, "unknown name '" + e.text + "' in the shader index");
+    for (const auto& c : e.children) check_names_in_index(*c);
+  }
+
+  void shader_variable(const Variable& v) {
+    Stage want = v.type.base == BaseType::VertexShader ? Stage::Vertex : Stage::Pixel;
+    const Expr& e = *v.initializer;
+    if (e.kind == Expr::Kind::Compile) return compile(e, want);
+    if (e.kind == Expr::Kind::InitList) {
+      if (!v.array_dims.empty() && v.array_dims[0] && e.children.size() != v.array_dims[0])
+        diags_.error(e.loc, "'" + v.name + "' has " + std::to_string(v.array_dims[0]) +
+                                " elements but " + std::to_string(e.children.size()) + " initializers");
+      for (const auto& c : e.children) {
+        if (c->kind == Expr::Kind::Compile) compile(*c, want);
+        else if (c->kind != Expr::Kind::Null)
+          diags_.error(c->loc, "expected 'compile <profile> fn(...)' in the shader array");
+      }
+      return;
+    }
+    if (e.kind != Expr::Kind::Null) diags_.error(e.loc, "expected 'compile <profile> fn(...)'");
+  }
+
+  void compile(const Expr& e, Stage want) {
+    auto profile = parse_profile(e.text);
+    if (!profile) {
+      diags_.error(e.loc, "unknown shader profile '" + e.text +
+                              "' (expected vs_1_1..vs_3_0, ps_1_1..ps_3_0, or a D3D10 profile)");
+      return;
+    }
+    if (profile->stage != want) {
+      diags_.error(e.loc, "profile '" + e.text + "' compiles a " +
+                              (profile->stage == Stage::Vertex ? "vertex" : "pixel") +
+                              " shader, but this state takes a " +
+                              (want == Stage::Vertex ? "vertex" : "pixel") + " shader");
+      return;
+    }
+    std::vector<const Function*> fns = fx_.find_functions(e.name);
+    const Function* def = nullptr;
+    for (const Function* f : fns)
+      if (f->is_definition) def = f;
+    if (!def) {
+      diags_.error(e.name_loc, fns.empty() ? "unknown function '" + e.name + "' in compile"
+                                           : "function '" + e.name + "' is declared but never defined");
+      return;
+    }
+    size_t uniforms = def->uniform_param_count();
+    size_t required = 0;
+    for (const Param& p : def->params)
+      if (p.is_uniform() && !p.has_default) ++required;
+    if (e.children.size() > uniforms || e.children.size() < required) {
+      diags_.error(e.name_loc, "'" + e.name + "' takes " +
+                                   (required == uniforms ? std::to_string(uniforms)
+                                                         : std::to_string(required) + " to " + std::to_string(uniforms)) +
+                                   " uniform argument" + (uniforms == 1 ? "" : "s") + ", but compile passes " +
+                                   std::to_string(e.children.size()));
+    }
+    for (const auto& arg : e.children) compile_arg(*arg);
+  }
+
+  void compile_arg(const Expr& e) {
+    if (e.kind == Expr::Kind::Name && !fx_.find_variable(e.text))
+      diags_.error(e.loc, "unknown name '" + e.text + "' in a compile argument");
+    if (e.kind == Expr::Kind::Call) {
+      for (const auto& c : e.children) compile_arg(*c);
+      return;
+    }
+    if (e.kind == Expr::Kind::Member) return compile_arg(*e.children[0]);
+    for (const auto& c : e.children) compile_arg(*c);
+  }
+
+  const Effect& fx_;
+  Diagnostics& diags_;
+};
+
+}  // namespace
+
+bool validate_effect(const Effect& effect, Diagnostics& diags) {
+  size_t before = diags.error_count();
+  Validator(effect, diags).run();
+  return diags.error_count() == before;
+}
+
+}  // namespace fx

@@ -1,0 +1,31 @@
+// The fx9 command line, one file per subcommand.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace fx9_tools {
+
+// Options shared by every subcommand that loads an effect, named as fxc and glslangValidator
+// name them (-D, -I, -T-like technique selection by name).
+struct EffectArgs {
+  std::string file;
+  std::vector<std::string> defines;
+  std::vector<std::string> include_dirs;
+  std::string technique;
+  std::string pass;
+};
+
+void add_effect_args(CLI::App& cmd, EffectArgs& args);
+
+// Each returns the process exit code: 0 success, 1 the effect has errors, 2 bad usage or I/O.
+void register_translate(CLI::App& app, int& exit_code);
+void register_check(CLI::App& app, int& exit_code);
+
+// Writes `data` to `path` through a temporary file and a rename, so a failed run never leaves
+// a half-written file. Returns false (with errno set) on failure.
+bool write_file_atomically(const std::string& path, const std::string& data);
+
+}  // namespace fx9_tools
