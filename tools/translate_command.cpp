@@ -88,7 +88,6 @@ int run_translate(const TranslateArgs& a) {
     return 0;
   }
   nlohmann::json doc = {{"file", a.effect.file}, {"techniques", nlohmann::json::array()}};
-  std::string text;
   std::vector<std::pair<std::string, std::string>> files;
   std::string stem = sanitize(std::filesystem::path(a.effect.file).stem().string());
   for (const fx::TechniqueResult& t : result->techniques) {
@@ -100,11 +99,6 @@ int run_translate(const TranslateArgs& a) {
       std::string pass_name = tech ? tech->passes[p].name : "";
       tj["passes"].push_back({{"name", pass_name}, {"index", p}, {"generated_vertex_shader", prog.generated_vertex},
                               {"vertex", stage_json(prog.vertex)}, {"pixel", stage_json(prog.pixel)}});
-      std::string title = "technique " + t.name + ", pass " + (pass_name.empty() ? std::to_string(p) : pass_name);
-      text += "// ==== " + title + ": vertex (" + prog.vertex.profile + " " + prog.vertex.function + ")\n";
-      text += (a.hlsl ? prog.vertex.hlsl : prog.vertex.glsl);
-      text += "// ==== " + title + ": pixel (" + prog.pixel.profile + " " + prog.pixel.function + ")\n";
-      text += (a.hlsl ? prog.pixel.hlsl : prog.pixel.glsl);
       std::string base = stem + "." + sanitize(t.name) + "." + (pass_name.empty() ? std::to_string(p) : sanitize(pass_name));
       files.push_back({base + ".vert", prog.vertex.glsl});
       files.push_back({base + ".frag", prog.pixel.glsl});
@@ -126,7 +120,7 @@ int run_translate(const TranslateArgs& a) {
     std::cout << a.effect.file << ": " << files.size() << " files written to " << a.out_dir << "\n";
     return 0;
   }
-  std::cout << (a.json ? doc.dump(2) + "\n" : text);
+  std::cout << (a.json ? doc.dump(2) + "\n" : fx::format_listing(*result, a.hlsl));
   return 0;
 }
 

@@ -8,6 +8,11 @@ namespace {
 
 void compile_loaded(CompiledEffect& out, uint32_t main_file, const CompileOptions& options) {
   std::vector<Token> tokens = preprocess(out.sources, main_file, options.preprocess, out.diagnostics);
+  // Lexical and preprocessor errors would only cascade into parse errors: stop here.
+  if (out.diagnostics.has_errors()) {
+    out.effect = std::make_unique<Effect>();
+    return;
+  }
   out.effect = parse(std::move(tokens), out.diagnostics);
   if (out.diagnostics.has_errors()) return;
   if (!validate_effect(*out.effect, out.diagnostics)) return;
@@ -43,6 +48,25 @@ void compile_loaded(CompiledEffect& out, uint32_t main_file, const CompileOption
 }
 
 }  // namespace
+
+std::string format_listing(const CompiledEffect& result, bool hlsl) {
+  std::string text;
+  for (const TechniqueResult& t : result.techniques) {
+    const Technique* tech = result.effect ? result.effect->find_technique(t.name) : nullptr;
+    for (size_t p = 0; p < t.passes.size(); ++p) {
+      if (!t.passes[p]) continue;
+      const PassProgram& prog = *t.passes[p];
+      std::string pass_name = tech && !tech->passes[p].name.empty() ? tech->passes[p].name : std::to_string(p);
+      std::string title = "technique " + (t.name.empty() ? std::string("<unnamed>") : t.name) + ", pass " + pass_name;
+      for (const StageProgram* s : {&prog.vertex, &prog.pixel}) {
+        text += "// ==== " + title + ": " + (s == &prog.vertex ? "vertex" : "pixel") + " (" + s->profile +
+                " " + s->function + ")\n";
+        text += hlsl ? s->hlsl : s->glsl;
+      }
+    }
+  }
+  return text;
+}
 
 std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
                                                     const CompileOptions& options) {

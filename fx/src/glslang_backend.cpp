@@ -26,6 +26,7 @@ void map_log(const std::string& log, const StageSource& source, SourceLoc fallba
   static const std::regex kToken(R"('([^']*)')");
   std::istringstream in(log);
   std::string line;
+  bool reported = false;
   while (std::getline(in, line)) {
     std::smatch m;
     if (!std::regex_match(line, m, kLine)) {
@@ -44,9 +45,17 @@ void map_log(const std::string& log, const StageSource& source, SourceLoc fallba
     if (std::regex_search(message, t, kToken)) token = t[1];
     SourceLoc loc = source.map.locate(gen_line, token);
     if (!loc.valid()) loc = fallback;
-    // Tidy glslang's "'x' : message" into "message ('x')"-like text users read easily.
-    std::string text = message;
+    // glslang's HLSL parser follows a real error with generic ones; the first says it all.
+    if (is_error && reported &&
+        (std::regex_search(message, std::regex(R"(^'[^']*' : Expected)")) ||
+         message.find("Could not perform requested binary operation") != std::string::npos ||
+         message.find("compilation terminated") != std::string::npos))
+      continue;
+    // "'x' :  message" -> "'x': message"
+    std::string text = std::regex_replace(message, std::regex(R"(^('[^']*') :\s+)"), "$1: ");
+    text = std::regex_replace(text, std::regex(R"(\s+)"), " ");
     while (text.size() && text.back() == ' ') text.pop_back();
+    reported = reported || is_error;
     if (is_error) diags.error(loc, text);
     else diags.warning(loc, text);
   }

@@ -483,7 +483,8 @@ class Emitter {
   int skip_ = 0;
 };
 
-bool flatten(const Effect& fx, const Type& type, const std::string& path, const std::string& semantic,
+bool flatten(const Effect& fx, const Type& type, const std::string& path, const std::string& display,
+             const std::string& semantic,
              const std::vector<std::string>& modifiers, const std::vector<uint32_t>& array_dims,
              SourceLoc loc, const std::string& what, std::vector<InterfaceLeaf>& out,
              Diagnostics& diags, int depth) {
@@ -499,13 +500,13 @@ bool flatten(const Effect& fx, const Type& type, const std::string& path, const 
     }
     bool ok = true;
     for (const StructMember& m : s->members)
-      ok = flatten(fx, m.type, path + "." + m.name, m.semantic, m.modifiers, m.array_dims, m.loc,
+      ok = flatten(fx, m.type, path + "." + m.name, display + "." + m.name, m.semantic, m.modifiers,
+                   m.array_dims, m.loc,
                    what, out, diags, depth + 1) && ok;
     return ok;
   }
   if (semantic.empty()) {
-    diags.error(loc, "'" + path.substr(path.find('.') == std::string::npos ? 0 : path.find('.') + 1) +
-                         "' in the interface of " + what + " has no semantic");
+    diags.error(loc, display + " in the interface of " + what + " has no semantic");
     return false;
   }
   if (!array_dims.empty()) {
@@ -566,11 +567,13 @@ bool entry_interface(const Effect& fx, const Function& fn, bool outputs,
       ok = false;
       continue;
     }
-    ok = flatten(fx, p.type, "fx9_p" + std::to_string(i), p.semantic, p.qualifiers, p.array_dims,
+    ok = flatten(fx, p.type, "fx9_p" + std::to_string(i), "parameter '" + p.name + "'", p.semantic,
+                 p.qualifiers, p.array_dims,
                  p.loc, what, leaves, diags, 0) && ok;
   }
   if (outputs && fn.return_type.base != BaseType::Void)
-    ok = flatten(fx, fn.return_type, "fx9_ret", fn.return_semantic, {}, {}, fn.loc, what, leaves,
+    ok = flatten(fx, fn.return_type, "fx9_ret", "the return value", fn.return_semantic, {}, {}, fn.loc,
+                 what, leaves,
                  diags, 0) && ok;
   return ok;
 }

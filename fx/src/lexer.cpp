@@ -180,6 +180,8 @@ class Lexer {
       if (std::strchr("fFhH", s[pos_])) is_float = true;
       advance();
     }
+    // Like C's pp-numbers, letters glued to a number stay in its token ("2D" in tex##2D).
+    while (pos_ < s.size() && is_ident_char(s[pos_])) advance();
     return is_float ? TokenKind::FloatLiteral : TokenKind::IntLiteral;
   }
 

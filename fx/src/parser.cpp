@@ -40,8 +40,8 @@ class Parser {
       try {
         top_level();
       } catch (const ParseError&) {
+        sync(start);
         if (pos_ == start) ++pos_;
-        sync();
       }
     }
   }
@@ -80,10 +80,17 @@ class Parser {
     if (!peek().is_ident()) fail(peek(), std::string("expected ") + what + ", found " + describe(peek()));
     return next();
   }
-  // Skips to just after the next ';' at nesting depth 0, or after the '}' closing the current
-  // block, whichever comes first.
-  void sync() {
+  // Recovers after an error in the top-level item that began at `start`: skips to the end of
+  // that item, i.e. past the '}' that closes every brace opened since `start`, or past the next
+  // ';' at depth 0 when no brace is open.
+  void sync(size_t start) {
     int depth = 0;
+    for (size_t i = start; i < pos_ && i < t_.size(); ++i) {
+      if (t_[i].is("{")) ++depth;
+      else if (t_[i].is("}")) --depth;
+    }
+    if (depth < 0) depth = 0;
+    if (depth == 0 && pos_ > start && t_[pos_ - 1].is(";")) return;
     while (!at_end()) {
       const Token& t = next();
       if (t.is("{")) ++depth;
@@ -156,8 +163,8 @@ class Parser {
       try {
         declaration(pos_, name);
       } catch (const ParseError&) {
+        sync(start);
         if (pos_ == start) ++pos_;
-        sync();
       }
     }
     expect("}", "to close the cbuffer");
@@ -298,6 +305,21 @@ class Parser {
     fail(t, "unknown type '" + t.text + "'");
   }
 
+  // In a function signature an unknown type is reported and parsing goes on, so one missing
+  // struct does not hide the next (listing 2.2 of the thesis names two).
+  Type parse_type_lenient() {
+    const Token& t = peek();
+    if (t.is_ident() && !builtin_type(t.text) && !types_.count(t.text) && t.text != "vector" &&
+        t.text != "matrix" && peek(1).is_ident()) {
+      diags_.error(t.loc, "unknown type '" + t.text + "'");
+      next();
+      Type unknown;
+      unknown.name = t.text;
+      return unknown;
+    }
+    return parse_type();
+  }
+
   // A global declaration: variables or a function.
   void declaration(size_t begin, const std::string& cbuffer_name) {
     // Function attributes such as [numthreads(...)] or [maxvertexcount(3)].
@@ -313,7 +335,8 @@ class Parser {
     if (check("struct") && peek(1).is_ident() && !peek(2).is("{")) next();  // "struct S var;"
     size_t type_begin = pos_;
     const Token& type_tok = peek();
-    Type type = parse_type();
+    bool is_function = peek(1).is_ident() && peek(2).is("(");
+    Type type = is_function ? parse_type_lenient() : parse_type();
     TokenRange type_range{uint32_t(type_begin), uint32_t(pos_)};
     if (peek().is_ident() && peek(1).is("(")) return function(begin, type, type_range, type_tok);
     declarators(type, storage, mods, type_range, cbuffer_name, begin);
@@ -414,7 +437,7 @@ class Parser {
       Param p;
       while (peek().is_ident() && kParamQualifiers.count(peek().text)) p.qualifiers.push_back(next().text);
       size_t tb = pos_;
-      p.type = parse_type();
+      p.type = parse_type_lenient();
       p.type_tokens = {uint32_t(tb), uint32_t(pos_)};
       const Token& pn = expect_ident("a parameter name");
       p.name = pn.text;

@@ -117,7 +117,7 @@ class Preprocessor {
     }
     include_stack_.push_back(file.path);
     std::vector<Token> toks = lex(file, file_id, diags_);
-    end_loc_ = toks.back().loc;
+    if (include_stack_.size() == 1) end_loc_ = toks.back().loc;  // "end of file" is the main file's
     std::vector<Cond> conds;
     std::vector<PPToken> pending;
     auto active = [&] { return conds.empty() || conds.back().active; };

@@ -221,7 +221,7 @@ class Validator {
     if (e.kind == Expr::Kind::String || e.kind == Expr::Kind::Compile ||
         e.kind == Expr::Kind::TextureRef || e.kind == Expr::Kind::SamplerState ||
         e.kind == Expr::Kind::Null) {
-      diags_.error(e.loc, "state '" + std::string(info.name) + "' expects a " +
+      diags_.error(e.loc, "state '" + std::string(info.name) + "' expects a value of type " +
                               std::string(value_kind_name(info.kind)) + ", found '" +
                               expr_to_hlsl(e) + "'");
       return;

@@ -45,6 +45,10 @@ struct CompiledEffect {
   }
 };
 
+// Every translated pass as one text: a "// ==== technique T, pass P: vertex (profile fn)" header
+// before each stage's GLSL (or the HLSL fx9 handed to glslang, with `hlsl`).
+std::string format_listing(const CompiledEffect& result, bool hlsl = false);
+
 std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
                                                     const CompileOptions& options);
 std::unique_ptr<CompiledEffect> compile_effect_source(const std::string& name, std::string text,

@@ -1,0 +1,29 @@
+include(GoogleTest)
+
+# Test helpers: a GLSL compile check through glslang's GLSL front end (no GL context needed).
+add_library(fx9_test_support STATIC support/glsl_check.cpp support/fixtures.cpp)
+target_include_directories(fx9_test_support PUBLIC support)
+target_compile_definitions(fx9_test_support PRIVATE ENABLE_HLSL)
+target_compile_definitions(fx9_test_support PUBLIC
+  FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fx9_test_support
+  PUBLIC fx GTest::gtest
+  PRIVATE fx9_warnings glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+
+add_executable(fx_tests
+  fx/lexer_test.cpp
+  fx/preprocessor_test.cpp
+  fx/parser_test.cpp
+  fx/states_test.cpp
+  fx/validate_test.cpp
+  fx/translator_test.cpp
+  fx/golden_test.cpp
+  fx/error_fixtures_test.cpp)
+target_link_libraries(fx_tests PRIVATE fx fx9_test_support fx9_warnings GTest::gtest_main)
+gtest_discover_tests(fx_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fx)
+
+# The command line, end to end: exit codes, located errors, no output file on failure.
+add_test(NAME cli_tests
+  COMMAND ${CMAKE_COMMAND} -E env FX9=$<TARGET_FILE:fx9> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_tests PROPERTIES LABELS cli)

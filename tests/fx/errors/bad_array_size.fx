@@ -1,0 +1,1 @@
+float weights[-2]; // expected-error {{array size must be a positive integer constant}}

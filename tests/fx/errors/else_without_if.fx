@@ -1,0 +1,3 @@
+float a;
+#else // expected-error {{#else without #if}}
+float b;

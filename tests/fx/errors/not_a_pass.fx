@@ -1,0 +1,4 @@
+technique T
+{
+    ZEnable = FALSE; // expected-error {{expected 'pass' inside technique, found 'ZEnable'}}
+}

@@ -1,0 +1,1 @@
+pass P { ZEnable = FALSE; } // expected-error {{'pass' outside a technique}}

@@ -1,0 +1,2 @@
+// Includes the file that includes it.
+#include "recursive_include.fx" // expected-error {{recursive #include of 'recursive_include.fx'}}

@@ -1,0 +1,1 @@
+float a = 1 $ 2; // expected-error {{unexpected character '$'}}

@@ -1,0 +1,3 @@
+float a;
+/* this comment // expected-error {{unterminated /* comment}}
+never ends

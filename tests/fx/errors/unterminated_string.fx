@@ -1,0 +1,1 @@
+string s = "no closing quote; // expected-error {{unterminated string literal}}

@@ -1,0 +1,152 @@
+// ==== technique aLive_HorizontalConvolution, pass P0: vertex (vs_3_0 vs_horConvolution)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    vec2 _imageSize;
+    vec2 texelSize;
+    float horConv_weightDistribution[5];
+    float verConv_weightDistribution[5];
+    float horConv_normalisationFactor;
+    float verConv_normalisationFactor;
+    float horConv_horTexelStride;
+    float verConv_verTexelStride;
+} _113;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+out vec4 v_TEXCOORD1;
+out vec4 v_TEXCOORD2;
+
+void main()
+{
+    vec4 _163 = a_POSITION0;
+    vec2 _249 = vec2(_113.horConv_horTexelStride, 0.0);
+    vec2 _239 = _163.xy + (vec2(_113.fx9_RenderTargetSize.z, -_113.fx9_RenderTargetSize.w) * _163.w);
+    vec4 _347 = _163;
+    _347.x = _239.x;
+    _347.y = _239.y;
+    gl_Position = _347;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+    v_TEXCOORD1 = vec4(a_TEXCOORD0 - _249, a_TEXCOORD0 - (_249 * 2.0));
+    v_TEXCOORD2 = vec4(a_TEXCOORD0 + _249, a_TEXCOORD0 + (_249 * 2.0));
+}
+
+// ==== technique aLive_HorizontalConvolution, pass P0: pixel (ps_3_0 ps_horConvolution)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    vec2 _imageSize;
+    vec2 texelSize;
+    float horConv_weightDistribution[5];
+    float verConv_weightDistribution[5];
+    float horConv_normalisationFactor;
+    float verConv_normalisationFactor;
+    float horConv_horTexelStride;
+    float verConv_verTexelStride;
+} _54;
+
+layout(binding = 0) uniform sampler2D clampSampler0;
+
+in vec4 v_TEXCOORD0;
+in vec4 v_TEXCOORD1;
+in vec4 v_TEXCOORD2;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _292 = texture(clampSampler0, v_TEXCOORD1.zw);
+    vec4 _300 = texture(clampSampler0, v_TEXCOORD1.xy);
+    vec4 _308 = texture(clampSampler0, v_TEXCOORD0.xy);
+    vec4 _317 = texture(clampSampler0, v_TEXCOORD2.xy);
+    vec4 _326 = texture(clampSampler0, v_TEXCOORD2.zw);
+    vec4 _331 = (((((_292 * _54.horConv_weightDistribution[0]) + (_300 * _54.horConv_weightDistribution[1])) + (_308 * _54.horConv_weightDistribution[2])) + (_317 * _54.horConv_weightDistribution[3])) + (_326 * _54.horConv_weightDistribution[4])) * _54.horConv_normalisationFactor;
+    float _267 = _331.w;
+    int _343 = int(_54.fx9_AlphaTest.x);
+    if (!((_343 == 0) || (((_343 - 1) & ((_267 < _54.fx9_AlphaTest.y) ? 1 : ((_267 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _331;
+}
+
+// ==== technique aLive_VerticalConvolution, pass P0: vertex (vs_3_0 vs_verConvolution)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    vec2 _imageSize;
+    vec2 texelSize;
+    float horConv_weightDistribution[5];
+    float verConv_weightDistribution[5];
+    float horConv_normalisationFactor;
+    float verConv_normalisationFactor;
+    float horConv_horTexelStride;
+    float verConv_verTexelStride;
+} _113;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+out vec4 v_TEXCOORD1;
+out vec4 v_TEXCOORD2;
+
+void main()
+{
+    vec4 _163 = a_POSITION0;
+    vec2 _249 = vec2(0.0, _113.verConv_verTexelStride);
+    vec2 _239 = _163.xy + (vec2(_113.fx9_RenderTargetSize.z, -_113.fx9_RenderTargetSize.w) * _163.w);
+    vec4 _347 = _163;
+    _347.x = _239.x;
+    _347.y = _239.y;
+    gl_Position = _347;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+    v_TEXCOORD1 = vec4(a_TEXCOORD0 - _249, a_TEXCOORD0 - (_249 * 2.0));
+    v_TEXCOORD2 = vec4(a_TEXCOORD0 + _249, a_TEXCOORD0 + (_249 * 2.0));
+}
+
+// ==== technique aLive_VerticalConvolution, pass P0: pixel (ps_3_0 ps_verConvolution)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    vec2 _imageSize;
+    vec2 texelSize;
+    float horConv_weightDistribution[5];
+    float verConv_weightDistribution[5];
+    float horConv_normalisationFactor;
+    float verConv_normalisationFactor;
+    float horConv_horTexelStride;
+    float verConv_verTexelStride;
+} _54;
+
+layout(binding = 0) uniform sampler2D clampSampler0;
+
+in vec4 v_TEXCOORD0;
+in vec4 v_TEXCOORD1;
+in vec4 v_TEXCOORD2;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _292 = texture(clampSampler0, v_TEXCOORD1.zw);
+    vec4 _300 = texture(clampSampler0, v_TEXCOORD1.xy);
+    vec4 _308 = texture(clampSampler0, v_TEXCOORD0.xy);
+    vec4 _317 = texture(clampSampler0, v_TEXCOORD2.xy);
+    vec4 _326 = texture(clampSampler0, v_TEXCOORD2.zw);
+    vec4 _331 = (((((_292 * _54.verConv_weightDistribution[0]) + (_300 * _54.verConv_weightDistribution[1])) + (_308 * _54.verConv_weightDistribution[2])) + (_317 * _54.verConv_weightDistribution[3])) + (_326 * _54.verConv_weightDistribution[4])) * _54.verConv_normalisationFactor;
+    float _267 = _331.w;
+    int _343 = int(_54.fx9_AlphaTest.x);
+    if (!((_343 == 0) || (((_343 - 1) & ((_267 < _54.fx9_AlphaTest.y) ? 1 : ((_267 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _331;
+}
+

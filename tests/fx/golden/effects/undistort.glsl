@@ -1,0 +1,59 @@
+// ==== technique aLive_DistortionCorrection, pass P0: vertex (vs_3_0 vs_std)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    vec2 _imageSize;
+    vec2 texelSize;
+    vec4 cameraIntrinsics;
+    vec3 radialDistortion;
+    vec2 tangentialDistortion;
+} _76;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    vec4 _103 = a_POSITION0;
+    vec2 _159 = _103.xy + (vec2(_76.fx9_RenderTargetSize.z, -_76.fx9_RenderTargetSize.w) * _103.w);
+    vec4 _199 = _103;
+    _199.x = _159.x;
+    _199.y = _159.y;
+    gl_Position = _199;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+}
+
+// ==== technique aLive_DistortionCorrection, pass P0: pixel (ps_3_0 ps_distortion)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    vec2 _imageSize;
+    vec2 texelSize;
+    vec4 cameraIntrinsics;
+    vec3 radialDistortion;
+    vec2 tangentialDistortion;
+} _51;
+
+layout(binding = 1) uniform sampler2D linearBorderSampler;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec2 _349 = (fma(v_TEXCOORD0.xy, _51._imageSize, vec2(-0.5)) - _51.cameraIntrinsics.zw) / _51.cameraIntrinsics.xy;
+    float _352 = dot(_349, _349);
+    vec4 _327 = texture(linearBorderSampler, (fma((_349 * fma(_352, fma(_352, fma(_352, _51.radialDistortion.z, _51.radialDistortion.y), _51.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _51.tangentialDistortion.x) * _349.x, _349.y, _51.tangentialDistortion.y * fma(2.0 * _349.x, _349.x, _352)), fma(_51.tangentialDistortion.x, fma(2.0 * _349.y, _349.y, _352), ((2.0 * _51.tangentialDistortion.y) * _349.x) * _349.y)), _51.cameraIntrinsics.xy, _51.cameraIntrinsics.zw) + vec2(0.5)) / _51._imageSize);
+    int _434 = int(_51.fx9_AlphaTest.x);
+    if (!((_434 == 0) || (((_434 - 1) & ((1.0 < _51.fx9_AlphaTest.y) ? 1 : ((1.0 == _51.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = vec4(_327.xyz, 1.0);
+}
+

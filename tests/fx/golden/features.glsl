@@ -1,0 +1,347 @@
+// ==== technique Skinned, pass Base: vertex (vs_2_0 vsSkin)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _84;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec4 a_BLENDWEIGHT0;
+layout(location = 2) in vec4 a_BLENDINDICES0;
+layout(location = 3) in vec3 a_NORMAL0;
+layout(location = 4) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+out vec4 v_TEXCOORD1;
+out vec4 v_COLOR0;
+
+mat4x3 spvWorkaroundRowMajor(mat4x3 wrap) { return wrap; }
+mat4 spvWorkaroundRowMajor(mat4 wrap) { return wrap; }
+
+void main()
+{
+    vec4 _433 = a_BLENDWEIGHT0;
+    vec4 _434 = a_BLENDINDICES0;
+    vec3 _451;
+    _451 = vec3(0.0);
+    for (int _450 = 0; _450 < 2; )
+    {
+        _451 += ((spvWorkaroundRowMajor(_84.Bones[int(_434[_450])]) * a_POSITION0) * _433[_450]);
+        _450++;
+        continue;
+    }
+    vec4 _355 = spvWorkaroundRowMajor(_84.WorldViewProj) * vec4(_451, 1.0);
+    vec2 _314 = _355.xy + (vec2(_84.fx9_RenderTargetSize.z, -_84.fx9_RenderTargetSize.w) * _355.w);
+    vec4 _446 = _355;
+    _446.x = _314.x;
+    _446.y = _314.y;
+    gl_Position = _446;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+    v_TEXCOORD1 = vec4(a_NORMAL0, 1.0);
+    v_COLOR0 = clamp(mix(vec4(1.0), _84.Tint, bvec4(_84.UseTint != 0u)), vec4(0.0), vec4(1.0));
+}
+
+// ==== technique Skinned, pass Base: pixel (ps_3_0 psLit)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _46;
+
+layout(binding = 1) uniform samplerCube envSampler;
+layout(binding = 3) uniform sampler1D rampSampler;
+layout(binding = 0) uniform sampler2D diffuseSampler;
+
+in vec4 v_TEXCOORD0;
+in vec4 v_TEXCOORD1;
+centroid in vec4 v_COLOR0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _250 = texture(envSampler, v_TEXCOORD1.xyz);
+    vec4 _254 = texture(rampSampler, clamp(dot(normalize(v_TEXCOORD1.xyz), _46.LightDir), 0.0, 1.0));
+    vec4 _259 = texture(diffuseSampler, v_TEXCOORD0.xy);
+    vec4 _262 = _259 * v_COLOR0;
+    float _272 = _262.w;
+    int _288 = int(_46.fx9_AlphaTest.x);
+    if (!((_288 == 0) || (((_288 - 1) & ((_272 < _46.fx9_AlphaTest.y) ? 1 : ((_272 == _46.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = vec4(((_262.xyz * _254.xyz) * 1.5) + (_250.xyz * 0.100000001490116119384765625), _272);
+}
+
+// ==== technique Deferred, pass Gbuffer: vertex (vs_3_0 vsQuad)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _81;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    vec4 _107 = a_POSITION0;
+    vec2 _178 = _107.xy + (vec2(_81.fx9_RenderTargetSize.z, -_81.fx9_RenderTargetSize.w) * _107.w);
+    vec4 _218 = _107;
+    _218.x = _178.x;
+    _218.y = _178.y;
+    gl_Position = _218;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+}
+
+// ==== technique Deferred, pass Gbuffer: pixel (ps_3_0 psMrt)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 fx9_uniform_Accumulator;
+} _49;
+
+layout(binding = 2) uniform sampler3D volumeSampler;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+layout(location = 1) out vec4 fx9_Color1;
+vec4 Accumulator;
+
+void main()
+{
+    Accumulator = _49.fx9_uniform_Accumulator;
+    Accumulator += vec4(v_TEXCOORD0.xy, 0.0, 0.0);
+    vec4 _290 = texture(volumeSampler, vec3(v_TEXCOORD0.xy, 1.0));
+    int _333 = int(_49.fx9_AlphaTest.x);
+    if (!((_333 == 0) || (((_333 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = vec4(_290.xyz * 1.5, 1.0);
+    fx9_Color1 = vec4((gl_FragCoord.xy - vec2(0.5)) * vec2(0.001953125), gl_FrontFacing ? 1.0 : (-1.0), Accumulator.x);
+    gl_FragDepth = _49.WorldViewProj[0].x * 0.5;
+}
+
+// ==== technique PostProcess, pass NoVertexShader: vertex (generated fx9_entry)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _48;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec4 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    float _130 = (a_POSITION0.w != 0.0) ? (1.0 / a_POSITION0.w) : 1.0;
+    v_TEXCOORD0 = a_TEXCOORD0;
+    gl_Position = vec4(vec2(fma((a_POSITION0.x + 0.5) * 2.0, _48.fx9_RenderTargetSize.z, -1.0), fma((a_POSITION0.y + 0.5) * (-2.0), _48.fx9_RenderTargetSize.w, 1.0)) * _130, a_POSITION0.z * _130, _130);
+}
+
+// ==== technique PostProcess, pass NoVertexShader: pixel (ps_2_0 psPost)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _41;
+
+layout(binding = 0) uniform sampler2D diffuseSampler;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _164 = texture(diffuseSampler, v_TEXCOORD0.xy);
+    vec4 _167 = _164 * _41.Tint;
+    float _154 = _167.w;
+    int _179 = int(_41.fx9_AlphaTest.x);
+    if (!((_179 == 0) || (((_179 - 1) & ((_154 < _41.fx9_AlphaTest.y) ? 1 : ((_154 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _167;
+}
+
+// ==== technique PostProcess, pass NoVertexShaderAtAll: vertex (generated fx9_entry)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _48;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec4 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    float _130 = (a_POSITION0.w != 0.0) ? (1.0 / a_POSITION0.w) : 1.0;
+    v_TEXCOORD0 = a_TEXCOORD0;
+    gl_Position = vec4(vec2(fma((a_POSITION0.x + 0.5) * 2.0, _48.fx9_RenderTargetSize.z, -1.0), fma((a_POSITION0.y + 0.5) * (-2.0), _48.fx9_RenderTargetSize.w, 1.0)) * _130, a_POSITION0.z * _130, _130);
+}
+
+// ==== technique PostProcess, pass NoVertexShaderAtAll: pixel (ps_2_0 psPost)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _41;
+
+layout(binding = 0) uniform sampler2D diffuseSampler;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _164 = texture(diffuseSampler, v_TEXCOORD0.xy);
+    vec4 _167 = _164 * _41.Tint;
+    float _154 = _167.w;
+    int _179 = int(_41.fx9_AlphaTest.x);
+    if (!((_179 == 0) || (((_179 - 1) & ((_154 < _41.fx9_AlphaTest.y) ? 1 : ((_154 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _167;
+}
+
+// ==== technique Direct3D10Spelling, pass P0: vertex (vs_4_0 vsQuad)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _81;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    vec4 _107 = a_POSITION0;
+    vec2 _178 = _107.xy + (vec2(_81.fx9_RenderTargetSize.z, -_81.fx9_RenderTargetSize.w) * _107.w);
+    vec4 _218 = _107;
+    _218.x = _178.x;
+    _218.y = _178.y;
+    gl_Position = _218;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+}
+
+// ==== technique Direct3D10Spelling, pass P0: pixel (ps_4_0 psPost)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    layout(row_major) mat4 WorldViewProj;
+    mat4x3 Bones[4];
+    vec3 LightDir;
+    int NumBones;
+    uint UseTint;
+    vec4 Tint;
+    float SharedTime;
+    vec4 Accumulator;
+} _41;
+
+layout(binding = 0) uniform sampler2D diffuseSampler;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _164 = texture(diffuseSampler, v_TEXCOORD0.xy);
+    vec4 _167 = _164 * _41.Tint;
+    float _154 = _167.w;
+    int _179 = int(_41.fx9_AlphaTest.x);
+    if (!((_179 == 0) || (((_179 - 1) & ((_154 < _41.fx9_AlphaTest.y) ? 1 : ((_154 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _167;
+}
+

@@ -1,0 +1,154 @@
+// ==== technique aLive_HorizontalConvolution, pass P0: vertex (vs_3_0 vs_horConvolution)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    float horConv_horTexelStride;
+    float verConv_verTexelStride;
+    vec4 horConv_weightDistribution[2];
+    vec4 verConv_weightDistribution[2];
+    float horConv_normalisationFactor;
+    float verConv_normalisationFactor;
+} _130;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+out vec4 v_TEXCOORD1;
+out vec4 v_TEXCOORD2;
+out vec4 v_TEXCOORD3;
+
+void main()
+{
+    vec4 _182 = a_POSITION0;
+    vec2 _276 = vec2(_130.horConv_horTexelStride, 0.0);
+    vec2 _266 = _182.xy + (vec2(_130.fx9_RenderTargetSize.z, -_130.fx9_RenderTargetSize.w) * _182.w);
+    vec4 _401 = _182;
+    _401.x = _266.x;
+    _401.y = _266.y;
+    gl_Position = _401;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+    v_TEXCOORD1 = vec4(a_TEXCOORD0 - (_276 * 3.0), a_TEXCOORD0 - (_276 * 2.0));
+    v_TEXCOORD2 = vec4(a_TEXCOORD0 - _276, a_TEXCOORD0 + _276);
+    v_TEXCOORD3 = vec4(a_TEXCOORD0 + (_276 * 2.0), a_TEXCOORD0 + (_276 * 3.0));
+}
+
+// ==== technique aLive_HorizontalConvolution, pass P0: pixel (ps_3_0 ps_horConvolution)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    float horConv_horTexelStride;
+    float verConv_verTexelStride;
+    vec4 horConv_weightDistribution[2];
+    vec4 verConv_weightDistribution[2];
+    float horConv_normalisationFactor;
+    float verConv_normalisationFactor;
+} _55;
+
+layout(binding = 0) uniform sampler2D convolutionSampler;
+
+in vec4 v_TEXCOORD0;
+in vec4 v_TEXCOORD1;
+in vec4 v_TEXCOORD2;
+in vec4 v_TEXCOORD3;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _307 = texture(convolutionSampler, v_TEXCOORD1.xy);
+    vec4 _315 = texture(convolutionSampler, v_TEXCOORD1.zw);
+    vec4 _324 = texture(convolutionSampler, v_TEXCOORD2.xy);
+    vec4 _332 = texture(convolutionSampler, v_TEXCOORD0.xy);
+    vec4 _341 = texture(convolutionSampler, v_TEXCOORD2.zw);
+    vec4 _350 = texture(convolutionSampler, v_TEXCOORD3.xy);
+    vec4 _359 = texture(convolutionSampler, v_TEXCOORD3.zw);
+    vec4 _364 = (((((((_307 * _55.horConv_weightDistribution[0].x) + (_315 * _55.horConv_weightDistribution[0].y)) + (_324 * _55.horConv_weightDistribution[0].z)) + (_332 * _55.horConv_weightDistribution[0].w)) + (_341 * _55.horConv_weightDistribution[1].x)) + (_350 * _55.horConv_weightDistribution[1].y)) + (_359 * _55.horConv_weightDistribution[1].z)) * _55.horConv_normalisationFactor;
+    float _282 = _364.w;
+    int _376 = int(_55.fx9_AlphaTest.x);
+    if (!((_376 == 0) || (((_376 - 1) & ((_282 < _55.fx9_AlphaTest.y) ? 1 : ((_282 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _364;
+}
+
+// ==== technique aLive_VerticalConvolution, pass P0: vertex (vs_3_0 vs_verConvolution)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    float horConv_horTexelStride;
+    float verConv_verTexelStride;
+    vec4 horConv_weightDistribution[2];
+    vec4 verConv_weightDistribution[2];
+    float horConv_normalisationFactor;
+    float verConv_normalisationFactor;
+} _130;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+out vec4 v_TEXCOORD1;
+out vec4 v_TEXCOORD2;
+out vec4 v_TEXCOORD3;
+
+void main()
+{
+    vec4 _182 = a_POSITION0;
+    vec2 _276 = vec2(0.0, _130.verConv_verTexelStride);
+    vec2 _266 = _182.xy + (vec2(_130.fx9_RenderTargetSize.z, -_130.fx9_RenderTargetSize.w) * _182.w);
+    vec4 _401 = _182;
+    _401.x = _266.x;
+    _401.y = _266.y;
+    gl_Position = _401;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+    v_TEXCOORD1 = vec4(a_TEXCOORD0 - (_276 * 3.0), a_TEXCOORD0 - (_276 * 2.0));
+    v_TEXCOORD2 = vec4(a_TEXCOORD0 - _276, a_TEXCOORD0 + _276);
+    v_TEXCOORD3 = vec4(a_TEXCOORD0 + (_276 * 2.0), a_TEXCOORD0 + (_276 * 3.0));
+}
+
+// ==== technique aLive_VerticalConvolution, pass P0: pixel (ps_3_0 ps_verConvolution)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    float horConv_horTexelStride;
+    float verConv_verTexelStride;
+    vec4 horConv_weightDistribution[2];
+    vec4 verConv_weightDistribution[2];
+    float horConv_normalisationFactor;
+    float verConv_normalisationFactor;
+} _55;
+
+layout(binding = 0) uniform sampler2D convolutionSampler;
+
+in vec4 v_TEXCOORD0;
+in vec4 v_TEXCOORD1;
+in vec4 v_TEXCOORD2;
+in vec4 v_TEXCOORD3;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _307 = texture(convolutionSampler, v_TEXCOORD1.xy);
+    vec4 _315 = texture(convolutionSampler, v_TEXCOORD1.zw);
+    vec4 _324 = texture(convolutionSampler, v_TEXCOORD2.xy);
+    vec4 _332 = texture(convolutionSampler, v_TEXCOORD0.xy);
+    vec4 _341 = texture(convolutionSampler, v_TEXCOORD2.zw);
+    vec4 _350 = texture(convolutionSampler, v_TEXCOORD3.xy);
+    vec4 _359 = texture(convolutionSampler, v_TEXCOORD3.zw);
+    vec4 _364 = (((((((_307 * _55.verConv_weightDistribution[0].x) + (_315 * _55.verConv_weightDistribution[0].y)) + (_324 * _55.verConv_weightDistribution[0].z)) + (_332 * _55.verConv_weightDistribution[0].w)) + (_341 * _55.verConv_weightDistribution[1].x)) + (_350 * _55.verConv_weightDistribution[1].y)) + (_359 * _55.verConv_weightDistribution[1].z)) * _55.verConv_normalisationFactor;
+    float _282 = _364.w;
+    int _376 = int(_55.fx9_AlphaTest.x);
+    if (!((_376 == 0) || (((_376 - 1) & ((_282 < _55.fx9_AlphaTest.y) ? 1 : ((_282 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _364;
+}
+

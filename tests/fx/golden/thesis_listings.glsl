@@ -1,0 +1,144 @@
+// ==== technique Example, pass P0: vertex (vs_3_0 vs_std)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+} _75;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    vec4 _102 = a_POSITION0;
+    vec2 _158 = _102.xy + (vec2(_75.fx9_RenderTargetSize.z, -_75.fx9_RenderTargetSize.w) * _102.w);
+    vec4 _198 = _102;
+    _198.x = _158.x;
+    _198.y = _158.y;
+    gl_Position = _198;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+}
+
+// ==== technique Example, pass P0: pixel (ps_3_0 ps_std)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+} _38;
+
+layout(binding = 0) uniform sampler2D inputSampler;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _164 = texture(inputSampler, v_TEXCOORD0.xy);
+    float _151 = _164.w;
+    int _179 = int(_38.fx9_AlphaTest.x);
+    if (!((_179 == 0) || (((_179 - 1) & ((_151 < _38.fx9_AlphaTest.y) ? 1 : ((_151 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _164;
+}
+
+// ==== technique Example_Backup, pass P0: vertex (vs_1_1 vs_std)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+} _75;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    vec4 _102 = a_POSITION0;
+    vec2 _158 = _102.xy + (vec2(_75.fx9_RenderTargetSize.z, -_75.fx9_RenderTargetSize.w) * _102.w);
+    vec4 _198 = _102;
+    _198.x = _158.x;
+    _198.y = _158.y;
+    gl_Position = _198;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+}
+
+// ==== technique Example_Backup, pass P0: pixel (ps_1_3 ps_std)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+} _38;
+
+layout(binding = 0) uniform sampler2D inputSampler;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _164 = texture(inputSampler, v_TEXCOORD0.xy);
+    float _151 = _164.w;
+    int _179 = int(_38.fx9_AlphaTest.x);
+    if (!((_179 == 0) || (((_179 - 1) & ((_151 < _38.fx9_AlphaTest.y) ? 1 : ((_151 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = _164;
+}
+
+// ==== technique GreyConversion, pass P0: vertex (vs_3_0 vs_std)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+} _75;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    vec4 _102 = a_POSITION0;
+    vec2 _158 = _102.xy + (vec2(_75.fx9_RenderTargetSize.z, -_75.fx9_RenderTargetSize.w) * _102.w);
+    vec4 _198 = _102;
+    _198.x = _158.x;
+    _198.y = _158.y;
+    gl_Position = _198;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+}
+
+// ==== technique GreyConversion, pass P0: pixel (ps_3_0 ps_greyConversion)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+} _38;
+
+layout(binding = 1) uniform sampler2D clampSampler0;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _180 = texture(clampSampler0, v_TEXCOORD0.xy);
+    float _183 = dot(_180.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
+    int _204 = int(_38.fx9_AlphaTest.x);
+    if (!((_204 == 0) || (((_204 - 1) & ((1.0 < _38.fx9_AlphaTest.y) ? 1 : ((1.0 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = vec4(_183, _183, _183, 1.0);
+}
+
