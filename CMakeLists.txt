@@ -22,14 +22,21 @@ if(FX9_WERROR)
   target_compile_options(fx9_warnings INTERFACE -Werror)
 endif()
 
+# glslang is built without RTTI, so UBSan's vptr check (which needs typeinfo) stays off.
 if(FX9_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ under ASan.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(fx9_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(FX9_FUZZ)
   # Coverage instrumentation for our own code; the fuzz targets link -fsanitize=fuzzer.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # Dependencies, all from Debian packages (scripts/setup installs them).

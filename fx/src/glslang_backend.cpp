@@ -24,6 +24,9 @@ void map_log(const std::string& log, const StageSource& source, SourceLoc fallba
              Diagnostics& diags, bool warnings) {
   static const std::regex kLine(R"(^(ERROR|WARNING): (?:[^:]*):(\d+): (.*)$)");
   static const std::regex kToken(R"('([^']*)')");
+  static const std::regex kFollowOn(R"(^'[^']*' : Expected)");
+  static const std::regex kTokenColon(R"(^('[^']*') :\s+)");
+  static const std::regex kSpaces(R"(\s+)");
   std::istringstream in(log);
   std::string line;
   bool reported = false;
@@ -47,13 +50,13 @@ void map_log(const std::string& log, const StageSource& source, SourceLoc fallba
     if (!loc.valid()) loc = fallback;
     // glslang's HLSL parser follows a real error with generic ones; the first says it all.
     if (is_error && reported &&
-        (std::regex_search(message, std::regex(R"(^'[^']*' : Expected)")) ||
+        (std::regex_search(message, kFollowOn) ||
          message.find("Could not perform requested binary operation") != std::string::npos ||
          message.find("compilation terminated") != std::string::npos))
       continue;
     // "'x' :  message" -> "'x': message"
-    std::string text = std::regex_replace(message, std::regex(R"(^('[^']*') :\s+)"), "$1: ");
-    text = std::regex_replace(text, std::regex(R"(\s+)"), " ");
+    std::string text = std::regex_replace(message, kTokenColon, "$1: ");
+    text = std::regex_replace(text, kSpaces, " ");
     while (text.size() && text.back() == ' ') text.pop_back();
     reported = reported || is_error;
     if (is_error) diags.error(loc, text);

@@ -70,7 +70,6 @@ constexpr std::string_view kFixedFunction =
     "fixed-function state; inert once both a vertex and a pixel shader are bound";
 constexpr std::string_view kTessellation = "N-patch and adaptive tessellation have no GL emulation";
 constexpr uint32_t kOne = 0x3f800000u;  // 1.0f
-constexpr uint32_t kMaxFloat = 0x7f7fffffu;
 
 // Render states, in D3DRENDERSTATETYPE order.
 constexpr StateInfo kRender[] = {

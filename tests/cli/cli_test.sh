@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# End-to-end checks of the fx9 command line: exit codes, located errors, atomic output.
+# Run by ctest with FX9 pointing at the binary and the source tree as working directory.
+set -u
+fx9=${FX9:?FX9 must name the fx9 binary}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+
+check() {  # check NAME CONDITION-COMMAND...
+  local name=$1
+  shift
+  if "$@"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL: $name"
+  fi
+}
+
+"$fx9" translate effects/grey.fx >"$tmp/out" 2>"$tmp/err"
+check "translate exits 0" test $? -eq 0
+check "translate prints GLSL" grep -q "#version 450" "$tmp/out"
+check "translate names the pass" grep -q "technique aLive_GreyConversion, pass P0: pixel (ps_3_0 ps_greyConversion)" "$tmp/out"
+
+"$fx9" translate effects/gaussian.fx -t aLive_VerticalConvolution --json >"$tmp/json" 2>&1
+check "--json exits 0" test $? -eq 0
+check "--json has reflection" grep -q '"uniform_block"' "$tmp/json"
+check "-t selects one technique" bash -c "! grep -q aLive_HorizontalConvolution '$tmp/json'"
+
+"$fx9" translate effects/grey.fx --ast >"$tmp/ast"
+check "--ast dumps the effect" grep -q "technique aLive_GreyConversion" "$tmp/ast"
+
+"$fx9" translate effects/rectify.fx -o "$tmp/glsl" >/dev/null
+check "-o writes the files" test -f "$tmp/glsl/rectify.aLive_Rectification.P0.frag" -a -f "$tmp/glsl/rectify.json"
+
+"$fx9" check tests/fx/errors/unknown_render_state.fx >"$tmp/out" 2>"$tmp/err"
+check "check exits 1 on errors" test $? -eq 1
+check "errors are file:line:col" grep -q "^tests/fx/errors/unknown_render_state.fx:7:9: error: unknown state 'CulMode'; did you mean 'CullMode'?" "$tmp/err"
+check "errors show a caret line" grep -qx "            ^" "$tmp/err"
+
+"$fx9" check tests/fx/errors/error_in_include.fx 2>"$tmp/err" >/dev/null
+check "errors in includes land in the include" grep -q "^tests/fx/errors/error_in_include.fxh:4:16: error: 'undefined_gain': unknown variable" "$tmp/err"
+
+mkdir -p "$tmp/bad"
+"$fx9" translate tests/fx/errors/hlsl_wrong_call.fx -o "$tmp/bad" >/dev/null 2>&1
+check "a failed translate exits 1" test $? -eq 1
+check "a failed translate writes nothing" test -z "$(ls -A "$tmp/bad")"
+
+"$fx9" check no/such/file.fx >/dev/null 2>"$tmp/err"
+check "a missing file exits 2" test $? -eq 2
+check "a missing file is named" grep -q "cannot read effect file 'no/such/file.fx'" "$tmp/err"
+
+"$fx9" translate effects/grey.fx -t NoSuchTechnique >/dev/null 2>"$tmp/err"
+check "an unknown technique exits 1" test $? -eq 1
+check "an unknown technique is named" grep -q "no technique named 'NoSuchTechnique'" "$tmp/err"
+
+"$fx9" check tests/fx/errors/error_directive.fx -D QUALITY=2 >/dev/null 2>&1
+check "-D defines reach #if" test $? -eq 0
+
+"$fx9" frobnicate >/dev/null 2>&1
+check "an unknown subcommand exits 2" test $? -eq 2
+
+echo "$passed passed, $failed failed"
+test "$failed" -eq 0

@@ -1,0 +1,4 @@
+# Benchmarks print what they measure; nothing here is a pass/fail test.
+add_executable(fx_load_bench fx_load_bench.cpp)
+target_link_libraries(fx_load_bench PRIVATE fx fx9_warnings benchmark::benchmark)
+target_compile_definitions(fx_load_bench PRIVATE FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

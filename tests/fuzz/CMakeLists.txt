@@ -1,0 +1,6 @@
+# libFuzzer target for the whole front end: preprocess, parse, validate, translate (glslang,
+# SPIRV-Cross). Built only with -DFX9_FUZZ=ON and clang; scripts/fuzz drives it.
+add_executable(fx_fuzzer fx_fuzzer.cpp)
+target_link_libraries(fx_fuzzer PRIVATE fx fx9_warnings)
+target_compile_definitions(fx_fuzzer PRIVATE FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_options(fx_fuzzer PRIVATE -fsanitize=fuzzer)
