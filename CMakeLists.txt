@@ -53,6 +53,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(fx)
 add_subdirectory(hostmath)
+add_subdirectory(runtime)
 add_subdirectory(tools)
 
 if(FX9_TESTS)

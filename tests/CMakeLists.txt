@@ -27,3 +27,13 @@ add_test(NAME cli_tests
   COMMAND ${CMAKE_COMMAND} -E env FX9=$<TARGET_FILE:fx9> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_tests PROPERTIES LABELS cli)
+
+# Runtime tests render through OSMesa and EGL (llvmpipe on CI) and compare with CPU references.
+add_library(fx9_render_support STATIC support/render_fixture.cpp)
+target_include_directories(fx9_render_support PUBLIC support)
+target_link_libraries(fx9_render_support PUBLIC runtime GTest::gtest PRIVATE fx9_warnings)
+
+add_executable(runtime_tests
+  runtime/conventions_test.cpp)
+target_link_libraries(runtime_tests PRIVATE runtime fx9_render_support fx9_test_support fx9_warnings GTest::gtest_main)
+gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime ENVIRONMENT "LP_NUM_THREADS=2")

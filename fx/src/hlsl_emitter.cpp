@@ -427,7 +427,11 @@ class Emitter {
     if (vertex() && !has_position)
       diags_.error(fn.loc, "vertex shader '" + fn.name + "' writes no POSITION");
     if (vertex() && has_position && opt_.d3d9_pixel_offset)
-      post.push_back("fx9_position.xy += float2(fx9_RenderTargetSize.z, -fx9_RenderTargetSize.w) * fx9_position.w;");
+      // Half a pixel right and down: GL's pixel centres land where D3D9's are. Vertically it is
+      // 1/128 pixel short of half (as wined3d: more than llvmpipe's 1/256 subpixel step), so a
+      // horizontal edge through pixel centres covers the row
+      // below it as D3D9's top-left rule does (GL with an upper-left origin would drop it).
+      post.push_back("fx9_position.xy += float2(fx9_RenderTargetSize.z, -fx9_RenderTargetSize.w * (63.0 / 64.0)) * fx9_position.w;");
     if (!vertex() && has_color0 && opt_.alpha_test)
       post.push_back("if (!fx9_alpha_pass(fx9_color0.a)) discard;");
 
@@ -467,7 +471,7 @@ class Emitter {
     w_.line(") {", at);
     w_.line("  float w = fx9_xyzrhw.w != 0.0 ? 1.0 / fx9_xyzrhw.w : 1.0;", at);
     w_.line("  float2 ndc = float2((fx9_xyzrhw.x + 0.5) * 2.0 * fx9_RenderTargetSize.z - 1.0,", at);
-    w_.line("                      1.0 - (fx9_xyzrhw.y + 0.5) * 2.0 * fx9_RenderTargetSize.w);", at);
+    w_.line("                      1.0 - (fx9_xyzrhw.y + 0.5 - 1.0 / 128.0) * 2.0 * fx9_RenderTargetSize.w);", at);
     w_.line("  fx9_position = float4(ndc * w, fx9_xyzrhw.z * w, w);", at);
     for (const std::string& s : body) w_.line("  " + s, at);
     w_.line("}", at);

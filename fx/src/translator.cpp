@@ -169,28 +169,8 @@ std::optional<ShaderChoice> choose_shader(const Effect& fx, const Pass& pass, co
     }
     const Expr* init = v->initializer.get();
     if (e->kind == Expr::Kind::Index) {
-      std::function<std::optional<double>(const Expr&)> eval = [&](const Expr& x) -> std::optional<double> {
-        if (x.kind == Expr::Kind::Name && opt.parameter_value)
-          if (auto value = opt.parameter_value(x.text)) return value;
-        return eval_number(fx, x, nullptr);
-      };
-      // Parameter lookups first go through the host's values, then the initializers.
-      std::optional<double> index;
       const Expr& ix = *e->children[1];
-      if (opt.parameter_value) {
-        // Substitute simple names; fall back to constant folding for the rest.
-        if (ix.kind == Expr::Kind::Name) index = eval(ix);
-        else if (ix.kind == Expr::Kind::Binary && ix.children[0]->kind == Expr::Kind::Name) {
-          auto a = eval(*ix.children[0]);
-          auto b = eval_number(fx, *ix.children[1], nullptr);
-          if (a && b) {
-            if (ix.text == "+") index = *a + *b;
-            else if (ix.text == "-") index = *a - *b;
-            else if (ix.text == "*") index = *a * *b;
-          }
-        }
-      }
-      if (!index) index = eval_number(fx, ix, nullptr);
+      std::optional<double> index = eval_number(fx, ix, nullptr, &opt.parameter_value);
       if (!index) {
         diags.error(ix.loc, "the shader index '" + expr_to_hlsl(ix) + "' has no value (give the parameters it uses a value)");
         return std::nullopt;

@@ -23,8 +23,9 @@ std::optional<Profile> parse_profile(const std::string& name) {
   return p;
 }
 
-std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateInfo* state) {
-  auto sub = [&](size_t i) { return eval_number(fx, *e.children[i], state); };
+std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateInfo* state,
+                                  const ValueLookup* values) {
+  auto sub = [&](size_t i) { return eval_number(fx, *e.children[i], state, values); };
   switch (e.kind) {
     case Expr::Kind::Int: {
       const char* s = e.text.c_str();
@@ -40,6 +41,8 @@ std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateIn
       }
       if (iequals(e.text, "TRUE")) return 1.0;
       if (iequals(e.text, "FALSE")) return 0.0;
+      if (values && *values)
+        if (auto v = (*values)(e.text)) return v;
       const Variable* v = fx.find_variable(e.text);
       if (v && v->initializer && v->type.is_numeric() && v->array_dims.empty() &&
           v->type.rows * v->type.cols == 1)

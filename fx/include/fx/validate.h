@@ -3,6 +3,7 @@
 // the functions the file defines. Errors point at the offending state or value.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -30,6 +31,10 @@ bool validate_effect(const Effect& effect, Diagnostics& diags);
 // Evaluates a constant numeric expression: literals, enum names of `state` (may be null),
 // parameters with numeric initializers, arithmetic, | & ~ ! comparisons and ?:. nullopt when
 // the expression depends on something without a known value.
-std::optional<double> eval_number(const Effect& effect, const Expr& e, const StateInfo* state);
+// `values`, when given, supplies parameters' current values (the runtime's); nullopt from it
+// falls back to the initializer.
+using ValueLookup = std::function<std::optional<double>(const std::string& name)>;
+std::optional<double> eval_number(const Effect& effect, const Expr& e, const StateInfo* state,
+                                  const ValueLookup* values = nullptr);
 
 }  // namespace fx

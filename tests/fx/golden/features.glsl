@@ -28,22 +28,22 @@ mat4 spvWorkaroundRowMajor(mat4 wrap) { return wrap; }
 
 void main()
 {
-    vec4 _433 = a_BLENDWEIGHT0;
-    vec4 _434 = a_BLENDINDICES0;
-    vec3 _451;
-    _451 = vec3(0.0);
-    for (int _450 = 0; _450 < 2; )
+    vec4 _436 = a_BLENDWEIGHT0;
+    vec4 _437 = a_BLENDINDICES0;
+    vec3 _455;
+    _455 = vec3(0.0);
+    for (int _454 = 0; _454 < 2; )
     {
-        _451 += ((spvWorkaroundRowMajor(_84.Bones[int(_434[_450])]) * a_POSITION0) * _433[_450]);
-        _450++;
+        _455 += ((spvWorkaroundRowMajor(_84.Bones[int(_437[_454])]) * a_POSITION0) * _436[_454]);
+        _454++;
         continue;
     }
-    vec4 _355 = spvWorkaroundRowMajor(_84.WorldViewProj) * vec4(_451, 1.0);
-    vec2 _314 = _355.xy + (vec2(_84.fx9_RenderTargetSize.z, -_84.fx9_RenderTargetSize.w) * _355.w);
-    vec4 _446 = _355;
-    _446.x = _314.x;
-    _446.y = _314.y;
-    gl_Position = _446;
+    vec4 _358 = spvWorkaroundRowMajor(_84.WorldViewProj) * vec4(_455, 1.0);
+    vec2 _317 = _358.xy + (vec2(_84.fx9_RenderTargetSize.z, _84.fx9_RenderTargetSize.w * (-0.984375)) * _358.w);
+    vec4 _449 = _358;
+    _449.x = _317.x;
+    _449.y = _317.y;
+    gl_Position = _449;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
     v_TEXCOORD1 = vec4(a_NORMAL0, 1.0);
     v_COLOR0 = clamp(mix(vec4(1.0), _84.Tint, bvec4(_84.UseTint != 0u)), vec4(0.0), vec4(1.0));
@@ -111,12 +111,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _107 = a_POSITION0;
-    vec2 _178 = _107.xy + (vec2(_81.fx9_RenderTargetSize.z, -_81.fx9_RenderTargetSize.w) * _107.w);
-    vec4 _218 = _107;
-    _218.x = _178.x;
-    _218.y = _178.y;
-    gl_Position = _218;
+    vec4 _109 = a_POSITION0;
+    vec2 _181 = _109.xy + (vec2(_81.fx9_RenderTargetSize.z, _81.fx9_RenderTargetSize.w * (-0.984375)) * _109.w);
+    vec4 _221 = _109;
+    _221.x = _181.x;
+    _221.y = _181.y;
+    gl_Position = _221;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 
@@ -180,9 +180,9 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    float _130 = (a_POSITION0.w != 0.0) ? (1.0 / a_POSITION0.w) : 1.0;
+    float _132 = (a_POSITION0.w != 0.0) ? (1.0 / a_POSITION0.w) : 1.0;
     v_TEXCOORD0 = a_TEXCOORD0;
-    gl_Position = vec4(vec2(fma((a_POSITION0.x + 0.5) * 2.0, _48.fx9_RenderTargetSize.z, -1.0), fma((a_POSITION0.y + 0.5) * (-2.0), _48.fx9_RenderTargetSize.w, 1.0)) * _130, a_POSITION0.z * _130, _130);
+    gl_Position = vec4(vec2(fma((a_POSITION0.x + 0.5) * 2.0, _48.fx9_RenderTargetSize.z, -1.0), fma((a_POSITION0.y + 0.4921875) * (-2.0), _48.fx9_RenderTargetSize.w, 1.0)) * _132, a_POSITION0.z * _132, _132);
 }
 
 // ==== technique PostProcess, pass NoVertexShader: pixel (ps_2_0 psPost)
@@ -241,9 +241,9 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    float _130 = (a_POSITION0.w != 0.0) ? (1.0 / a_POSITION0.w) : 1.0;
+    float _132 = (a_POSITION0.w != 0.0) ? (1.0 / a_POSITION0.w) : 1.0;
     v_TEXCOORD0 = a_TEXCOORD0;
-    gl_Position = vec4(vec2(fma((a_POSITION0.x + 0.5) * 2.0, _48.fx9_RenderTargetSize.z, -1.0), fma((a_POSITION0.y + 0.5) * (-2.0), _48.fx9_RenderTargetSize.w, 1.0)) * _130, a_POSITION0.z * _130, _130);
+    gl_Position = vec4(vec2(fma((a_POSITION0.x + 0.5) * 2.0, _48.fx9_RenderTargetSize.z, -1.0), fma((a_POSITION0.y + 0.4921875) * (-2.0), _48.fx9_RenderTargetSize.w, 1.0)) * _132, a_POSITION0.z * _132, _132);
 }
 
 // ==== technique PostProcess, pass NoVertexShaderAtAll: pixel (ps_2_0 psPost)
@@ -302,12 +302,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _107 = a_POSITION0;
-    vec2 _178 = _107.xy + (vec2(_81.fx9_RenderTargetSize.z, -_81.fx9_RenderTargetSize.w) * _107.w);
-    vec4 _218 = _107;
-    _218.x = _178.x;
-    _218.y = _178.y;
-    gl_Position = _218;
+    vec4 _109 = a_POSITION0;
+    vec2 _181 = _109.xy + (vec2(_81.fx9_RenderTargetSize.z, _81.fx9_RenderTargetSize.w * (-0.984375)) * _109.w);
+    vec4 _221 = _109;
+    _221.x = _181.x;
+    _221.y = _181.y;
+    gl_Position = _221;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 

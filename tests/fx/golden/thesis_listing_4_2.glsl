@@ -21,17 +21,17 @@ out vec4 v_TEXCOORD3;
 
 void main()
 {
-    vec4 _182 = a_POSITION0;
-    vec2 _276 = vec2(_130.horConv_horTexelStride, 0.0);
-    vec2 _266 = _182.xy + (vec2(_130.fx9_RenderTargetSize.z, -_130.fx9_RenderTargetSize.w) * _182.w);
-    vec4 _401 = _182;
-    _401.x = _266.x;
-    _401.y = _266.y;
-    gl_Position = _401;
+    vec4 _184 = a_POSITION0;
+    vec2 _279 = vec2(_130.horConv_horTexelStride, 0.0);
+    vec2 _269 = _184.xy + (vec2(_130.fx9_RenderTargetSize.z, _130.fx9_RenderTargetSize.w * (-0.984375)) * _184.w);
+    vec4 _404 = _184;
+    _404.x = _269.x;
+    _404.y = _269.y;
+    gl_Position = _404;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
-    v_TEXCOORD1 = vec4(a_TEXCOORD0 - (_276 * 3.0), a_TEXCOORD0 - (_276 * 2.0));
-    v_TEXCOORD2 = vec4(a_TEXCOORD0 - _276, a_TEXCOORD0 + _276);
-    v_TEXCOORD3 = vec4(a_TEXCOORD0 + (_276 * 2.0), a_TEXCOORD0 + (_276 * 3.0));
+    v_TEXCOORD1 = vec4(a_TEXCOORD0 - (_279 * 3.0), a_TEXCOORD0 - (_279 * 2.0));
+    v_TEXCOORD2 = vec4(a_TEXCOORD0 - _279, a_TEXCOORD0 + _279);
+    v_TEXCOORD3 = vec4(a_TEXCOORD0 + (_279 * 2.0), a_TEXCOORD0 + (_279 * 3.0));
 }
 
 // ==== technique aLive_HorizontalConvolution, pass P0: pixel (ps_3_0 ps_horConvolution)
@@ -98,17 +98,17 @@ out vec4 v_TEXCOORD3;
 
 void main()
 {
-    vec4 _182 = a_POSITION0;
-    vec2 _276 = vec2(0.0, _130.verConv_verTexelStride);
-    vec2 _266 = _182.xy + (vec2(_130.fx9_RenderTargetSize.z, -_130.fx9_RenderTargetSize.w) * _182.w);
-    vec4 _401 = _182;
-    _401.x = _266.x;
-    _401.y = _266.y;
-    gl_Position = _401;
+    vec4 _184 = a_POSITION0;
+    vec2 _279 = vec2(0.0, _130.verConv_verTexelStride);
+    vec2 _269 = _184.xy + (vec2(_130.fx9_RenderTargetSize.z, _130.fx9_RenderTargetSize.w * (-0.984375)) * _184.w);
+    vec4 _404 = _184;
+    _404.x = _269.x;
+    _404.y = _269.y;
+    gl_Position = _404;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
-    v_TEXCOORD1 = vec4(a_TEXCOORD0 - (_276 * 3.0), a_TEXCOORD0 - (_276 * 2.0));
-    v_TEXCOORD2 = vec4(a_TEXCOORD0 - _276, a_TEXCOORD0 + _276);
-    v_TEXCOORD3 = vec4(a_TEXCOORD0 + (_276 * 2.0), a_TEXCOORD0 + (_276 * 3.0));
+    v_TEXCOORD1 = vec4(a_TEXCOORD0 - (_279 * 3.0), a_TEXCOORD0 - (_279 * 2.0));
+    v_TEXCOORD2 = vec4(a_TEXCOORD0 - _279, a_TEXCOORD0 + _279);
+    v_TEXCOORD3 = vec4(a_TEXCOORD0 + (_279 * 2.0), a_TEXCOORD0 + (_279 * 3.0));
 }
 
 // ==== technique aLive_VerticalConvolution, pass P0: pixel (ps_3_0 ps_verConvolution)

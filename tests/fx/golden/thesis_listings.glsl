@@ -12,12 +12,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _102 = a_POSITION0;
-    vec2 _158 = _102.xy + (vec2(_75.fx9_RenderTargetSize.z, -_75.fx9_RenderTargetSize.w) * _102.w);
-    vec4 _198 = _102;
-    _198.x = _158.x;
-    _198.y = _158.y;
-    gl_Position = _198;
+    vec4 _104 = a_POSITION0;
+    vec2 _161 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec4 _201 = _104;
+    _201.x = _161.x;
+    _201.y = _161.y;
+    gl_Position = _201;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 
@@ -60,12 +60,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _102 = a_POSITION0;
-    vec2 _158 = _102.xy + (vec2(_75.fx9_RenderTargetSize.z, -_75.fx9_RenderTargetSize.w) * _102.w);
-    vec4 _198 = _102;
-    _198.x = _158.x;
-    _198.y = _158.y;
-    gl_Position = _198;
+    vec4 _104 = a_POSITION0;
+    vec2 _161 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec4 _201 = _104;
+    _201.x = _161.x;
+    _201.y = _161.y;
+    gl_Position = _201;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 
@@ -108,12 +108,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _102 = a_POSITION0;
-    vec2 _158 = _102.xy + (vec2(_75.fx9_RenderTargetSize.z, -_75.fx9_RenderTargetSize.w) * _102.w);
-    vec4 _198 = _102;
-    _198.x = _158.x;
-    _198.y = _158.y;
-    gl_Position = _198;
+    vec4 _104 = a_POSITION0;
+    vec2 _161 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec4 _201 = _104;
+    _201.x = _161.x;
+    _201.y = _161.y;
+    gl_Position = _201;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 

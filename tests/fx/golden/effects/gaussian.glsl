@@ -22,16 +22,16 @@ out vec4 v_TEXCOORD2;
 
 void main()
 {
-    vec4 _163 = a_POSITION0;
-    vec2 _249 = vec2(_113.horConv_horTexelStride, 0.0);
-    vec2 _239 = _163.xy + (vec2(_113.fx9_RenderTargetSize.z, -_113.fx9_RenderTargetSize.w) * _163.w);
-    vec4 _347 = _163;
-    _347.x = _239.x;
-    _347.y = _239.y;
-    gl_Position = _347;
+    vec4 _165 = a_POSITION0;
+    vec2 _252 = vec2(_113.horConv_horTexelStride, 0.0);
+    vec2 _242 = _165.xy + (vec2(_113.fx9_RenderTargetSize.z, _113.fx9_RenderTargetSize.w * (-0.984375)) * _165.w);
+    vec4 _350 = _165;
+    _350.x = _242.x;
+    _350.y = _242.y;
+    gl_Position = _350;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
-    v_TEXCOORD1 = vec4(a_TEXCOORD0 - _249, a_TEXCOORD0 - (_249 * 2.0));
-    v_TEXCOORD2 = vec4(a_TEXCOORD0 + _249, a_TEXCOORD0 + (_249 * 2.0));
+    v_TEXCOORD1 = vec4(a_TEXCOORD0 - _252, a_TEXCOORD0 - (_252 * 2.0));
+    v_TEXCOORD2 = vec4(a_TEXCOORD0 + _252, a_TEXCOORD0 + (_252 * 2.0));
 }
 
 // ==== technique aLive_HorizontalConvolution, pass P0: pixel (ps_3_0 ps_horConvolution)
@@ -98,16 +98,16 @@ out vec4 v_TEXCOORD2;
 
 void main()
 {
-    vec4 _163 = a_POSITION0;
-    vec2 _249 = vec2(0.0, _113.verConv_verTexelStride);
-    vec2 _239 = _163.xy + (vec2(_113.fx9_RenderTargetSize.z, -_113.fx9_RenderTargetSize.w) * _163.w);
-    vec4 _347 = _163;
-    _347.x = _239.x;
-    _347.y = _239.y;
-    gl_Position = _347;
+    vec4 _165 = a_POSITION0;
+    vec2 _252 = vec2(0.0, _113.verConv_verTexelStride);
+    vec2 _242 = _165.xy + (vec2(_113.fx9_RenderTargetSize.z, _113.fx9_RenderTargetSize.w * (-0.984375)) * _165.w);
+    vec4 _350 = _165;
+    _350.x = _242.x;
+    _350.y = _242.y;
+    gl_Position = _350;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
-    v_TEXCOORD1 = vec4(a_TEXCOORD0 - _249, a_TEXCOORD0 - (_249 * 2.0));
-    v_TEXCOORD2 = vec4(a_TEXCOORD0 + _249, a_TEXCOORD0 + (_249 * 2.0));
+    v_TEXCOORD1 = vec4(a_TEXCOORD0 - _252, a_TEXCOORD0 - (_252 * 2.0));
+    v_TEXCOORD2 = vec4(a_TEXCOORD0 + _252, a_TEXCOORD0 + (_252 * 2.0));
 }
 
 // ==== technique aLive_VerticalConvolution, pass P0: pixel (ps_3_0 ps_verConvolution)

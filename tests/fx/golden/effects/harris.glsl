@@ -16,12 +16,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _102 = a_POSITION0;
-    vec2 _159 = _102.xy + (vec2(_75.fx9_RenderTargetSize.z, -_75.fx9_RenderTargetSize.w) * _102.w);
-    vec4 _199 = _102;
-    _199.x = _159.x;
-    _199.y = _159.y;
-    gl_Position = _199;
+    vec4 _104 = a_POSITION0;
+    vec2 _162 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec4 _202 = _104;
+    _202.x = _162.x;
+    _202.y = _162.y;
+    gl_Position = _202;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 
@@ -73,12 +73,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _102 = a_POSITION0;
-    vec2 _159 = _102.xy + (vec2(_75.fx9_RenderTargetSize.z, -_75.fx9_RenderTargetSize.w) * _102.w);
-    vec4 _199 = _102;
-    _199.x = _159.x;
-    _199.y = _159.y;
-    gl_Position = _199;
+    vec4 _104 = a_POSITION0;
+    vec2 _162 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec4 _202 = _104;
+    _202.x = _162.x;
+    _202.y = _162.y;
+    gl_Position = _202;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 

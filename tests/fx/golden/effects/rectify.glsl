@@ -18,12 +18,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _104 = a_POSITION0;
-    vec2 _160 = _104.xy + (vec2(_77.fx9_RenderTargetSize.z, -_77.fx9_RenderTargetSize.w) * _104.w);
-    vec4 _200 = _104;
-    _200.x = _160.x;
-    _200.y = _160.y;
-    gl_Position = _200;
+    vec4 _106 = a_POSITION0;
+    vec2 _163 = _106.xy + (vec2(_77.fx9_RenderTargetSize.z, _77.fx9_RenderTargetSize.w * (-0.984375)) * _106.w);
+    vec4 _203 = _106;
+    _203.x = _163.x;
+    _203.y = _163.y;
+    gl_Position = _203;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 
@@ -79,12 +79,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _104 = a_POSITION0;
-    vec2 _160 = _104.xy + (vec2(_77.fx9_RenderTargetSize.z, -_77.fx9_RenderTargetSize.w) * _104.w);
-    vec4 _200 = _104;
-    _200.x = _160.x;
-    _200.y = _160.y;
-    gl_Position = _200;
+    vec4 _106 = a_POSITION0;
+    vec2 _163 = _106.xy + (vec2(_77.fx9_RenderTargetSize.z, _77.fx9_RenderTargetSize.w * (-0.984375)) * _106.w);
+    vec4 _203 = _106;
+    _203.x = _163.x;
+    _203.y = _163.y;
+    gl_Position = _203;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 
@@ -141,12 +141,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _104 = a_POSITION0;
-    vec2 _160 = _104.xy + (vec2(_77.fx9_RenderTargetSize.z, -_77.fx9_RenderTargetSize.w) * _104.w);
-    vec4 _200 = _104;
-    _200.x = _160.x;
-    _200.y = _160.y;
-    gl_Position = _200;
+    vec4 _106 = a_POSITION0;
+    vec2 _163 = _106.xy + (vec2(_77.fx9_RenderTargetSize.z, _77.fx9_RenderTargetSize.w * (-0.984375)) * _106.w);
+    vec4 _203 = _106;
+    _203.x = _163.x;
+    _203.y = _163.y;
+    gl_Position = _203;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 

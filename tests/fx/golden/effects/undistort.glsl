@@ -17,12 +17,12 @@ out vec4 v_TEXCOORD0;
 
 void main()
 {
-    vec4 _103 = a_POSITION0;
-    vec2 _159 = _103.xy + (vec2(_76.fx9_RenderTargetSize.z, -_76.fx9_RenderTargetSize.w) * _103.w);
-    vec4 _199 = _103;
-    _199.x = _159.x;
-    _199.y = _159.y;
-    gl_Position = _199;
+    vec4 _105 = a_POSITION0;
+    vec2 _162 = _105.xy + (vec2(_76.fx9_RenderTargetSize.z, _76.fx9_RenderTargetSize.w * (-0.984375)) * _105.w);
+    vec4 _202 = _105;
+    _202.x = _162.x;
+    _202.y = _162.y;
+    gl_Position = _202;
     v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
 }
 

@@ -1,0 +1,82 @@
+// The device-level state an effect draws with, modelled on IDirect3DDevice9: render targets
+// (COLOR0..3), a depth-stencil buffer, the viewport, the scissor rect, the render-state block,
+// Clear, and a screen quad with D3D9's texel mapping.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "runtime/device.h"
+#include "runtime/texture.h"
+
+namespace rt {
+
+struct Viewport {  // D3DVIEWPORT9
+  uint32_t x = 0, y = 0, width = 0, height = 0;
+  float min_z = 0.0f, max_z = 1.0f;
+};
+
+// D3D9 render states by D3DRENDERSTATETYPE, floats stored as their bits (as D3D9 does).
+class RenderStates {
+ public:
+  RenderStates();  // D3D9's defaults
+  uint32_t get(uint32_t id) const { return values_.at(id); }
+  float get_float(uint32_t id) const;
+  void set(uint32_t id, uint32_t v) { values_.at(id) = v; }
+  bool operator==(const RenderStates&) const = default;
+
+ private:
+  std::array<uint32_t, 256> values_{};
+};
+
+enum ClearFlags : uint32_t { kClearTarget = 1, kClearZBuffer = 2, kClearStencil = 4 };  // D3DCLEAR_*
+
+class Renderer {
+ public:
+  explicit Renderer(Device& device);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  Device& device() { return device_; }
+  const Gl& gl() const { return device_.gl(); }
+
+  // SetRenderTarget: index 0..3; setting target 0 resets the viewport to its size (as D3D9).
+  std::string set_render_target(uint32_t index, Texture* target);
+  Texture* render_target(uint32_t index) const { return targets_.at(index); }
+  // A D24S8 depth-stencil buffer of the given size (0x0 removes it).
+  std::string set_depth_stencil(uint32_t width, uint32_t height);
+  void set_viewport(const Viewport& v);
+  const Viewport& viewport() const { return viewport_; }
+  void set_scissor_rect(uint32_t left, uint32_t top, uint32_t right, uint32_t bottom);
+  // Clear as IDirect3DDevice9::Clear: colour is a D3DCOLOR; honours the viewport (and scissor).
+  void clear(uint32_t flags, uint32_t color, float z, uint32_t stencil);
+  void clear_float(uint32_t flags, const std::array<float, 4>& color, float z, uint32_t stencil);
+
+  RenderStates& states() { return states_; }
+  // Pushes the render-state block to GL (done by the effect before each draw).
+  void apply_states();
+
+  // Reads back render target `index` (the whole target).
+  Image read_target(uint32_t index = 0);
+  // The FBO must be complete; "" if it is, else why not.
+  std::string check_framebuffer();
+
+  GLuint quad_vao() const { return vao_; }
+  GLuint quad_vbo() const { return vbo_; }
+
+ private:
+  void bind_framebuffer();
+  Device& device_;
+  GLuint fbo_ = 0, depth_rb_ = 0, vao_ = 0, vbo_ = 0;
+  std::array<Texture*, 4> targets_{};
+  uint32_t depth_w_ = 0, depth_h_ = 0;
+  Viewport viewport_;
+  RenderStates states_;
+  struct {
+    uint32_t left = 0, top = 0, right = 0, bottom = 0;
+  } scissor_;
+};
+
+}  // namespace rt

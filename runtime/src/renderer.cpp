@@ -1,0 +1,263 @@
+#include "runtime/renderer.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "d3d9_decode.h"
+#include "fx/states.h"
+
+namespace rt {
+
+namespace {
+// D3DRENDERSTATETYPE values used here.
+enum : uint32_t {
+  RS_ZENABLE = 7, RS_FILLMODE = 8, RS_ZWRITEENABLE = 14, RS_SRCBLEND = 19, RS_DESTBLEND = 20,
+  RS_CULLMODE = 22, RS_ZFUNC = 23, RS_DITHERENABLE = 26, RS_ALPHABLENDENABLE = 27,
+  RS_STENCILENABLE = 52, RS_STENCILFAIL = 53, RS_STENCILZFAIL = 54, RS_STENCILPASS = 55,
+  RS_STENCILFUNC = 56, RS_STENCILREF = 57, RS_STENCILMASK = 58, RS_STENCILWRITEMASK = 59,
+  RS_MULTISAMPLEANTIALIAS = 161, RS_MULTISAMPLEMASK = 162, RS_COLORWRITEENABLE = 168,
+  RS_BLENDOP = 171, RS_SCISSORTESTENABLE = 174, RS_SLOPESCALEDEPTHBIAS = 175,
+  RS_ANTIALIASEDLINEENABLE = 176, RS_TWOSIDEDSTENCILMODE = 185, RS_CCW_STENCILFAIL = 186,
+  RS_CCW_STENCILZFAIL = 187, RS_CCW_STENCILPASS = 188, RS_CCW_STENCILFUNC = 189,
+  RS_COLORWRITEENABLE1 = 190, RS_BLENDFACTOR = 193, RS_SRGBWRITEENABLE = 194, RS_DEPTHBIAS = 195,
+  RS_SEPARATEALPHABLENDENABLE = 206, RS_SRCBLENDALPHA = 207, RS_DESTBLENDALPHA = 208,
+  RS_BLENDOPALPHA = 209,
+};
+}  // namespace
+
+RenderStates::RenderStates() {
+  for (const fx::StateInfo& s : fx::render_states()) values_.at(s.d3d_id) = s.default_value;
+}
+
+float RenderStates::get_float(uint32_t id) const {
+  float f;
+  uint32_t v = get(id);
+  std::memcpy(&f, &v, 4);
+  return f;
+}
+
+Renderer::Renderer(Device& device) : device_(device) {
+  const Gl& g = gl();
+  g.GenFramebuffers(1, &fbo_);
+  g.GenVertexArrays(1, &vao_);
+  g.GenBuffers(1, &vbo_);
+  g.BindVertexArray(vao_);
+  g.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+  g.BufferData(GL_ARRAY_BUFFER, 4 * 6 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
+  g.BindVertexArray(0);
+}
+
+Renderer::~Renderer() {
+  const Gl& g = gl();
+  g.DeleteFramebuffers(1, &fbo_);
+  if (depth_rb_) g.DeleteRenderbuffers(1, &depth_rb_);
+  g.DeleteVertexArrays(1, &vao_);
+  g.DeleteBuffers(1, &vbo_);
+}
+
+void Renderer::bind_framebuffer() {
+  const Gl& g = gl();
+  g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  GLenum bufs[4];
+  for (uint32_t i = 0; i < 4; ++i) {
+    Texture* t = targets_[i];
+    g.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, t ? t->id() : 0, 0);
+    bufs[i] = t ? GL_COLOR_ATTACHMENT0 + i : GL_NONE;
+  }
+  g.DrawBuffers(4, bufs);
+  g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+}
+
+std::string Renderer::set_render_target(uint32_t index, Texture* target) {
+  if (index >= 4) return "render target index " + std::to_string(index) + " is not 0..3";
+  if (target && target->type() != TextureType::Tex2D) return "a render target must be a 2D texture";
+  if (index == 0 && !target) return "render target 0 cannot be removed";
+  targets_[index] = target;
+  bind_framebuffer();
+  if (index == 0) set_viewport({0, 0, target->width(), target->height(), 0.0f, 1.0f});
+  return "";
+}
+
+std::string Renderer::set_depth_stencil(uint32_t width, uint32_t height) {
+  const Gl& g = gl();
+  if (depth_rb_) g.DeleteRenderbuffers(1, &depth_rb_);
+  depth_rb_ = 0;
+  depth_w_ = width;
+  depth_h_ = height;
+  if (width && height) {
+    g.GenRenderbuffers(1, &depth_rb_);
+    g.BindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+    g.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, GLsizei(width), GLsizei(height));
+    g.BindRenderbuffer(GL_RENDERBUFFER, 0);
+  }
+  bind_framebuffer();
+  return take_gl_errors(g);
+}
+
+std::string Renderer::check_framebuffer() {
+  bind_framebuffer();
+  GLenum s = gl().CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (s == GL_FRAMEBUFFER_COMPLETE) return "";
+  return "the render target set is not usable (framebuffer status 0x" + std::to_string(s) + ")";
+}
+
+void Renderer::set_viewport(const Viewport& v) {
+  viewport_ = v;
+  // With GL_UPPER_LEFT the window origin is the top-left corner, as D3D9's viewport X, Y.
+  gl().Viewport(GLint(v.x), GLint(v.y), GLsizei(v.width), GLsizei(v.height));
+  gl().DepthRange(v.min_z, v.max_z);
+}
+
+void Renderer::set_scissor_rect(uint32_t left, uint32_t top, uint32_t right, uint32_t bottom) {
+  scissor_ = {left, top, right, bottom};
+  gl().Scissor(GLint(left), GLint(top), GLsizei(right > left ? right - left : 0),
+               GLsizei(bottom > top ? bottom - top : 0));
+}
+
+void Renderer::clear(uint32_t flags, uint32_t color, float z, uint32_t stencil) {
+  clear_float(flags, DecodeColor(color), z, stencil);
+}
+
+void Renderer::clear_float(uint32_t flags, const std::array<float, 4>& color, float z, uint32_t stencil) {
+  const Gl& g = gl();
+  g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  // D3D9 clears the viewport rectangle (and the scissor rect when scissoring is on), ignoring
+  // the colour write mask.
+  g.Enable(GL_SCISSOR_TEST);
+  if (states_.get(RS_SCISSORTESTENABLE)) {
+    g.Scissor(GLint(std::max(scissor_.left, viewport_.x)), GLint(std::max(scissor_.top, viewport_.y)),
+              GLsizei(std::min(scissor_.right, viewport_.x + viewport_.width) - std::max(scissor_.left, viewport_.x)),
+              GLsizei(std::min(scissor_.bottom, viewport_.y + viewport_.height) - std::max(scissor_.top, viewport_.y)));
+  } else {
+    g.Scissor(GLint(viewport_.x), GLint(viewport_.y), GLsizei(viewport_.width), GLsizei(viewport_.height));
+  }
+  GLbitfield mask = 0;
+  if (flags & kClearTarget) {
+    for (GLuint i = 0; i < 4; ++i) g.ColorMaski(i, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    g.ClearColor(color[0], color[1], color[2], color[3]);
+    mask |= GL_COLOR_BUFFER_BIT;
+  }
+  if ((flags & kClearZBuffer) && depth_rb_) {
+    g.DepthMask(GL_TRUE);
+    g.ClearDepth(z);
+    mask |= GL_DEPTH_BUFFER_BIT;
+  }
+  if ((flags & kClearStencil) && depth_rb_) {
+    g.StencilMaskSeparate(GL_FRONT_AND_BACK, 0xffffffffu);
+    g.ClearStencil(GLint(stencil));
+    mask |= GL_STENCIL_BUFFER_BIT;
+  }
+  g.Clear(mask);
+  set_scissor_rect(scissor_.left, scissor_.top, scissor_.right, scissor_.bottom);
+  apply_states();
+}
+
+void Renderer::apply_states() {
+  const Gl& g = gl();
+  const RenderStates& s = states_;
+  g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  bool has_depth = depth_rb_ != 0;
+  // Depth: D3D9 with no depth buffer neither tests nor writes.
+  if (has_depth && s.get(RS_ZENABLE)) g.Enable(GL_DEPTH_TEST);
+  else g.Disable(GL_DEPTH_TEST);
+  g.DepthMask(s.get(RS_ZWRITEENABLE) ? GL_TRUE : GL_FALSE);
+  g.DepthFunc(DecodeCompare(s.get(RS_ZFUNC)));
+  g.PolygonMode(GL_FRONT_AND_BACK, DecodeFillMode(s.get(RS_FILLMODE)));
+  // Winding: D3D9 calls clockwise-on-screen triangles front faces; with GL_UPPER_LEFT GL's
+  // orientation is computed in the same y-down window space (verified by the culling tests).
+  g.FrontFace(GL_CW);
+  switch (s.get(RS_CULLMODE)) {
+    case 1: g.Disable(GL_CULL_FACE); break;
+    case 2:  // cull clockwise = cull front
+      g.Enable(GL_CULL_FACE);
+      g.CullFace(GL_FRONT);
+      break;
+    default:  // CCW: cull counter-clockwise = cull back
+      g.Enable(GL_CULL_FACE);
+      g.CullFace(GL_BACK);
+      break;
+  }
+  // Blending.
+  if (s.get(RS_ALPHABLENDENABLE)) g.Enable(GL_BLEND);
+  else g.Disable(GL_BLEND);
+  auto factors = [](uint32_t src, uint32_t dst, GLenum& gs, GLenum& gd) {
+    gs = DecodeBlend(src);
+    gd = DecodeBlend(dst);
+    if (src == 12) gd = GL_ONE_MINUS_SRC_ALPHA;  // BOTHSRCALPHA
+    if (src == 13) gd = GL_SRC_ALPHA;            // BOTHINVSRCALPHA
+  };
+  GLenum cs, cd, as, ad;
+  factors(s.get(RS_SRCBLEND), s.get(RS_DESTBLEND), cs, cd);
+  GLenum cop = DecodeBlendOp(s.get(RS_BLENDOP)), aop = cop;
+  if (s.get(RS_SEPARATEALPHABLENDENABLE)) {
+    factors(s.get(RS_SRCBLENDALPHA), s.get(RS_DESTBLENDALPHA), as, ad);
+    aop = DecodeBlendOp(s.get(RS_BLENDOPALPHA));
+  } else {
+    as = cs;
+    ad = cd;
+  }
+  g.BlendFuncSeparate(cs, cd, as, ad);
+  g.BlendEquationSeparate(cop, aop);
+  auto bf = DecodeColor(s.get(RS_BLENDFACTOR));
+  g.BlendColor(bf[0], bf[1], bf[2], bf[3]);
+  // Colour writes per target.
+  const uint32_t cw[4] = {s.get(RS_COLORWRITEENABLE), s.get(RS_COLORWRITEENABLE1),
+                          s.get(RS_COLORWRITEENABLE1 + 1), s.get(RS_COLORWRITEENABLE1 + 2)};
+  for (GLuint i = 0; i < 4; ++i)
+    g.ColorMaski(i, (cw[i] & 1) != 0, (cw[i] & 2) != 0, (cw[i] & 4) != 0, (cw[i] & 8) != 0);
+  // Stencil: clockwise (GL front) faces use the plain ops, counter-clockwise ones the CCW_ ops
+  // when two-sided stencil is on.
+  if (has_depth && s.get(RS_STENCILENABLE)) g.Enable(GL_STENCIL_TEST);
+  else g.Disable(GL_STENCIL_TEST);
+  GLint ref = GLint(s.get(RS_STENCILREF));
+  GLuint mask = s.get(RS_STENCILMASK);
+  bool two_sided = s.get(RS_TWOSIDEDSTENCILMODE) != 0;
+  g.StencilFuncSeparate(GL_FRONT, DecodeCompare(s.get(RS_STENCILFUNC)), ref, mask);
+  g.StencilOpSeparate(GL_FRONT, DecodeStencilOp(s.get(RS_STENCILFAIL)), DecodeStencilOp(s.get(RS_STENCILZFAIL)),
+                      DecodeStencilOp(s.get(RS_STENCILPASS)));
+  uint32_t bf_func = two_sided ? RS_CCW_STENCILFUNC : RS_STENCILFUNC;
+  g.StencilFuncSeparate(GL_BACK, DecodeCompare(s.get(bf_func)), ref, mask);
+  g.StencilOpSeparate(GL_BACK, DecodeStencilOp(s.get(two_sided ? RS_CCW_STENCILFAIL : RS_STENCILFAIL)),
+                      DecodeStencilOp(s.get(two_sided ? RS_CCW_STENCILZFAIL : RS_STENCILZFAIL)),
+                      DecodeStencilOp(s.get(two_sided ? RS_CCW_STENCILPASS : RS_STENCILPASS)));
+  g.StencilMaskSeparate(GL_FRONT_AND_BACK, s.get(RS_STENCILWRITEMASK));
+  if (s.get(RS_SCISSORTESTENABLE)) g.Enable(GL_SCISSOR_TEST);
+  else g.Disable(GL_SCISSOR_TEST);
+  // Depth bias: D3D9 gives it in normalized depth units; GL's units are 1/2^24 for D24.
+  float bias = s.get_float(RS_DEPTHBIAS), slope = s.get_float(RS_SLOPESCALEDEPTHBIAS);
+  if (bias != 0.0f || slope != 0.0f) {
+    g.Enable(GL_POLYGON_OFFSET_FILL);
+    g.PolygonOffset(slope, bias * float((1 << 24) - 1));
+  } else {
+    g.Disable(GL_POLYGON_OFFSET_FILL);
+  }
+  if (s.get(RS_SRGBWRITEENABLE)) g.Enable(GL_FRAMEBUFFER_SRGB);
+  else g.Disable(GL_FRAMEBUFFER_SRGB);
+  if (s.get(RS_DITHERENABLE)) g.Enable(GL_DITHER);
+  else g.Disable(GL_DITHER);
+  if (s.get(RS_MULTISAMPLEANTIALIAS)) g.Enable(GL_MULTISAMPLE);
+  else g.Disable(GL_MULTISAMPLE);
+  if (s.get(RS_ANTIALIASEDLINEENABLE)) g.Enable(GL_LINE_SMOOTH);
+  else g.Disable(GL_LINE_SMOOTH);
+  if (s.get(RS_MULTISAMPLEMASK) != 0xffffffffu) {
+    g.Enable(GL_SAMPLE_MASK);
+    g.SampleMaski(0, s.get(RS_MULTISAMPLEMASK));
+  } else {
+    g.Disable(GL_SAMPLE_MASK);
+  }
+}
+
+Image Renderer::read_target(uint32_t index) {
+  Texture* t = targets_.at(index);
+  if (!t) return {};
+  const Gl& g = gl();
+  g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  g.ReadBuffer(GL_COLOR_ATTACHMENT0 + index);
+  const FormatInfo& fi = decode_format(t->format());
+  Image out(t->width(), t->height(), fi.channels);
+  g.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  g.ReadPixels(0, 0, GLsizei(t->width()), GLsizei(t->height()), fi.format, GL_FLOAT, out.data.data());
+  return out;
+}
+
+}  // namespace rt

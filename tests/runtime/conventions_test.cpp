@@ -1,0 +1,85 @@
+// D3D9's conventions, probed pixel by pixel against values computed by hand from D3D9's rules.
+#include "render_fixture.h"
+
+namespace {
+
+using fx9_test::RenderTest;
+
+const char* kPrelude = R"(
+struct VSOut { float4 pos : POSITION; float2 uv : TEXCOORD0; };
+VSOut VS(float4 p : POSITION, float2 uv : TEXCOORD0) { VSOut o; o.pos = p; o.uv = uv; return o; }
+)";
+
+TEST_P(RenderTest, TopLeftPixelOfAn8x8TargetSamplesUv0_0625ThroughAD3D9Quad) {
+  auto e = effect(std::string(kPrelude) + R"(
+    float4 PS(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0, 1); }
+    technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  rt::Image img = render(*e, 8, 8);
+  // Pixel (i, j) of a W x H target: uv = ((i + 0.5) / W, (j + 0.5) / H). Vertically fx9 sits
+  // 1/128 pixel off (the fill-rule bias), which moves v by 1/(128 H): tolerance 1/(64 H).
+  const float kTie = 1.0f / (64 * 8);
+  EXPECT_FLOAT_EQ(img.at(0, 0, 0), 0.0625f);
+  EXPECT_NEAR(img.at(0, 0, 1), 0.0625f, kTie);
+  EXPECT_FLOAT_EQ(img.at(7, 0, 0), 0.9375f);
+  EXPECT_NEAR(img.at(0, 7, 1), 0.9375f, kTie);  // memory row 7 is the bottom row
+  EXPECT_FLOAT_EQ(img.at(3, 5, 0), 0.4375f);
+  EXPECT_NEAR(img.at(3, 5, 1), 0.6875f, kTie);
+}
+
+TEST_P(RenderTest, PassWithoutVertexShaderTakesPretransformedVertices) {
+  auto e = effect(R"(
+    float4 PS(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0, 1); }
+    technique T { pass P { VertexShader = NULL; PixelShader = compile ps_2_0 PS(); } })");
+  ASSERT_TRUE(e);
+  rt::Image img = render(*e, 8, 4);
+  const float kTie = 1.0f / (64 * 4);
+  EXPECT_FLOAT_EQ(img.at(0, 0, 0), 0.0625f);
+  EXPECT_NEAR(img.at(0, 0, 1), 0.125f, kTie);
+  EXPECT_FLOAT_EQ(img.at(7, 3, 0), 0.9375f);
+  EXPECT_NEAR(img.at(7, 3, 1), 0.875f, kTie);
+}
+
+TEST_P(RenderTest, ClipSpaceQuadKeepsD3D9sHalfTexelShift) {
+  auto e = effect(std::string(kPrelude) + R"(
+    float4 PS(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0, 1); }
+    technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  rt::Texture target(*device_, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, 8, 8);
+  ASSERT_EQ(renderer_->set_render_target(0, &target), "");
+  uint32_t passes;
+  ASSERT_TRUE(e->begin(&passes).ok);
+  ASSERT_TRUE(e->begin_pass(0).ok);
+  ASSERT_TRUE(e->draw_clip_quad().ok);
+  ASSERT_TRUE(e->end_pass().ok);
+  ASSERT_TRUE(e->end().ok);
+  rt::Image img = renderer_->read_target(0);
+  // D3D9 puts pixel centres on integer coordinates: a -1..1 quad samples pixel i at u = i / W,
+  // and covers every pixel (the top row lies on the quad's top edge: D3D9's top-left rule
+  // includes it).
+  const float kTie = 1.0f / (64 * 8);
+  for (uint32_t y = 0; y < 8; ++y)
+    for (uint32_t x = 0; x < 8; ++x) {
+      EXPECT_FLOAT_EQ(img.at(x, y, 3), 1.0f) << x << "," << y << " not covered";
+      EXPECT_NEAR(img.at(x, y, 0), x / 8.0f, 1e-6f);
+      EXPECT_NEAR(img.at(x, y, 1), y / 8.0f, kTie);
+    }
+}
+
+TEST_P(RenderTest, VposIsTheIntegerPixelAndRowZeroIsTheTop) {
+  auto e = effect(std::string(kPrelude) + R"(
+    float4 PS(float2 uv : TEXCOORD0, float2 pixel : VPOS) : COLOR { return float4(pixel, 0, 1); }
+    technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  rt::Image img = render(*e, 5, 3);
+  for (uint32_t y = 0; y < 3; ++y)
+    for (uint32_t x = 0; x < 5; ++x) {
+      EXPECT_FLOAT_EQ(img.at(x, y, 0), float(x));
+      EXPECT_FLOAT_EQ(img.at(x, y, 1), float(y));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Devices, RenderTest, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+                         fx9_test::device_name);
+
+}  // namespace
