@@ -1,5 +1,10 @@
 #include "fx/translator.h"
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <map>
 #include <mutex>
 
@@ -191,6 +196,80 @@ std::optional<ShaderChoice> choose_shader(const Effect& fx, const Pass& pass, co
   return choice;
 }
 
+std::optional<GlslOutput> compile_here(const StageSource& src, Stage stage, bool validate,
+                                      const std::vector<std::pair<std::string, uint32_t>>& units,
+                                      SourceLoc fallback, Diagnostics& diags) {
+  auto spirv = compile_hlsl_to_spirv(src, stage, validate, fallback, diags);
+  if (!spirv) return std::nullopt;
+  return spirv_to_glsl(std::move(*spirv), stage, units, fallback, diags);
+}
+
+// The same, in a forked child that sends its result back as JSON through a pipe.
+std::optional<GlslOutput> compile_in_child(const StageSource& src, Stage stage, bool validate,
+                                           const std::vector<std::pair<std::string, uint32_t>>& units,
+                                           SourceLoc fallback, Diagnostics& diags) {
+  int fds[2];
+  if (pipe(fds) != 0) return compile_here(src, stage, validate, units, fallback, diags);
+  pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    return compile_here(src, stage, validate, units, fallback, diags);
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    alarm(60);  // a compiler that hangs is killed like one that crashes
+    Diagnostics local;
+    auto out = compile_here(src, stage, validate, units, fallback, local);
+    nlohmann::json j;
+    j["ok"] = out.has_value();
+    if (out) {
+      j["glsl"] = out->glsl;
+      j["reflection"] = out->reflection;
+    }
+    j["diagnostics"] = nlohmann::json::array();
+    for (const Diagnostic& d : local.list())
+      j["diagnostics"].push_back({int(d.severity), d.loc.file, d.loc.line, d.loc.col, d.message});
+    std::string text = j.dump();
+    const char* p = text.data();
+    size_t left = text.size();
+    while (left > 0) {
+      ssize_t n = write(fds[1], p, left);
+      if (n <= 0) break;
+      p += n;
+      left -= size_t(n);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string text;
+  char buf[65536];
+  for (;;) {
+    ssize_t n = read(fds[0], buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    text.append(buf, size_t(n));
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || j.is_discarded()) {
+    std::string how = WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : "";
+    diags.error(fallback, "the HLSL compiler (glslang) crashed on this shader" + how +
+                              "; look for malformed expressions in the functions this pass compiles");
+    return std::nullopt;
+  }
+  for (const auto& d : j.at("diagnostics"))
+    diags.add({Severity(d.at(0).get<int>()), SourceLoc{d.at(1), d.at(2), d.at(3)}, d.at(4)});
+  if (!j.at("ok").get<bool>()) return std::nullopt;
+  GlslOutput out;
+  out.glsl = j.at("glsl");
+  out.reflection = j.at("reflection").get<StageReflection>();
+  return out;
+}
+
 std::optional<StageProgram> compile_stage(const Effect& fx, const StageRequest& req,
                                           const TranslateOptions& opt,
                                           const std::vector<std::pair<std::string, uint32_t>>& units,
@@ -220,9 +299,9 @@ std::optional<StageProgram> compile_stage(const Effect& fx, const StageRequest& 
     ++c.misses;
   }
   Diagnostics local;
-  auto spirv = compile_hlsl_to_spirv(*src, req.stage, opt.validate_spirv, fallback, local);
-  std::optional<GlslOutput> glsl;
-  if (spirv) glsl = spirv_to_glsl(std::move(*spirv), req.stage, units, fallback, local);
+  std::optional<GlslOutput> glsl = opt.isolate_compiler
+                                       ? compile_in_child(*src, req.stage, opt.validate_spirv, units, fallback, local)
+                                       : compile_here(*src, req.stage, opt.validate_spirv, units, fallback, local);
   diags.append(local);
   if (!glsl) return std::nullopt;
   p.glsl = std::move(glsl->glsl);

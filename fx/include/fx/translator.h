@@ -30,6 +30,10 @@ struct TranslateOptions {
   bool validate_spirv = true;
   // Use the in-process cache of compiled stages.
   bool use_cache = true;
+  // Run glslang and SPIRV-Cross in a forked child process: glslang crashes on some malformed
+  // HLSL (a null dereference on `a + ++++ b`, found by the fuzzer), and a crash there must
+  // become a located error, not take the host down. Costs a fork per uncached stage.
+  bool isolate_compiler = true;
   // Values of parameters that select shader-array elements (VertexShader = (vs[i])); when it
   // returns nullopt, the parameter's initializer is used.
   std::function<std::optional<double>(const std::string& name)> parameter_value;
