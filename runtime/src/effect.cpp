@@ -969,7 +969,35 @@ void Effect::bind_samplers() {
 Status Effect::draw_quad() { return draw(false); }
 Status Effect::draw_clip_quad() { return draw(true); }
 
+bool Effect::pass_has_generated_vertex_stage() const {
+  const Impl::GlPass& gp = impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
+                                         size_t(current_pass_)];
+  return gp.current && gp.current->source->generated_vertex;
+}
+
 Status Effect::draw(bool clip_space) {
+  if (!in_pass_) return Status::fail("draw: invalid call outside BeginPass/EndPass");
+  const Viewport& vp = renderer_.viewport();
+  float W = float(std::max(1u, vp.width)), H = float(std::max(1u, vp.height));
+  bool pretransformed = pass_has_generated_vertex_stage();
+  Vertex v[4];
+  const float uv[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};  // a clockwise strip, as D3D9 front faces
+  for (int i = 0; i < 4; ++i) {
+    float u = uv[i][0], t = uv[i][1];
+    if (pretransformed) {
+      // XYZRHW: D3D9 apps place the quad's corners at -0.5 and W - 0.5 for texel-exact mapping.
+      v[i] = {clip_space ? u * W : u * W - 0.5f, clip_space ? t * H : t * H - 0.5f, 0, 1, u, t};
+    } else if (clip_space) {
+      v[i] = {u * 2 - 1, 1 - t * 2, 0, 1, u, t};
+    } else {
+      // The same corners in clip space: half a pixel up and left of -1..1.
+      v[i] = {u * 2 - 1 - 1 / W, 1 - t * 2 + 1 / H, 0, 1, u, t};
+    }
+  }
+  return draw_vertices(v, 4, true);
+}
+
+Status Effect::draw_vertices(const Vertex* vertices, size_t count, bool strip) {
   if (!in_pass_) return Status::fail("draw: invalid call outside BeginPass/EndPass");
   const Gl& g = renderer_.gl();
   Impl::GlPass& gp = impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] + size_t(current_pass_)];
@@ -995,40 +1023,23 @@ Status Effect::draw(bool clip_space) {
     g.BindBufferBase(GL_UNIFORM_BUFFER, GLuint(stage), impl_->ubo[stage]);
   }
   bind_samplers();
-  // Four vertices: position (x, y, z, w) and uv, as a triangle strip.
-  float v[4][6];
-  const float uv[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
-  for (int i = 0; i < 4; ++i) {
-    float u = uv[i][0], t = uv[i][1];
-    if (prog.source->generated_vertex) {
-      float x = clip_space ? u * W : u * W - 0.5f, y = clip_space ? t * H : t * H - 0.5f;
-      v[i][0] = x, v[i][1] = y, v[i][2] = 0, v[i][3] = 1;  // XYZRHW
-    } else if (clip_space) {
-      v[i][0] = u * 2 - 1, v[i][1] = 1 - t * 2, v[i][2] = 0, v[i][3] = 1;
-    } else {
-      // Screen corners -0.5 and W - 0.5 (D3D9 pixel centres are integers) in clip space.
-      v[i][0] = (u * W - 0.5f) * 2 / W - 1 + 1 / W, v[i][1] = 1 - (t * H - 0.5f) * 2 / H - 1 / H;
-      v[i][0] = u * 2 - 1 - 1 / W, v[i][1] = 1 - t * 2 + 1 / H;
-      v[i][2] = 0, v[i][3] = 1;
-    }
-    v[i][4] = u, v[i][5] = t;
-  }
   g.BindVertexArray(renderer_.quad_vao());
   g.BindBuffer(GL_ARRAY_BUFFER, renderer_.quad_vbo());
-  g.BufferSubData(GL_ARRAY_BUFFER, 0, sizeof v, v);
+  g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * sizeof(Vertex)), vertices, GL_STREAM_DRAW);
   for (const fx::StageInput& in : prog.source->vertex.reflection.inputs) {
     GLuint loc = in.location;
     if (in.semantic == "POSITION0" || in.semantic == "TEXCOORD0") {
       g.EnableVertexAttribArray(loc);
       bool pos = in.semantic == "POSITION0";
-      g.VertexAttribPointer(loc, pos ? 4 : 2, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+      g.VertexAttribPointer(loc, pos ? 4 : 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                             reinterpret_cast<const void*>(pos ? 0 : 4 * sizeof(float)));
     } else {
+      // Streams the quad does not carry read D3D9's default (0, 0, 0, 1).
       g.DisableVertexAttribArray(loc);
       g.VertexAttrib4f(loc, 0, 0, 0, 1);
     }
   }
-  g.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  g.DrawArrays(strip ? GL_TRIANGLE_STRIP : GL_TRIANGLES, 0, GLsizei(count));
   for (const fx::StageInput& in : prog.source->vertex.reflection.inputs) g.DisableVertexAttribArray(in.location);
   g.BindVertexArray(0);
   std::string err = take_gl_errors(g);

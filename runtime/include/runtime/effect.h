@@ -97,6 +97,12 @@ class Effect {
   // A clip-space quad (-1..1, uv 0..1) exactly as a D3D9 app sending those vertices gets it,
   // half-texel shift included.
   Status draw_clip_quad();
+  // DrawPrimitiveUP: user vertices with a position (clip space for shader vertex stages,
+  // XYZRHW screen pixels for passes without one) and a TEXCOORD0; a list or strip of triangles.
+  struct Vertex {
+    float x, y, z, w, u, v;
+  };
+  Status draw_vertices(const Vertex* vertices, size_t count, bool strip);
 
   // ---- parameters ----
   size_t parameter_count() const { return top_level_.size(); }
@@ -158,6 +164,7 @@ class Effect {
   void fill_block(const fx::StageReflection& r, std::vector<uint8_t>& block) const;
   void bind_samplers();
   Status draw(bool clip_space);
+  bool pass_has_generated_vertex_stage() const;
   Renderer& renderer_;
   std::unique_ptr<fx::CompiledEffect> compiled_;
   std::unique_ptr<Impl> impl_;
