@@ -14,18 +14,7 @@ float harrisK
 float cornerThreshold
 <
     string UIName = "Threshold on c";
-> = 1e-6;
-
-texture responseImage;
-sampler responseSampler = sampler_state
-{
-    Texture = <responseImage>;
-    MipFilter = NONE;
-    MinFilter = POINT;
-    MagFilter = POINT;
-    AddressU = CLAMP;
-    AddressV = CLAMP;
-};
+> = 5e-6;
 
 PS_OUTPUT_STD ps_cornerness(VS_OUTPUT_STD vertexOutput, uniform float k)
 {
@@ -39,12 +28,13 @@ PS_OUTPUT_STD ps_cornerness(VS_OUTPUT_STD vertexOutput, uniform float k)
 }
 
 // Non-maximal suppression in a circular window of radius 2 (the thesis used a rectangle; a
-// circle treats every direction alike). Corners come out as 1, everything else as 0.
+// circle treats every direction alike) over the cornerness image bound as inputImage.
+// Corners come out as 1, everything else as 0.
 PS_OUTPUT_STD ps_nonMaximalSuppression(VS_OUTPUT_STD vertexOutput, uniform float threshold)
 {
     PS_OUTPUT_STD pixelOutput;
     float2 uv = vertexOutput.texelCoordinate;
-    float centre = tex2D(responseSampler, uv).r;
+    float centre = tex2D(clampSampler0, uv).r;
     bool isCorner = centre > threshold;
     for (int y = -2; y <= 2; y++)
     {
@@ -52,7 +42,7 @@ PS_OUTPUT_STD ps_nonMaximalSuppression(VS_OUTPUT_STD vertexOutput, uniform float
         {
             if ((x != 0 || y != 0) && x * x + y * y <= 5)
             {
-                float neighbour = tex2D(responseSampler, uv + float2(x, y) * texelSize).r;
+                float neighbour = tex2D(clampSampler0, uv + float2(x, y) * texelSize).r;
                 // Ties go to the top-left so a plateau keeps exactly one corner.
                 bool beats = (y < 0 || (y == 0 && x < 0)) ? neighbour >= centre : neighbour > centre;
                 isCorner = isCorner && !beats;

@@ -23,6 +23,7 @@ void add_effect_args(CLI::App& cmd, EffectArgs& args);
 // Each returns the process exit code: 0 success, 1 the effect has errors, 2 bad usage or I/O.
 void register_translate(CLI::App& app, int& exit_code);
 void register_check(CLI::App& app, int& exit_code);
+void register_run(CLI::App& app, int& exit_code);
 
 // Writes `data` to `path` through a temporary file and a rename, so a failed run never leaves
 // a half-written file. Returns false (with errno set) on failure.

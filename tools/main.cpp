@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   fx9_tools::register_translate(app, exit_code);
   fx9_tools::register_check(app, exit_code);
+  fx9_tools::register_run(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,234 @@
+// fx9 run: renders one technique (or a chain of them) to an image file.
+//   fx9 run effects/grey.fx -t aLive_GreyConversion --tex inputImage=in.png -o grey.png
+//   fx9 run effects/gaussian.fx -t aLive_HorizontalConvolution -t aLive_VerticalConvolution
+//       --tex inputImage=in.png --format R32F -o blurred.pfm --time
+// With several -t, each technique reads the previous one's output through --chain-texture.
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "runtime/effect.h"
+#include "runtime/image.h"
+
+namespace fx9_tools {
+
+namespace {
+
+struct RunArgs {
+  EffectArgs effect;
+  std::vector<std::string> techniques;
+  std::vector<std::string> textures;  // NAME=path
+  std::vector<std::string> sets;      // NAME=VALUE
+  std::string output;
+  std::string size;
+  std::string format = "A8R8G8B8";
+  std::string device = "osmesa";
+  std::string chain_texture = "inputImage";
+  bool time = false;
+  int repeat = 20;
+};
+
+bool split(const std::string& s, std::string& name, std::string& value) {
+  size_t eq = s.find('=');
+  if (eq == std::string::npos || eq == 0) return false;
+  name = s.substr(0, eq);
+  value = s.substr(eq + 1);
+  return true;
+}
+
+// "1", "0.5,0.25", "true": what --set accepts.
+bool parse_numbers(const std::string& text, std::vector<float>& out) {
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item == "true" || item == "TRUE") {
+      out.push_back(1);
+      continue;
+    }
+    if (item == "false" || item == "FALSE") {
+      out.push_back(0);
+      continue;
+    }
+    char* end = nullptr;
+    float v = std::strtof(item.c_str(), &end);
+    if (item.empty() || *end != '\0') return false;
+    out.push_back(v);
+  }
+  return !out.empty();
+}
+
+int fail(const std::string& message) {
+  std::cerr << "fx9: error: " << message << "\n";
+  return 1;
+}
+
+int run(const RunArgs& a) {
+  rt::DeviceKind kind;
+  if (!rt::parse_device_kind(a.device, kind)) return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
+  rt::Format format;
+  if (!rt::parse_format(a.format, format))
+    return fail("unknown format '" + a.format + "' (expected A8R8G8B8, X8R8G8B8, L8, R32F, G32R32F, A16B16G16R16F or A32B32G32R32F)");
+  // Everything that can fail on the user's input is checked before anything is written.
+  std::vector<std::pair<std::string, rt::Image>> images;
+  for (const std::string& t : a.textures) {
+    std::string name, path;
+    if (!split(t, name, path)) return fail("--tex takes NAME=image, got '" + t + "'");
+    rt::Image img;
+    std::string err = rt::read_image(path, img);
+    if (!err.empty()) return fail(err);
+    images.push_back({name, std::move(img)});
+  }
+  uint32_t width = 0, height = 0;
+  if (!a.size.empty()) {
+    unsigned w = 0, h = 0;
+    char x = 0;
+    std::istringstream ss(a.size);
+    if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || w == 0 || h == 0 || w > 16384 || h > 16384)
+      return fail("--size takes WxH, got '" + a.size + "'");
+    width = w;
+    height = h;
+  } else if (!images.empty()) {
+    width = images[0].second.width;
+    height = images[0].second.height;
+  } else {
+    return fail("give --size WxH or an input texture with --tex");
+  }
+  std::string error;
+  auto device = rt::create_device(kind, error);
+  if (!device) return fail("cannot create the " + a.device + " device: " + error);
+  rt::Renderer renderer(*device);
+  fx::CompileOptions options;
+  options.preprocess.include_dirs = a.effect.include_dirs;
+  for (const std::string& d : a.effect.defines) options.preprocess.defines.push_back(fx::parse_define(d));
+  std::string diagnostics;
+  auto effect = rt::Effect::create_from_file(renderer, a.effect.file, options, diagnostics);
+  std::cerr << diagnostics;
+  if (!effect) return 1;
+  std::vector<rt::Handle> techniques;
+  for (const std::string& t : a.techniques) {
+    rt::Handle h = effect->technique_by_name(t);
+    if (h == rt::kNoHandle) return fail("no technique named '" + t + "' in " + a.effect.file);
+    techniques.push_back(h);
+  }
+  if (techniques.empty()) {
+    rt::Handle h = effect->find_next_valid_technique();
+    if (h == rt::kNoHandle) return fail("no valid technique in " + a.effect.file);
+    techniques.push_back(h);
+  }
+  for (rt::Handle t : techniques) {
+    rt::Status s = effect->validate_technique(t);
+    if (!s) return fail(s.message);
+  }
+  std::vector<std::unique_ptr<rt::Texture>> owned;
+  for (auto& [name, img] : images) {
+    rt::Handle h = effect->parameter_by_name(rt::kNoHandle, name);
+    if (h == rt::kNoHandle) return fail("no parameter named '" + name + "' (from --tex)");
+    owned.push_back(std::make_unique<rt::Texture>(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, img.width, img.height));
+    std::string err = owned.back()->upload(img.with_channels(4));
+    if (!err.empty()) return fail(name + ": " + err);
+    rt::Status s = effect->set_texture(h, owned.back().get());
+    if (!s) return fail("--tex " + name + ": " + s.message);
+  }
+  for (const std::string& set : a.sets) {
+    std::string name, value;
+    if (!split(set, name, value)) return fail("--set takes NAME=VALUE, got '" + set + "'");
+    rt::Handle h = effect->parameter_by_name(rt::kNoHandle, name);
+    if (h == rt::kNoHandle) return fail("no parameter named '" + name + "' (from --set)");
+    auto desc = effect->describe(h);
+    rt::Status s;
+    if (desc->type == "string") {
+      s = effect->set_string(h, value);
+    } else {
+      std::vector<float> nums;
+      if (!parse_numbers(value, nums)) return fail("--set " + name + ": '" + value + "' is not a number or a comma-separated list");
+      s = effect->set_float_array(h, nums.data(), nums.size());
+    }
+    if (!s) return fail("--set " + name + ": " + s.message);
+  }
+  // Ping-pong targets: technique i renders into targets[i % 2] and reads the other.
+  rt::Texture targets[2] = {rt::Texture(*device, rt::TextureType::Tex2D, format, width, height),
+                            rt::Texture(*device, rt::TextureType::Tex2D, format, width, height)};
+  rt::Handle chain = effect->parameter_by_name(rt::kNoHandle, a.chain_texture);
+  if (techniques.size() > 1 && chain == rt::kNoHandle)
+    return fail("chaining techniques needs a texture parameter '" + a.chain_texture + "' (see --chain-texture)");
+  effect->set_timing(a.time);
+  auto render_all = [&]() -> std::string {
+    for (size_t i = 0; i < techniques.size(); ++i) {
+      rt::Texture& out = targets[i % 2];
+      if (i > 0) {
+        rt::Status s = effect->set_texture(chain, &targets[(i - 1) % 2]);
+        if (!s) return s.message;
+      }
+      std::string err = renderer.set_render_target(0, &out);
+      if (err.empty()) err = renderer.check_framebuffer();
+      if (!err.empty()) return err;
+      renderer.clear(rt::kClearTarget, 0, 1.0f, 0);
+      (void)effect->set_technique(techniques[i]);
+      uint32_t passes = 0;
+      rt::Status s = effect->begin(&passes);
+      for (uint32_t p = 0; s && p < passes; ++p) {
+        s = effect->begin_pass(p);
+        if (s) s = effect->draw_quad();
+        if (s) s = effect->end_pass();
+      }
+      if (s) s = effect->end();
+      if (!s) return s.message;
+    }
+    return "";
+  };
+  std::string err = render_all();
+  if (!err.empty()) return fail(err);
+  if (a.time) {
+    // Warm-up done above (llvmpipe compiles shaders on first use); now measured repeats.
+    (void)effect->take_timings();
+    std::vector<double> wall;
+    std::map<std::string, std::vector<double>> per_pass;
+    for (int r = 0; r < a.repeat; ++r) {
+      auto t0 = std::chrono::steady_clock::now();
+      err = render_all();
+      if (!err.empty()) return fail(err);
+      (void)renderer.read_target(0);  // waits for the GPU
+      wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      for (const rt::PassTiming& t : effect->take_timings()) per_pass[t.technique + "/" + t.pass].push_back(t.milliseconds);
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    std::cerr << "fx9: " << device->description() << "\n";
+    for (auto& [name, times] : per_pass) std::cerr << "  " << name << ": " << median(times) << " ms GPU (median of " << times.size() << ")\n";
+    double w = median(wall);
+    std::cerr << "  total: " << w << " ms per frame, " << 1000.0 / w << " fps (wall clock incl. readback, " << width << "x" << height << ")\n";
+  }
+  // The last technique's target holds the result.
+  rt::Image result = renderer.read_target(0);
+  err = rt::write_image(a.output, result.channels == 2 ? result.with_channels(3) : result);
+  if (!err.empty()) return fail(err);
+  return 0;
+}
+
+}  // namespace
+
+void register_run(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "render a technique (or a chain of techniques) to an image");
+  cmd->add_option("effect", args->effect.file, "effect file (.fx)")->required();
+  cmd->add_option("-D,--define", args->effect.defines, "define a macro: NAME or NAME=VALUE")->take_all();
+  cmd->add_option("-I,--include", args->effect.include_dirs, "add a directory for #include")->take_all();
+  cmd->add_option("-t,--technique", args->techniques, "technique to run; repeat to chain")->take_all();
+  cmd->add_option("--tex", args->textures, "bind an image to a texture parameter: NAME=image.png")->take_all();
+  cmd->add_option("--set", args->sets, "set a parameter: NAME=VALUE or NAME=v1,v2,...")->take_all();
+  cmd->add_option("-o,--output", args->output, "output image (.png, .pgm, .ppm, .pfm)")->required();
+  cmd->add_option("--size", args->size, "render target size WxH (default: the first --tex image's)");
+  cmd->add_option("--format", args->format, "render target format (D3DFMT name)");
+  cmd->add_option("--device", args->device, "osmesa (default) or egl");
+  cmd->add_option("--chain-texture", args->chain_texture, "texture parameter a chained technique reads");
+  cmd->add_flag("--time", args->time, "print GPU time per pass (GL timer queries) and frame rate");
+  cmd->add_option("--repeat", args->repeat, "frames measured with --time")->check(CLI::Range(1, 100000));
+  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+}
+
+}  // namespace fx9_tools
