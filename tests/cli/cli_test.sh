@@ -62,5 +62,32 @@ check "-D defines reach #if" test $? -eq 0
 "$fx9" frobnicate >/dev/null 2>&1
 check "an unknown subcommand exits 2" test $? -eq 2
 
+# fx9 run: renders, and on any bad input exits 1 and writes nothing.
+"$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg -o "$tmp/grey.png" 2>"$tmp/err"
+check "run exits 0" test $? -eq 0
+check "run writes the image" test -s "$tmp/grey.png"
+"$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg --size 32x16 -o "$tmp/small.pfm" --format R32F 2>/dev/null
+check "run --size/--format" test "$(head -c 2 "$tmp/small.pfm")" = "Pf"
+"$fx9" run effects/grey.fx --tex nosuch=data/left01.jpg -o "$tmp/x1.png" 2>"$tmp/err"
+check "run: unknown parameter exits 1" test $? -eq 1
+check "run: unknown parameter is named" grep -q "no parameter named 'nosuch'" "$tmp/err"
+"$fx9" run effects/grey.fx --tex inputImage=no/such.png -o "$tmp/x2.png" 2>"$tmp/err"
+check "run: unreadable image exits 1" test $? -eq 1
+check "run: unreadable image is named" grep -q "cannot open 'no/such.png'" "$tmp/err"
+"$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg --set imageSize=abc -o "$tmp/x3.png" 2>"$tmp/err"
+check "run: a bad value exits 1" test $? -eq 1
+"$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg --set inputImage=1 -o "$tmp/x4.png" 2>"$tmp/err"
+check "run: a value for a texture is refused" grep -q "not a numeric value" "$tmp/err"
+"$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg -t Nope -o "$tmp/x5.png" 2>"$tmp/err"
+check "run: unknown technique is named" grep -q "no technique named 'Nope'" "$tmp/err"
+"$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg --format Q8 -o "$tmp/x6.png" 2>"$tmp/err"
+check "run: unknown format is named" grep -q "unknown format 'Q8'" "$tmp/err"
+"$fx9" run tests/fx/errors/hlsl_wrong_call.fx --size 4x4 -o "$tmp/x7.png" 2>"$tmp/err"
+check "run: effect errors are located" grep -q "hlsl_wrong_call.fx:5:27: error" "$tmp/err"
+check "run: nothing written on failure" test ! -e "$tmp/x1.png" -a ! -e "$tmp/x2.png" -a ! -e "$tmp/x3.png" -a ! -e "$tmp/x4.png" -a ! -e "$tmp/x5.png" -a ! -e "$tmp/x6.png" -a ! -e "$tmp/x7.png"
+"$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg --device egl -o "$tmp/egl.png" 2>"$tmp/err"
+check "run --device egl" test -s "$tmp/egl.png"
+check "osmesa and egl agree" cmp -s "$tmp/grey.png" "$tmp/egl.png"
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0

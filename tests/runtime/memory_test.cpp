@@ -1,0 +1,64 @@
+// 10,000 passes hold memory flat (ASan builds check leaks with LeakSanitizer instead: their
+// quarantine makes resident size meaningless).
+#include <fstream>
+
+#include "render_fixture.h"
+
+namespace {
+
+class Memory : public fx9_test::RenderTest {};
+
+size_t resident_bytes() {
+  std::ifstream in("/proc/self/statm");
+  size_t total = 0, resident = 0;
+  in >> total >> resident;
+  return resident * 4096;
+}
+
+TEST_P(Memory, TenThousandPassesHoldMemoryFlat) {
+  auto e = effect(R"(
+float gain = 0.5;
+texture tex;
+sampler s = sampler_state { Texture = <tex>; MinFilter = LINEAR; MagFilter = LINEAR; };
+struct VSOut { float4 pos : POSITION; float2 uv : TEXCOORD0; };
+VSOut VS(float4 p : POSITION, float2 uv : TEXCOORD0) { VSOut o; o.pos = p; o.uv = uv; return o; }
+float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv) * gain; }
+technique T { pass P { AlphaBlendEnable = TRUE; SrcBlend = ONE; DestBlend = ONE;
+                       VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  rt::Texture tex(*device_, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, 4, 4);
+  rt::Texture target(*device_, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, 4, 4);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "tex"), &tex).ok);
+  ASSERT_EQ(renderer_->set_render_target(0, &target), "");
+  rt::Handle gain = e->parameter_by_name(rt::kNoHandle, "gain");
+  auto passes = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      uint32_t count;
+      ASSERT_TRUE(e->begin(&count).ok);
+      ASSERT_TRUE(e->set_float(gain, float(i % 7) / 7).ok);
+      ASSERT_TRUE(e->begin_pass(0).ok);
+      ASSERT_TRUE(e->draw_quad().ok);
+      ASSERT_TRUE(e->end_pass().ok);
+      ASSERT_TRUE(e->end().ok);
+    }
+    (void)renderer_->read_target(0);
+  };
+  // Warm-up: shader compilation, driver caches, and one full batch so llvmpipe's buffer pools
+  // (it keeps orphaned uniform and vertex storage until the queued draws retire) reach their
+  // high-water mark.
+  passes(10000);
+  size_t before = resident_bytes();
+  passes(10000);
+  size_t after = resident_bytes();
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "resident size is not meaningful under ASan; LeakSanitizer checks leaks";
+#else
+  // A leak of even 100 bytes per pass would show as 1 MB; allow 2 MB of allocator noise.
+  EXPECT_LT(after, before + (2u << 20)) << "resident " << before << " -> " << after << " bytes";
+#endif
+}
+
+INSTANTIATE_TEST_SUITE_P(Devices, Memory, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+                         fx9_test::device_name);
+
+}  // namespace
