@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "runtime/chain.h"
 #include "runtime/effect.h"
 #include "runtime/image.h"
 
@@ -148,22 +149,20 @@ int run(const RunArgs& a) {
     }
     if (!s) return fail("--set " + name + ": " + s.message);
   }
-  // Ping-pong targets: technique i renders into targets[i % 2] and reads the other.
-  rt::Texture targets[2] = {rt::Texture(*device, rt::TextureType::Tex2D, format, width, height),
-                            rt::Texture(*device, rt::TextureType::Tex2D, format, width, height)};
+  // Ping-pong targets: each technique renders into write() and the next one reads it.
+  rt::PingPong targets(*device, format, width, height);
   rt::Handle chain = effect->parameter_by_name(rt::kNoHandle, a.chain_texture);
   if (techniques.size() > 1 && chain == rt::kNoHandle)
     return fail("chaining techniques needs a texture parameter '" + a.chain_texture + "' (see --chain-texture)");
   effect->set_timing(a.time);
   auto render_all = [&]() -> std::string {
     for (size_t i = 0; i < techniques.size(); ++i) {
-      rt::Texture& out = targets[i % 2];
       if (i > 0) {
-        rt::Status s = effect->set_texture(chain, &targets[(i - 1) % 2]);
+        targets.swap();
+        rt::Status s = effect->set_texture(chain, &targets.read());
         if (!s) return s.message;
       }
-      std::string err = renderer.set_render_target(0, &out);
-      if (err.empty()) err = renderer.check_framebuffer();
+      std::string err = targets.bind(renderer);
       if (!err.empty()) return err;
       renderer.clear(rt::kClearTarget, 0, 1.0f, 0);
       (void)effect->set_technique(techniques[i]);

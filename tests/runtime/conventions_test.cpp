@@ -79,6 +79,45 @@ TEST_P(RenderTest, VposIsTheIntegerPixelAndRowZeroIsTheTop) {
     }
 }
 
+TEST_P(RenderTest, ClipDepthRangeIsZeroToOne) {
+  // D3D9 clips z outside [0, w]; GL's default would keep z = -0.5 (its range is [-w, w]).
+  auto e = effect(R"(
+float z;
+float4 VS(float4 p : POSITION, uniform float depth) : POSITION { return float4(p.xy, depth, 1); }
+float4 PS() : COLOR { return float4(1, 1, 1, 1); }
+technique T { pass P { ZEnable = FALSE; VertexShader = compile vs_3_0 VS(z); PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  rt::Handle z = e->parameter_by_name(rt::kNoHandle, "z");
+  for (float depth : {-0.5f, 0.0f, 0.5f, 1.0f, 1.5f}) {
+    ASSERT_TRUE(e->set_float(z, depth).ok);
+    rt::Image img = render(*e, 2, 2);
+    bool drawn = img.at(0, 0, 0) == 1.0f;
+    EXPECT_EQ(drawn, depth >= 0.0f && depth <= 1.0f) << "z = " << depth;
+  }
+}
+
+TEST_P(RenderTest, CubeTexturesSampleTheFaceD3D9Names) {
+  auto e = effect(R"(
+textureCUBE env;
+samplerCUBE s = sampler_state { Texture = <env>; };
+float3 dir;
+float4 PS() : COLOR { return texCUBE(s, dir); }
+technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  rt::Texture cube(*device_, rt::TextureType::Cube, rt::Format::A32B32G32R32F, 1, 1);
+  // D3DCUBEMAP_FACE order +X, -X, +Y, -Y, +Z, -Z: face f holds the value f / 8.
+  for (uint32_t f = 0; f < 6; ++f) {
+    rt::Image face(1, 1, 4, float(f) / 8);
+    ASSERT_EQ(cube.upload(face, 0, f), "");
+  }
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "env"), &cube).ok);
+  const std::array<float, 4> dirs[6] = {{1, 0, 0, 0}, {-1, 0, 0, 0}, {0, 1, 0, 0}, {0, -1, 0, 0}, {0, 0, 1, 0}, {0, 0, -1, 0}};
+  for (uint32_t f = 0; f < 6; ++f) {
+    ASSERT_TRUE(e->set_vector(e->parameter_by_name(rt::kNoHandle, "dir"), dirs[f]).ok);
+    EXPECT_FLOAT_EQ(render(*e, 1, 1).at(0, 0, 0), float(f) / 8) << "face " << f;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Devices, RenderTest, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
 
