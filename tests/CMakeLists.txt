@@ -44,3 +44,7 @@ add_executable(runtime_tests
 target_link_libraries(runtime_tests PRIVATE runtime fx9_render_support fx9_test_support fx9_warnings GTest::gtest_main)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime
   ENVIRONMENT "LP_NUM_THREADS=2;FX9_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
+
+add_executable(hostmath_tests hostmath/d3dx_test.cpp)
+target_link_libraries(hostmath_tests PRIVATE hostmath fx9_warnings GTest::gtest_main)
+gtest_discover_tests(hostmath_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hostmath)
