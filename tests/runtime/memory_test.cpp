@@ -51,6 +51,8 @@ technique T { pass P { AlphaBlendEnable = TRUE; SrcBlend = ONE; DestBlend = ONE;
   passes(10000);
   size_t after = resident_bytes();
 #if defined(__SANITIZE_ADDRESS__)
+  (void)before;
+  (void)after;
   GTEST_SKIP() << "resident size is not meaningful under ASan; LeakSanitizer checks leaks";
 #else
   // A leak of even 100 bytes per pass would show as 1 MB; allow 2 MB of allocator noise.
