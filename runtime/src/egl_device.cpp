@@ -17,7 +17,9 @@ class EglDevice final : public Device {
     if (display_ != EGL_NO_DISPLAY) {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-      eglTerminate(display_);
+      // No eglTerminate: the display is a per-process singleton that other devices may still
+      // use, and terminating it unloads Mesa's driver (whose own allocations then show up as
+      // unattributable leaks under LeakSanitizer).
     }
   }
 
