@@ -315,6 +315,24 @@ std::optional<StageProgram> compile_stage(const Effect& fx, const StageRequest& 
   return p;
 }
 
+// The profile and function a `compile` names; validate_effect has checked both, so failure
+// here means the effect was not validated.
+bool resolve_compile(const Effect& fx, const Expr& compile, Profile& profile, const Function*& fn,
+                     Diagnostics& diags) {
+  auto p = parse_profile(compile.text);
+  if (!p) {
+    diags.error(compile.loc, "unknown shader profile '" + compile.text + "'");
+    return false;
+  }
+  profile = *p;
+  fn = compile_target(fx, compile);
+  if (!fn) {
+    diags.error(compile.name_loc, "unknown function '" + compile.name + "'");
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 CacheStats translation_cache_stats() {
@@ -355,11 +373,12 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
   PassProgram out;
   out.technique = tech.name;
   out.pass = pass.name;
-  const Function* ps_fn = compile_target(fx, *ps->compile);
-  if (!ps_fn) {
-    diags.error(ps->compile->name_loc, "unknown function '" + ps->compile->name + "'");
-    return std::nullopt;
-  }
+  StageRequest preq;
+  preq.stage = Stage::Pixel;
+  preq.compile = ps->compile;
+  preq.pass_loc = pass.loc;
+  const Function* ps_fn = nullptr;
+  if (!resolve_compile(fx, *ps->compile, preq.profile, ps_fn, diags)) return std::nullopt;
   std::vector<InterfaceLeaf> ps_inputs;
   if (!entry_interface(fx, *ps_fn, false, ps_inputs, diags)) return std::nullopt;
 
@@ -369,17 +388,8 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
   std::set<std::string> vs_outputs;
   if (vs->compile) {
     vreq.compile = vs->compile;
-    auto profile = parse_profile(vs->compile->text);
-    if (!profile) {
-      diags.error(vs->compile->loc, "unknown shader profile '" + vs->compile->text + "'");
-      return std::nullopt;
-    }
-    vreq.profile = *profile;
-    const Function* vs_fn = compile_target(fx, *vs->compile);
-    if (!vs_fn) {
-      diags.error(vs->compile->name_loc, "unknown function '" + vs->compile->name + "'");
-      return std::nullopt;
-    }
+    const Function* vs_fn = nullptr;
+    if (!resolve_compile(fx, *vs->compile, vreq.profile, vs_fn, diags)) return std::nullopt;
     std::vector<InterfaceLeaf> vs_out;
     if (!entry_interface(fx, *vs_fn, true, vs_out, diags)) return std::nullopt;
     for (const InterfaceLeaf& l : vs_out) vs_outputs.insert(l.semantic);
@@ -393,16 +403,6 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
       vs_outputs.insert(l.semantic);
     }
   }
-  StageRequest preq;
-  preq.stage = Stage::Pixel;
-  preq.compile = ps->compile;
-  preq.pass_loc = pass.loc;
-  auto pprofile = parse_profile(ps->compile->text);
-  if (!pprofile) {
-    diags.error(ps->compile->loc, "unknown shader profile '" + ps->compile->text + "'");
-    return std::nullopt;
-  }
-  preq.profile = *pprofile;
   preq.available_varyings = vs_outputs;
 
   auto vprog = compile_stage(fx, vreq, opt, units, diags);

@@ -119,33 +119,29 @@ Effect::~Effect() {
   for (auto& q : impl_->queries) g.DeleteQueries(1, &q.first);
 }
 
+// Shared by both constructors: takes the compile result, sets up GL objects; false with
+// `errors` when the effect cannot be used.
+bool Effect::adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& errors) {
+  compiled_ = std::move(compiled);
+  errors = compiled_->format_diagnostics();
+  if (!compiled_->ok()) return false;
+  std::string why = init_impl();
+  if (why.empty()) return true;
+  errors += "fx9: error: " + why + "\n";
+  return false;
+}
+
 std::unique_ptr<Effect> Effect::create_from_file(Renderer& renderer, const std::string& path,
                                                  const fx::CompileOptions& options, std::string& errors) {
   auto e = std::unique_ptr<Effect>(new Effect(renderer));
-  e->compiled_ = fx::compile_effect_file(path, options);
-  errors = e->compiled_->format_diagnostics();
-  if (!e->compiled_->ok()) return nullptr;
-  std::string why = e->init_impl();
-  if (!why.empty()) {
-    errors += "fx9: error: " + why + "\n";
-    return nullptr;
-  }
-  return e;
+  return e->adopt(fx::compile_effect_file(path, options), errors) ? std::move(e) : nullptr;
 }
 
 std::unique_ptr<Effect> Effect::create_from_memory(Renderer& renderer, const std::string& name,
                                                    const std::string& text, const fx::CompileOptions& options,
                                                    std::string& errors) {
   auto e = std::unique_ptr<Effect>(new Effect(renderer));
-  e->compiled_ = fx::compile_effect_source(name, text, options);
-  errors = e->compiled_->format_diagnostics();
-  if (!e->compiled_->ok()) return nullptr;
-  std::string why = e->init_impl();
-  if (!why.empty()) {
-    errors += "fx9: error: " + why + "\n";
-    return nullptr;
-  }
-  return e;
+  return e->adopt(fx::compile_effect_source(name, text, options), errors) ? std::move(e) : nullptr;
 }
 
 Handle Effect::add_param(const std::string& name, const fx::Type& type, const std::vector<uint32_t>& dims,

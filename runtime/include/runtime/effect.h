@@ -152,6 +152,7 @@ class Effect {
 
  private:
   explicit Effect(Renderer& renderer);
+  bool adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& errors);
   std::string init_impl();
   Handle add_param(const std::string& name, const fx::Type& type, const std::vector<uint32_t>& dims,
                    Handle parent, uint32_t offset);
