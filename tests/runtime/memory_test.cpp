@@ -1,6 +1,8 @@
-// 10,000 passes hold memory flat (ASan builds check leaks with LeakSanitizer instead: their
-// quarantine makes resident size meaningless).
-#include <fstream>
+// 10,000 passes hold memory flat: the heap in use after the GPU has finished is the same
+// before and after (ASan builds check leaks with LeakSanitizer instead; their allocator is
+// not glibc's). Resident size is not the measure: llvmpipe keeps queued draws' uniform and
+// vertex storage until they retire, and freed memory is not always returned to the system.
+#include <malloc.h>
 
 #include "render_fixture.h"
 
@@ -8,11 +10,9 @@ namespace {
 
 class Memory : public fx9_test::RenderTest {};
 
-size_t resident_bytes() {
-  std::ifstream in("/proc/self/statm");
-  size_t total = 0, resident = 0;
-  in >> total >> resident;
-  return resident * 4096;
+size_t heap_in_use() {
+  struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;  // allocated from the heap arenas + mmap-ed blocks
 }
 
 TEST_P(Memory, TenThousandPassesHoldMemoryFlat) {
@@ -43,20 +43,20 @@ technique T { pass P { AlphaBlendEnable = TRUE; SrcBlend = ONE; DestBlend = ONE;
     }
     (void)renderer_->read_target(0);
   };
-  // Warm-up: shader compilation, driver caches, and one full batch so llvmpipe's buffer pools
-  // (it keeps orphaned uniform and vertex storage until the queued draws retire) reach their
-  // high-water mark.
+  // Warm-up: shader compilation, and Mesa's buffer pools, which grow for the first ~12,000
+  // draws here (measured: +19.7 MB, then +64 kB, then exactly 0 per 10,000) and are reused
+  // after that.
+  passes(20000);
+  size_t before = heap_in_use();
   passes(10000);
-  size_t before = resident_bytes();
-  passes(10000);
-  size_t after = resident_bytes();
+  size_t after = heap_in_use();
 #if defined(__SANITIZE_ADDRESS__)
   (void)before;
   (void)after;
   GTEST_SKIP() << "resident size is not meaningful under ASan; LeakSanitizer checks leaks";
 #else
-  // A leak of even 100 bytes per pass would show as 1 MB; allow 2 MB of allocator noise.
-  EXPECT_LT(after, before + (2u << 20)) << "resident " << before << " -> " << after << " bytes";
+  // A leak of even 8 bytes per pass would show as 80 kB; allow 64 kB of driver bookkeeping.
+  EXPECT_LT(after, before + (64u << 10)) << "heap in use " << before << " -> " << after << " bytes";
 #endif
 }
 
