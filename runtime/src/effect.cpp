@@ -41,6 +41,7 @@ struct SamplerValues {
   SamplerValues() {
     for (const fx::StateInfo& s : fx::sampler_states()) v[s.d3d_id] = s.default_value;
   }
+  bool operator==(const SamplerValues&) const = default;
 };
 
 }  // namespace
@@ -83,6 +84,7 @@ struct Effect::Impl {
   std::vector<Param> params;
   std::vector<uint32_t> values;
   std::map<std::string, GLuint> samplers;  // GL sampler object per effect sampler
+  std::map<GLuint, SamplerValues> sampler_applied;  // what each GL sampler object holds
   std::vector<GlPass> passes;               // technique-major
   std::vector<size_t> technique_first_pass;
   GLuint ubo[2] = {0, 0};
@@ -940,6 +942,10 @@ void Effect::bind_samplers() {
       if (b.unit < impl_->pass_sampler_overrides.size())
         for (const auto& [id, value] : impl_->pass_sampler_overrides[b.unit]) apply(id, value);
       GLuint s = so->second;
+      auto applied = impl_->sampler_applied.find(s);
+      bool same = applied != impl_->sampler_applied.end() && applied->second == sv;
+      impl_->sampler_applied[s] = sv;
+      if (!same) {
       g.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GLint(DecodeAddress(sv.v[SAMP_ADDRESSU])));
       g.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GLint(DecodeAddress(sv.v[SAMP_ADDRESSV])));
       g.SamplerParameteri(s, GL_TEXTURE_WRAP_R, GLint(DecodeAddress(sv.v[SAMP_ADDRESSW])));
@@ -953,6 +959,7 @@ void Effect::bind_samplers() {
       bool aniso = sv.v[SAMP_MINFILTER] == 3;
       g.SamplerParameterf(s, kTextureMaxAnisotropy, aniso ? float(std::max(1u, sv.v[SAMP_MAXANISOTROPY])) : 1.0f);
       g.SamplerParameteri(s, kTextureSrgbDecode, GLint(sv.v[SAMP_SRGBTEXTURE] ? kDecode : kSkipDecode));
+      }
       g.ActiveTexture(GL_TEXTURE0 + b.unit);
       GLenum target = b.glsl_type == "samplerCube" ? GL_TEXTURE_CUBE_MAP : b.glsl_type == "sampler3D" ? GL_TEXTURE_3D : GL_TEXTURE_2D;
       g.BindTexture(target, tex ? tex->id() : 0);

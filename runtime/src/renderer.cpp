@@ -91,6 +91,7 @@ std::string Renderer::set_depth_stencil(uint32_t width, uint32_t height) {
     g.BindRenderbuffer(GL_RENDERBUFFER, 0);
   }
   bind_framebuffer();
+  invalidate_gl_state();  // depth and stencil tests depend on the buffer being there
   return take_gl_errors(g);
 }
 
@@ -149,6 +150,7 @@ void Renderer::clear_float(uint32_t flags, const std::array<float, 4>& color, fl
   }
   g.Clear(mask);
   set_scissor_rect(scissor_.left, scissor_.top, scissor_.right, scissor_.bottom);
+  invalidate_gl_state();  // Clear changed the masks and the scissor test
   apply_states();
 }
 
@@ -156,6 +158,9 @@ void Renderer::apply_states() {
   const Gl& g = gl();
   const RenderStates& s = states_;
   g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  if (applied_valid_ && applied_ == states_) return;
+  applied_ = states_;
+  applied_valid_ = true;
   bool has_depth = depth_rb_ != 0;
   // Depth: D3D9 with no depth buffer neither tests nor writes.
   if (has_depth && s.get(RS_ZENABLE)) g.Enable(GL_DEPTH_TEST);

@@ -40,13 +40,16 @@ technique T { pass P { AlphaBlendEnable = TRUE; SrcBlend = ONE; DestBlend = ONE;
       ASSERT_TRUE(e->draw_quad().ok);
       ASSERT_TRUE(e->end_pass().ok);
       ASSERT_TRUE(e->end().ok);
+      // A frame's worth of passes, then wait for them, as an application does: keeps the
+      // number of draws in flight (and the driver's buffer pools) bounded.
+      if (i % 50 == 49) (void)renderer_->read_target(0);
     }
     (void)renderer_->read_target(0);
   };
-  // Warm-up: shader compilation, and Mesa's buffer pools, which grow for the first ~12,000
-  // draws here (measured: +19.7 MB, then +64 kB, then exactly 0 per 10,000) and are reused
-  // after that.
-  passes(20000);
+  // Warm-up: shader compilation and Mesa's buffer pools. Without the per-frame wait those
+  // pools grew with the draws in flight (measured: +19.7 MB over the first 10,000 passes, then
+  // +64 kB, then exactly 0), which is queueing, not a leak.
+  passes(2000);
   size_t before = heap_in_use();
   passes(10000);
   size_t after = heap_in_use();

@@ -55,8 +55,11 @@ class Renderer {
   void clear_float(uint32_t flags, const std::array<float, 4>& color, float z, uint32_t stencil);
 
   RenderStates& states() { return states_; }
-  // Pushes the render-state block to GL (done by the effect before each draw).
+  // Pushes the render-state block to GL (done by the effect before each draw); skipped when
+  // the block is what was last pushed. Code that changes GL state behind the renderer's back
+  // calls invalidate_gl_state() afterwards.
   void apply_states();
+  void invalidate_gl_state() { applied_valid_ = false; }
 
   // Reads back render target `index` (the whole target).
   Image read_target(uint32_t index = 0);
@@ -74,6 +77,8 @@ class Renderer {
   uint32_t depth_w_ = 0, depth_h_ = 0;
   Viewport viewport_;
   RenderStates states_;
+  RenderStates applied_;  // what GL holds, when applied_valid_
+  bool applied_valid_ = false;
   struct {
     uint32_t left = 0, top = 0, right = 0, bottom = 0;
   } scissor_;
