@@ -155,8 +155,10 @@ int run(const RunArgs& a) {
   if (techniques.size() > 1 && chain == rt::kNoHandle)
     return fail("chaining techniques needs a texture parameter '" + a.chain_texture + "' (see --chain-texture)");
   effect->set_timing(a.time);
-  auto render_all = [&]() -> std::string {
+  // `finished`: wait for the GPU after each technique and add its wall time there.
+  auto render_all = [&](std::vector<double>* finished = nullptr) -> std::string {
     for (size_t i = 0; i < techniques.size(); ++i) {
+      auto t0 = std::chrono::steady_clock::now();
       if (i > 0) {
         targets.swap();
         rt::Status s = effect->set_texture(chain, &targets.read());
@@ -175,6 +177,10 @@ int run(const RunArgs& a) {
       }
       if (s) s = effect->end();
       if (!s) return s.message;
+      if (finished) {
+        device->gl().Finish();
+        (*finished)[i] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      }
     }
     return "";
   };
@@ -197,10 +203,27 @@ int run(const RunArgs& a) {
       std::sort(v.begin(), v.end());
       return v[v.size() / 2];
     };
+    // Per technique, waiting for the GPU after each: what each costs on its own. (On llvmpipe
+    // the timer queries see when work is flushed, not when it is rasterised, so these wall
+    // times are the ones to read there; on a GPU the two agree.)
+    std::vector<double> finished(techniques.size(), 0.0);
+    for (int r = 0; r < a.repeat; ++r) {
+      err = render_all(&finished);
+      if (!err.empty()) return fail(err);
+    }
+    (void)effect->take_timings();
     std::cerr << "fx9: " << device->description() << "\n";
-    for (auto& [name, times] : per_pass) std::cerr << "  " << name << ": " << median(times) << " ms GPU (median of " << times.size() << ")\n";
+    for (size_t i = 0; i < techniques.size(); ++i) {
+      std::string name = effect->technique_name(techniques[i]);
+      std::string gpu;
+      for (auto& [pass, times] : per_pass)
+        if (pass.rfind(name + "/", 0) == 0) gpu += " " + pass.substr(name.size() + 1) + " " + std::to_string(median(times)) + " ms";
+      std::cerr << "  " << name << ": " << finished[i] / a.repeat << " ms wall (mean, finished after it); GPU timer query:" << gpu
+                << "\n";
+    }
     double w = median(wall);
-    std::cerr << "  total: " << w << " ms per frame, " << 1000.0 / w << " fps (wall clock incl. readback, " << width << "x" << height << ")\n";
+    std::cerr << "  total: " << w << " ms per frame, " << 1000.0 / w << " fps (median wall clock of " << a.repeat
+              << " pipelined frames incl. readback, " << width << "x" << height << ")\n";
   }
   // The last technique's target holds the result.
   rt::Image result = renderer.read_target(0);
