@@ -37,15 +37,18 @@ void load(benchmark::State& state, const std::string& path, bool cached) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(FX9_SOURCE_DIR) + "/effects"))
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(FX9_SOURCE_DIR) + "/effects"))
     if (e.path().extension() == ".fx") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   for (const std::string& f : files) {
     std::string name = std::filesystem::path(f).filename().string();
-    benchmark::RegisterBenchmark(("load_cold/" + name).c_str(), [f](benchmark::State& s) { load(s, f, false); })
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("load_cached/" + name).c_str(), [f](benchmark::State& s) { load(s, f, true); })
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("load_cold/" + name).c_str(), [f](benchmark::State& s) {
+      load(s, f, false);
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("load_cached/" + name).c_str(), [f](benchmark::State& s) {
+      load(s, f, true);
+    })->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -16,7 +16,8 @@
 namespace {
 
 constexpr uint32_t kW = 450, kH = 375;
-const char* kTechniques[] = {"aLive_GreyConversion", "aLive_HorizontalConvolution", "aLive_VerticalConvolution"};
+const char* kTechniques[] = {"aLive_GreyConversion", "aLive_HorizontalConvolution",
+                             "aLive_VerticalConvolution"};
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -43,20 +44,24 @@ int main(int argc, char** argv) {
   rt::Renderer renderer(*device);
   fx::CompileOptions options;
   options.preprocess.include_dirs = {FX9_SOURCE_DIR "/effects"};
-  auto effect = rt::Effect::create_from_file(renderer, FX9_SOURCE_DIR "/effects/harris_pipeline.fx", options, error);
+  auto effect = rt::Effect::create_from_file(renderer, FX9_SOURCE_DIR "/effects/harris_pipeline.fx",
+                                             options, error);
   if (!effect) {
     std::fprintf(stderr, "%s", error.c_str());
     return 1;
   }
   // Two input images (a stereo pair) and two ping-pong targets.
   rt::Image img(kW, kH, 4);
-  for (size_t i = 0; i < img.data.size(); ++i) img.data[i] = float((i * 2654435761u) % 1000) / 1000.0f;
-  rt::Texture inputs[2] = {rt::Texture(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH),
-                           rt::Texture(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH)};
+  for (size_t i = 0; i < img.data.size(); ++i)
+    img.data[i] = float((i * 2654435761u) % 1000) / 1000.0f;
+  rt::Texture inputs[2] = {
+      rt::Texture(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH),
+      rt::Texture(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH)};
   (void)inputs[0].upload(img);
   (void)inputs[1].upload(img);
-  rt::Texture ping[2] = {rt::Texture(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, kW, kH),
-                         rt::Texture(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, kW, kH)};
+  rt::Texture ping[2] = {
+      rt::Texture(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, kW, kH),
+      rt::Texture(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, kW, kH)};
   rt::Handle input = effect->parameter_by_name(rt::kNoHandle, "inputImage");
 
   auto runtime_frame = [&]() {
@@ -98,7 +103,8 @@ int main(int argc, char** argv) {
     };
     HandPass& h = hand[size_t(t)];
     h.program = gl.CreateProgram();
-    GLuint vs = compile(GL_VERTEX_SHADER, prog->vertex.glsl), ps = compile(GL_FRAGMENT_SHADER, prog->pixel.glsl);
+    GLuint vs = compile(GL_VERTEX_SHADER, prog->vertex.glsl),
+           ps = compile(GL_FRAGMENT_SHADER, prog->pixel.glsl);
     gl.AttachShader(h.program, vs);
     gl.AttachShader(h.program, ps);
     gl.LinkProgram(h.program);
@@ -135,7 +141,8 @@ int main(int argc, char** argv) {
       gl.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       gl.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
       gl.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      gl.SamplerParameteri(s, 0x8A48 /* GL_TEXTURE_SRGB_DECODE_EXT */, 0x8A4A /* GL_SKIP_DECODE_EXT */);
+      gl.SamplerParameteri(s, 0x8A48 /* GL_TEXTURE_SRGB_DECODE_EXT */,
+                           0x8A4A /* GL_SKIP_DECODE_EXT */);
       h.units.push_back({b.unit, s});
     }
     for (const fx::StageInput& in : prog->vertex.reflection.inputs) {
@@ -147,8 +154,10 @@ int main(int argc, char** argv) {
   gl.GenFramebuffers(1, &fbo);
   gl.GenVertexArrays(1, &vao);
   gl.GenBuffers(1, &vbo);
-  const float quad[4][6] = {{-1 - 1.0f / kW, 1 + 1.0f / kH, 0, 1, 0, 0}, {1 - 1.0f / kW, 1 + 1.0f / kH, 0, 1, 1, 0},
-                            {-1 - 1.0f / kW, -1 + 1.0f / kH, 0, 1, 0, 1}, {1 - 1.0f / kW, -1 + 1.0f / kH, 0, 1, 1, 1}};
+  const float quad[4][6] = {{-1 - 1.0f / kW, 1 + 1.0f / kH, 0, 1, 0, 0},
+                            {1 - 1.0f / kW, 1 + 1.0f / kH, 0, 1, 1, 0},
+                            {-1 - 1.0f / kW, -1 + 1.0f / kH, 0, 1, 0, 1},
+                            {1 - 1.0f / kW, -1 + 1.0f / kH, 0, 1, 1, 1}};
   gl.BindVertexArray(vao);
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
   gl.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
@@ -164,7 +173,8 @@ int main(int argc, char** argv) {
       for (int t = 0; t < 3; ++t) {
         rt::Texture* write = &ping[t % 2];
         HandPass& h = hand[size_t(t)];
-        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, write->id(), 0);
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, write->id(),
+                                0);
         gl.Viewport(0, 0, kW, kH);
         gl.UseProgram(h.program);
         gl.BindBufferBase(GL_UNIFORM_BUFFER, 0, h.ubo[0]);
@@ -181,7 +191,8 @@ int main(int argc, char** argv) {
         }
         if (h.uv >= 0) {
           gl.EnableVertexAttribArray(GLuint(h.uv));
-          gl.VertexAttribPointer(GLuint(h.uv), 2, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(16));
+          gl.VertexAttribPointer(GLuint(h.uv), 2, GL_FLOAT, GL_FALSE, 24,
+                                 reinterpret_cast<const void*>(16));
         }
         gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         read = write;
@@ -196,7 +207,8 @@ int main(int argc, char** argv) {
   hand_frame();
   rt::Image b = ping[0].download();
   double worst = 0;
-  for (size_t i = 0; i < a.data.size(); ++i) worst = std::max(worst, double(std::abs(a.data[i] - b.data[i])));
+  for (size_t i = 0; i < a.data.size(); ++i)
+    worst = std::max(worst, double(std::abs(a.data[i] - b.data[i])));
   std::vector<double> rt_ms, hand_ms;
   for (int i = 0; i < 10; ++i) runtime_frame(), hand_frame();
   for (int i = 0; i < frames; ++i) {
@@ -211,7 +223,10 @@ int main(int argc, char** argv) {
   }
   double r = median(rt_ms), h = median(hand_ms);
   std::printf("device: %s\n", device->description().c_str());
-  std::printf("chain: grey -> Gaussian H -> Gaussian V, %ux%u, stereo pair (6 passes per frame), %d frames\n", kW, kH, frames);
+  std::printf(
+      "chain: grey -> Gaussian H -> Gaussian V, %ux%u, stereo pair (6 passes per frame), %d "
+      "frames\n",
+      kW, kH, frames);
   std::printf("max difference between the two paths' images: %g\n", worst);
   std::printf("hand-written GL: %.3f ms per frame (median)\n", h);
   std::printf("effect runtime:  %.3f ms per frame (median)\n", r);

@@ -68,10 +68,13 @@ int fail(const std::string& message) {
 
 int run(const RunArgs& a) {
   rt::DeviceKind kind;
-  if (!rt::parse_device_kind(a.device, kind)) return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
+  if (!rt::parse_device_kind(a.device, kind))
+    return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
   rt::Format format;
   if (!rt::parse_format(a.format, format))
-    return fail("unknown format '" + a.format + "' (expected A8R8G8B8, X8R8G8B8, L8, R32F, G32R32F, A16B16G16R16F or A32B32G32R32F)");
+    return fail(
+        "unknown format '" + a.format +
+        "' (expected A8R8G8B8, X8R8G8B8, L8, R32F, G32R32F, A16B16G16R16F or A32B32G32R32F)");
   // Everything that can fail on the user's input is checked before anything is written.
   std::vector<std::pair<std::string, rt::Image>> images;
   for (const std::string& t : a.textures) {
@@ -87,7 +90,8 @@ int run(const RunArgs& a) {
     unsigned w = 0, h = 0;
     char x = 0;
     std::istringstream ss(a.size);
-    if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || w == 0 || h == 0 || w > 16384 || h > 16384)
+    if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || w == 0 || h == 0 || w > 16384 ||
+        h > 16384)
       return fail("--size takes WxH, got '" + a.size + "'");
     width = w;
     height = h;
@@ -103,7 +107,8 @@ int run(const RunArgs& a) {
   rt::Renderer renderer(*device);
   fx::CompileOptions options;
   options.preprocess.include_dirs = a.effect.include_dirs;
-  for (const std::string& d : a.effect.defines) options.preprocess.defines.push_back(fx::parse_define(d));
+  for (const std::string& d : a.effect.defines)
+    options.preprocess.defines.push_back(fx::parse_define(d));
   std::string diagnostics;
   auto effect = rt::Effect::create_from_file(renderer, a.effect.file, options, diagnostics);
   std::cerr << diagnostics;
@@ -127,7 +132,8 @@ int run(const RunArgs& a) {
   for (auto& [name, img] : images) {
     rt::Handle h = effect->parameter_by_name(rt::kNoHandle, name);
     if (h == rt::kNoHandle) return fail("no parameter named '" + name + "' (from --tex)");
-    owned.push_back(std::make_unique<rt::Texture>(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, img.width, img.height));
+    owned.push_back(std::make_unique<rt::Texture>(
+        *device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, img.width, img.height));
     std::string err = owned.back()->upload(img.with_channels(4));
     if (!err.empty()) return fail(name + ": " + err);
     rt::Status s = effect->set_texture(h, owned.back().get());
@@ -144,7 +150,9 @@ int run(const RunArgs& a) {
       s = effect->set_string(h, value);
     } else {
       std::vector<float> nums;
-      if (!parse_numbers(value, nums)) return fail("--set " + name + ": '" + value + "' is not a number or a comma-separated list");
+      if (!parse_numbers(value, nums))
+        return fail("--set " + name + ": '" + value +
+                    "' is not a number or a comma-separated list");
       s = effect->set_float_array(h, nums.data(), nums.size());
     }
     if (!s) return fail("--set " + name + ": " + s.message);
@@ -153,7 +161,8 @@ int run(const RunArgs& a) {
   rt::PingPong targets(*device, format, width, height);
   rt::Handle chain = effect->parameter_by_name(rt::kNoHandle, a.chain_texture);
   if (techniques.size() > 1 && chain == rt::kNoHandle)
-    return fail("chaining techniques needs a texture parameter '" + a.chain_texture + "' (see --chain-texture)");
+    return fail("chaining techniques needs a texture parameter '" + a.chain_texture +
+                "' (see --chain-texture)");
   effect->set_timing(a.time);
   // `finished`: wait for the GPU after each technique and add its wall time there.
   auto render_all = [&](std::vector<double>* finished = nullptr) -> std::string {
@@ -179,7 +188,9 @@ int run(const RunArgs& a) {
       if (!s) return s.message;
       if (finished) {
         device->gl().Finish();
-        (*finished)[i] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        (*finished)[i] +=
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
       }
     }
     return "";
@@ -196,8 +207,10 @@ int run(const RunArgs& a) {
       err = render_all();
       if (!err.empty()) return fail(err);
       (void)renderer.read_target(0);  // waits for the GPU
-      wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      for (const rt::PassTiming& t : effect->take_timings()) per_pass[t.technique + "/" + t.pass].push_back(t.milliseconds);
+      wall.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      for (const rt::PassTiming& t : effect->take_timings())
+        per_pass[t.technique + "/" + t.pass].push_back(t.milliseconds);
     }
     auto median = [](std::vector<double> v) {
       std::sort(v.begin(), v.end());
@@ -217,13 +230,15 @@ int run(const RunArgs& a) {
       std::string name = effect->technique_name(techniques[i]);
       std::string gpu;
       for (auto& [pass, times] : per_pass)
-        if (pass.rfind(name + "/", 0) == 0) gpu += " " + pass.substr(name.size() + 1) + " " + std::to_string(median(times)) + " ms";
-      std::cerr << "  " << name << ": " << finished[i] / a.repeat << " ms wall (mean, finished after it); GPU timer query:" << gpu
-                << "\n";
+        if (pass.rfind(name + "/", 0) == 0)
+          gpu += " " + pass.substr(name.size() + 1) + " " + std::to_string(median(times)) + " ms";
+      std::cerr << "  " << name << ": " << finished[i] / a.repeat
+                << " ms wall (mean, finished after it); GPU timer query:" << gpu << "\n";
     }
     double w = median(wall);
-    std::cerr << "  total: " << w << " ms per frame, " << 1000.0 / w << " fps (median wall clock of " << a.repeat
-              << " pipelined frames incl. readback, " << width << "x" << height << ")\n";
+    std::cerr << "  total: " << w << " ms per frame, " << 1000.0 / w
+              << " fps (median wall clock of " << a.repeat << " pipelined frames incl. readback, "
+              << width << "x" << height << ")\n";
   }
   // The last technique's target holds the result.
   rt::Image result = renderer.read_target(0);
@@ -236,20 +251,28 @@ int run(const RunArgs& a) {
 
 void register_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand("run", "render a technique (or a chain of techniques) to an image");
+  CLI::App* cmd =
+      app.add_subcommand("run", "render a technique (or a chain of techniques) to an image");
   cmd->add_option("effect", args->effect.file, "effect file (.fx)")->required();
-  cmd->add_option("-D,--define", args->effect.defines, "define a macro: NAME or NAME=VALUE")->take_all();
-  cmd->add_option("-I,--include", args->effect.include_dirs, "add a directory for #include")->take_all();
-  cmd->add_option("-t,--technique", args->techniques, "technique to run; repeat to chain")->take_all();
-  cmd->add_option("--tex", args->textures, "bind an image to a texture parameter: NAME=image.png")->take_all();
+  cmd->add_option("-D,--define", args->effect.defines, "define a macro: NAME or NAME=VALUE")
+      ->take_all();
+  cmd->add_option("-I,--include", args->effect.include_dirs, "add a directory for #include")
+      ->take_all();
+  cmd->add_option("-t,--technique", args->techniques, "technique to run; repeat to chain")
+      ->take_all();
+  cmd->add_option("--tex", args->textures, "bind an image to a texture parameter: NAME=image.png")
+      ->take_all();
   cmd->add_option("--set", args->sets, "set a parameter: NAME=VALUE or NAME=v1,v2,...")->take_all();
   cmd->add_option("-o,--output", args->output, "output image (.png, .pgm, .ppm, .pfm)")->required();
-  cmd->add_option("--size", args->size, "render target size WxH (default: the first --tex image's)");
+  cmd->add_option("--size", args->size,
+                  "render target size WxH (default: the first --tex image's)");
   cmd->add_option("--format", args->format, "render target format (D3DFMT name)");
   cmd->add_option("--device", args->device, "osmesa (default) or egl");
-  cmd->add_option("--chain-texture", args->chain_texture, "texture parameter a chained technique reads");
+  cmd->add_option("--chain-texture", args->chain_texture,
+                  "texture parameter a chained technique reads");
   cmd->add_flag("--time", args->time, "print GPU time per pass (GL timer queries) and frame rate");
-  cmd->add_option("--repeat", args->repeat, "frames measured with --time")->check(CLI::Range(1, 100000));
+  cmd->add_option("--repeat", args->repeat, "frames measured with --time")
+      ->check(CLI::Range(1, 100000));
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }
 

@@ -46,7 +46,10 @@ fx::CompileOptions options_from(const EffectArgs& a) {
 }
 
 nlohmann::json stage_json(const fx::StageProgram& s) {
-  return {{"profile", s.profile}, {"function", s.function}, {"glsl", s.glsl}, {"reflection", s.reflection}};
+  return {{"profile", s.profile},
+          {"function", s.function},
+          {"glsl", s.glsl},
+          {"reflection", s.reflection}};
 }
 
 nlohmann::json diagnostics_json(const fx::CompiledEffect& r) {
@@ -66,7 +69,8 @@ nlohmann::json diagnostics_json(const fx::CompiledEffect& r) {
 
 std::string sanitize(const std::string& s) {
   std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
+  for (char c : s)
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
   return out.empty() ? "unnamed" : out;
 }
 
@@ -97,9 +101,13 @@ int run_translate(const TranslateArgs& a) {
       if (!t.passes[p]) continue;
       const fx::PassProgram& prog = *t.passes[p];
       std::string pass_name = tech ? tech->passes[p].name : "";
-      tj["passes"].push_back({{"name", pass_name}, {"index", p}, {"generated_vertex_shader", prog.generated_vertex},
-                              {"vertex", stage_json(prog.vertex)}, {"pixel", stage_json(prog.pixel)}});
-      std::string base = stem + "." + sanitize(t.name) + "." + (pass_name.empty() ? std::to_string(p) : sanitize(pass_name));
+      tj["passes"].push_back({{"name", pass_name},
+                              {"index", p},
+                              {"generated_vertex_shader", prog.generated_vertex},
+                              {"vertex", stage_json(prog.vertex)},
+                              {"pixel", stage_json(prog.pixel)}});
+      std::string base = stem + "." + sanitize(t.name) + "." +
+                         (pass_name.empty() ? std::to_string(p) : sanitize(pass_name));
       files.push_back({base + ".vert", prog.vertex.glsl});
       files.push_back({base + ".frag", prog.pixel.glsl});
     }
@@ -133,13 +141,15 @@ void register_translate(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json, "print GLSL and reflection as JSON");
   cmd->add_flag("--ast", args->ast, "print the parsed effect instead");
   cmd->add_flag("--hlsl", args->hlsl, "print the HLSL fx9 hands to glslang instead of GLSL");
-  cmd->add_option("-o,--out-dir", args->out_dir, "write <effect>.<technique>.<pass>.vert/.frag and .json here");
+  cmd->add_option("-o,--out-dir", args->out_dir,
+                  "write <effect>.<technique>.<pass>.vert/.frag and .json here");
   cmd->callback([args, &exit_code] { exit_code = run_translate(*args); });
 }
 
 void register_check(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<EffectArgs>();
-  CLI::App* cmd = app.add_subcommand("check", "validate every technique; exit 1 with located errors");
+  CLI::App* cmd =
+      app.add_subcommand("check", "validate every technique; exit 1 with located errors");
   add_effect_args(*cmd, *args);
   cmd->callback([args, &exit_code] {
     auto result = fx::compile_effect_file(args->file, options_from(*args));

@@ -43,13 +43,17 @@ bool Param::is_uniform() const {
   return std::find(qualifiers.begin(), qualifiers.end(), "uniform") != qualifiers.end();
 }
 bool Param::is_out() const {
-  return std::find_if(qualifiers.begin(), qualifiers.end(),
-                      [](const std::string& q) { return q == "out" || q == "inout"; }) != qualifiers.end();
+  return std::find_if(qualifiers.begin(), qualifiers.end(), [](const std::string& q) {
+           return q == "out" || q == "inout";
+         }) != qualifiers.end();
 }
-bool Param::is_in() const { return !is_out() || std::find(qualifiers.begin(), qualifiers.end(), "inout") != qualifiers.end(); }
+bool Param::is_in() const {
+  return !is_out() || std::find(qualifiers.begin(), qualifiers.end(), "inout") != qualifiers.end();
+}
 
 size_t Function::uniform_param_count() const {
-  return size_t(std::count_if(params.begin(), params.end(), [](const Param& p) { return p.is_uniform(); }));
+  return size_t(
+      std::count_if(params.begin(), params.end(), [](const Param& p) { return p.is_uniform(); }));
 }
 
 const Variable* Effect::find_variable(const std::string& name) const {
@@ -78,12 +82,12 @@ std::optional<Type> builtin_type(const std::string& name) {
   Type t;
   t.name = name;
   static const std::map<std::string, BaseType> kScalars = {
-      {"bool", BaseType::Bool},        {"int", BaseType::Int},          {"uint", BaseType::Uint},
-      {"dword", BaseType::Uint},       {"DWORD", BaseType::Uint},       {"half", BaseType::Half},
-      {"float", BaseType::Float},      {"double", BaseType::Double},    {"fixed", BaseType::Half},
-      {"min16float", BaseType::Half},  {"min10float", BaseType::Half},  {"min16int", BaseType::Int},
-      {"min12int", BaseType::Int},     {"min16uint", BaseType::Uint},   {"FLOAT", BaseType::Float},
-      {"INT", BaseType::Int},          {"BOOL", BaseType::Bool}};
+      {"bool", BaseType::Bool},       {"int", BaseType::Int},         {"uint", BaseType::Uint},
+      {"dword", BaseType::Uint},      {"DWORD", BaseType::Uint},      {"half", BaseType::Half},
+      {"float", BaseType::Float},     {"double", BaseType::Double},   {"fixed", BaseType::Half},
+      {"min16float", BaseType::Half}, {"min10float", BaseType::Half}, {"min16int", BaseType::Int},
+      {"min12int", BaseType::Int},    {"min16uint", BaseType::Uint},  {"FLOAT", BaseType::Float},
+      {"INT", BaseType::Int},         {"BOOL", BaseType::Bool}};
   for (const auto& [prefix, base] : kScalars) {
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
     std::string rest = name.substr(prefix.size());
@@ -147,7 +151,8 @@ std::string expr_to_hlsl(const Expr& e) {
     case Expr::Kind::Int:
     case Expr::Kind::Float:
     case Expr::Kind::Bool:
-    case Expr::Kind::Name: return e.text;
+    case Expr::Kind::Name:
+      return e.text;
     case Expr::Kind::String: {
       std::string s = "\"";
       for (char c : e.text) {
@@ -156,19 +161,29 @@ std::string expr_to_hlsl(const Expr& e) {
       }
       return s + "\"";
     }
-    case Expr::Kind::Unary: return e.text + child(0);
-    case Expr::Kind::Binary: return "(" + child(0) + " " + e.text + " " + child(1) + ")";
-    case Expr::Kind::Ternary: return "(" + child(0) + " ? " + child(1) + " : " + child(2) + ")";
+    case Expr::Kind::Unary:
+      return e.text + child(0);
+    case Expr::Kind::Binary:
+      return "(" + child(0) + " " + e.text + " " + child(1) + ")";
+    case Expr::Kind::Ternary:
+      return "(" + child(0) + " ? " + child(1) + " : " + child(2) + ")";
     case Expr::Kind::Call:
       if (e.name == "cast") return "(" + e.text + ")" + child(0);
       return e.text + "(" + list(0) + ")";
-    case Expr::Kind::Index: return child(0) + "[" + child(1) + "]";
-    case Expr::Kind::Member: return child(0) + "." + e.text;
-    case Expr::Kind::InitList: return "{" + list(0) + "}";
-    case Expr::Kind::Compile: return "compile " + e.text + " " + e.name + "(" + list(0) + ")";
-    case Expr::Kind::TextureRef: return "<" + child(0) + ">";
-    case Expr::Kind::Null: return "NULL";
-    case Expr::Kind::SamplerState: return "sampler_state { ... }";
+    case Expr::Kind::Index:
+      return child(0) + "[" + child(1) + "]";
+    case Expr::Kind::Member:
+      return child(0) + "." + e.text;
+    case Expr::Kind::InitList:
+      return "{" + list(0) + "}";
+    case Expr::Kind::Compile:
+      return "compile " + e.text + " " + e.name + "(" + list(0) + ")";
+    case Expr::Kind::TextureRef:
+      return "<" + child(0) + ">";
+    case Expr::Kind::Null:
+      return "NULL";
+    case Expr::Kind::SamplerState:
+      return "sampler_state { ... }";
   }
   return "";
 }
@@ -216,8 +231,10 @@ void dump_states(std::ostringstream& os, const std::vector<StateAssignment>& sta
     os << indent << "state " << s.name;
     if (s.index) os << "[" << expr_to_hlsl(*s.index) << "]";
     os << " = ";
-    if (s.value) dump_value(os, *s.value, indent);
-    else os << "\n";
+    if (s.value)
+      dump_value(os, *s.value, indent);
+    else
+      os << "\n";
   }
 }
 

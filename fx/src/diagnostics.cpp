@@ -11,7 +11,8 @@ SourceFile::SourceFile(std::string p, std::string t) : path(std::move(p)), text(
 std::string_view SourceFile::line(uint32_t line_number) const {
   if (line_number == 0 || line_number > line_starts.size()) return {};
   uint32_t begin = line_starts[line_number - 1];
-  uint32_t end = line_number < line_starts.size() ? line_starts[line_number] : uint32_t(text.size());
+  uint32_t end =
+      line_number < line_starts.size() ? line_starts[line_number] : uint32_t(text.size());
   std::string_view v(text.data() + begin, end - begin);
   while (!v.empty() && (v.back() == '\n' || v.back() == '\r')) v.remove_suffix(1);
   return v;

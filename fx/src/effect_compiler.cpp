@@ -7,7 +7,8 @@ namespace fx {
 namespace {
 
 void compile_loaded(CompiledEffect& out, uint32_t main_file, const CompileOptions& options) {
-  std::vector<Token> tokens = preprocess(out.sources, main_file, options.preprocess, out.diagnostics);
+  std::vector<Token> tokens =
+      preprocess(out.sources, main_file, options.preprocess, out.diagnostics);
   // Lexical and preprocessor errors would only cascade into parse errors: stop here.
   if (out.diagnostics.has_errors()) {
     out.effect = std::make_unique<Effect>();
@@ -42,7 +43,8 @@ void compile_loaded(CompiledEffect& out, uint32_t main_file, const CompileOption
       result.passes.push_back(std::move(program));
     }
     if (!pass_found)
-      out.diagnostics.error(tech.loc, "technique '" + tech.name + "' has no pass named '" + *options.pass + "'");
+      out.diagnostics.error(
+          tech.loc, "technique '" + tech.name + "' has no pass named '" + *options.pass + "'");
     out.techniques.push_back(std::move(result));
   }
 }
@@ -56,11 +58,13 @@ std::string format_listing(const CompiledEffect& result, bool hlsl) {
     for (size_t p = 0; p < t.passes.size(); ++p) {
       if (!t.passes[p]) continue;
       const PassProgram& prog = *t.passes[p];
-      std::string pass_name = tech && !tech->passes[p].name.empty() ? tech->passes[p].name : std::to_string(p);
-      std::string title = "technique " + (t.name.empty() ? std::string("<unnamed>") : t.name) + ", pass " + pass_name;
+      std::string pass_name =
+          tech && !tech->passes[p].name.empty() ? tech->passes[p].name : std::to_string(p);
+      std::string title = "technique " + (t.name.empty() ? std::string("<unnamed>") : t.name) +
+                          ", pass " + pass_name;
       for (const StageProgram* s : {&prog.vertex, &prog.pixel}) {
-        text += "// ==== " + title + ": " + (s == &prog.vertex ? "vertex" : "pixel") + " (" + s->profile +
-                " " + s->function + ")\n";
+        text += "// ==== " + title + ": " + (s == &prog.vertex ? "vertex" : "pixel") + " (" +
+                s->profile + " " + s->function + ")\n";
         text += hlsl ? s->hlsl : s->glsl;
       }
     }
@@ -71,7 +75,8 @@ std::string format_listing(const CompiledEffect& result, bool hlsl) {
 std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
                                                     const CompileOptions& options) {
   auto out = std::make_unique<CompiledEffect>();
-  auto text = options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);
+  auto text =
+      options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);
   if (!text) {
     out->diagnostics.error({}, "cannot read effect file '" + path + "'");
     return out;

@@ -11,11 +11,16 @@ namespace {
 ScalarKind scalar_of(const spirv_cross::SPIRType& t) {
   using B = spirv_cross::SPIRType::BaseType;
   switch (t.basetype) {
-    case B::Int: return ScalarKind::Int;
-    case B::UInt: return ScalarKind::Uint;
-    case B::Boolean: return ScalarKind::Bool;
-    case B::Struct: return ScalarKind::Struct;
-    default: return ScalarKind::Float;
+    case B::Int:
+      return ScalarKind::Int;
+    case B::UInt:
+      return ScalarKind::Uint;
+    case B::Boolean:
+      return ScalarKind::Bool;
+    case B::Struct:
+      return ScalarKind::Struct;
+    default:
+      return ScalarKind::Float;
   }
 }
 
@@ -56,9 +61,10 @@ std::string semantic_of(const spirv_cross::CompilerGLSL& c, spirv_cross::ID id) 
 
 }  // namespace
 
-std::optional<GlslOutput> spirv_to_glsl(std::vector<uint32_t> spirv, Stage stage,
-                                        const std::vector<std::pair<std::string, uint32_t>>& sampler_units,
-                                        SourceLoc at, Diagnostics& diags) {
+std::optional<GlslOutput> spirv_to_glsl(
+    std::vector<uint32_t> spirv, Stage stage,
+    const std::vector<std::pair<std::string, uint32_t>>& sampler_units, SourceLoc at,
+    Diagnostics& diags) {
   try {
     spirv_cross::CompilerGLSL c(std::move(spirv));
     spirv_cross::CompilerGLSL::Options o = c.get_common_options();
@@ -93,10 +99,18 @@ std::optional<GlslOutput> spirv_to_glsl(std::vector<uint32_t> spirv, Stage stage
       const spirv_cross::SPIRType& t = c.get_type(s.type_id);
       if (!t.array.empty()) b.array_size = t.array[0];
       switch (t.image.dim) {
-        case spv::Dim1D: b.glsl_type = "sampler1D"; break;
-        case spv::Dim3D: b.glsl_type = "sampler3D"; break;
-        case spv::DimCube: b.glsl_type = "samplerCube"; break;
-        default: b.glsl_type = "sampler2D"; break;
+        case spv::Dim1D:
+          b.glsl_type = "sampler1D";
+          break;
+        case spv::Dim3D:
+          b.glsl_type = "sampler3D";
+          break;
+        case spv::DimCube:
+          b.glsl_type = "samplerCube";
+          break;
+        default:
+          b.glsl_type = "sampler2D";
+          break;
       }
       c.unset_decoration(s.id, spv::DecorationDescriptorSet);
       c.set_decoration(s.id, spv::DecorationBinding, b.unit);
@@ -135,12 +149,14 @@ std::optional<GlslOutput> spirv_to_glsl(std::vector<uint32_t> spirv, Stage stage
     }
     for (const spirv_cross::BuiltInResource& b : res.builtin_outputs)
       if (b.builtin == spv::BuiltInFragDepth) r.writes_depth = true;
-    std::sort(r.inputs.begin(), r.inputs.end(), [](const auto& a, const auto& b) { return a.location < b.location; });
+    std::sort(r.inputs.begin(), r.inputs.end(),
+              [](const auto& a, const auto& b) { return a.location < b.location; });
     std::sort(r.color_outputs.begin(), r.color_outputs.end());
     out.glsl = c.compile();
     return out;
   } catch (const spirv_cross::CompilerError& e) {
-    diags.error(at, std::string("SPIRV-Cross could not translate this shader to GLSL: ") + e.what());
+    diags.error(at,
+                std::string("SPIRV-Cross could not translate this shader to GLSL: ") + e.what());
     return std::nullopt;
   }
 }

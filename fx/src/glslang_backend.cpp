@@ -59,16 +59,18 @@ void map_log(const std::string& log, const StageSource& source, SourceLoc fallba
     text = std::regex_replace(text, kSpaces, " ");
     while (text.size() && text.back() == ' ') text.pop_back();
     reported = reported || is_error;
-    if (is_error) diags.error(loc, text);
-    else diags.warning(loc, text);
+    if (is_error)
+      diags.error(loc, text);
+    else
+      diags.warning(loc, text);
   }
 }
 
 }  // namespace
 
 std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& source, Stage stage,
-                                                            bool validate, SourceLoc fallback,
-                                                            Diagnostics& diags) {
+                                                           bool validate, SourceLoc fallback,
+                                                           Diagnostics& diags) {
   init_glslang();
   EShLanguage lang = stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
   glslang::TShader shader(lang);
@@ -118,12 +120,13 @@ std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& so
   if (validate) {
     spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
     std::string problems;
-    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* m) {
-      problems += std::string(m) + "\n";
-    });
+    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&,
+                                 const char* m) { problems += std::string(m) + "\n"; });
     if (!tools.Validate(spirv)) {
-      diags.error(fallback, "glslang produced invalid SPIR-V for this shader (a glslang bug; the "
-                            "construct is not supported): " + problems);
+      diags.error(fallback,
+                  "glslang produced invalid SPIR-V for this shader (a glslang bug; the "
+                  "construct is not supported): " +
+                      problems);
       return std::nullopt;
     }
   }

@@ -85,9 +85,13 @@ bool is_system_semantic(const std::string& s) {
   return s == "VPOS0" || s == "VFACE0" || s == "POSITION0" || s == "DEPTH0" || s == "PSIZE0";
 }
 
-std::string swizzle(uint32_t n) { return std::string("xyzw").substr(0, n); }
+std::string swizzle(uint32_t n) {
+  return std::string("xyzw").substr(0, n);
+}
 
-std::string float_type(uint32_t n) { return n == 1 ? "float" : "float" + std::to_string(n); }
+std::string float_type(uint32_t n) {
+  return n == 1 ? "float" : "float" + std::to_string(n);
+}
 
 class Emitter {
  public:
@@ -107,8 +111,10 @@ class Emitter {
     }
     preamble();
     body();
-    if (fn) wrapper(*fn);
-    else generated_vertex_stage();
+    if (fn)
+      wrapper(*fn);
+    else
+      generated_vertex_stage();
     if (diags_.error_count() != errors) return std::nullopt;
     StageSource s = w_.finish();
     s.samplers = samplers_;
@@ -164,7 +170,8 @@ class Emitter {
 
   std::string sampler_type(const Variable& v) {
     TextureDim dim = v.type.dim;
-    if (dim == TextureDim::Any && v.initializer && v.initializer->kind == Expr::Kind::SamplerState) {
+    if (dim == TextureDim::Any && v.initializer &&
+        v.initializer->kind == Expr::Kind::SamplerState) {
       for (const StateAssignment& s : v.initializer->states) {
         if (!iequals(s.name, "Texture") || !s.value) continue;
         const Expr* e = s.value.get();
@@ -179,18 +186,26 @@ class Emitter {
         if (!reached_.count(f.name)) continue;
         for (uint32_t i = f.tokens.begin; i + 2 < f.tokens.end; ++i) {
           const Token& t = fx_.tokens[i];
-          if (!t.is_ident() || !fx_.tokens[i + 1].is("(") || fx_.tokens[i + 2].text != v.name) continue;
-          if (t.text.rfind("tex3D", 0) == 0) dim = TextureDim::Tex3D;
-          else if (t.text.rfind("texCUBE", 0) == 0) dim = TextureDim::Cube;
-          else if (t.text.rfind("tex1D", 0) == 0 && dim == TextureDim::Any) dim = TextureDim::Tex1D;
+          if (!t.is_ident() || !fx_.tokens[i + 1].is("(") || fx_.tokens[i + 2].text != v.name)
+            continue;
+          if (t.text.rfind("tex3D", 0) == 0)
+            dim = TextureDim::Tex3D;
+          else if (t.text.rfind("texCUBE", 0) == 0)
+            dim = TextureDim::Cube;
+          else if (t.text.rfind("tex1D", 0) == 0 && dim == TextureDim::Any)
+            dim = TextureDim::Tex1D;
         }
       }
     }
     switch (dim) {
-      case TextureDim::Tex1D: return "sampler1D";
-      case TextureDim::Tex3D: return "sampler3D";
-      case TextureDim::Cube: return "samplerCUBE";
-      default: return "sampler2D";
+      case TextureDim::Tex1D:
+        return "sampler1D";
+      case TextureDim::Tex3D:
+        return "sampler3D";
+      case TextureDim::Cube:
+        return "samplerCUBE";
+      default:
+        return "sampler2D";
     }
   }
 
@@ -203,18 +218,20 @@ class Emitter {
   // Parameters written by reachable code become static copies of a renamed uniform, since
   // glslang refuses writes to uniforms and fxc allows them.
   bool written(const std::string& name) const {
-    static const std::set<std::string> kAssign = {"=",  "+=", "-=", "*=", "/=", "%=",
-                                                  "<<=", ">>=", "&=", "|=", "^=", "++", "--"};
+    static const std::set<std::string> kAssign = {
+        "=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^=", "++", "--"};
     for (const Function& f : fx_.functions) {
       if (!reached_.count(f.name) || !f.is_definition) continue;
       for (uint32_t i = f.tokens.begin; i < f.tokens.end; ++i) {
         const Token& t = fx_.tokens[i];
         if (!t.is_ident() || t.text != name) continue;
         if (i > f.tokens.begin && fx_.tokens[i - 1].is(".")) continue;
-        if (i > f.tokens.begin && (fx_.tokens[i - 1].is("++") || fx_.tokens[i - 1].is("--"))) return true;
+        if (i > f.tokens.begin && (fx_.tokens[i - 1].is("++") || fx_.tokens[i - 1].is("--")))
+          return true;
         uint32_t j = i + 1;
         while (j < f.tokens.end) {
-          if (fx_.tokens[j].is(".") && j + 1 < f.tokens.end) j += 2;
+          if (fx_.tokens[j].is(".") && j + 1 < f.tokens.end)
+            j += 2;
           else if (fx_.tokens[j].is("[")) {
             int depth = 0;
             while (j < f.tokens.end) {
@@ -223,9 +240,11 @@ class Emitter {
               ++j;
             }
             ++j;
-          } else break;
+          } else
+            break;
         }
-        if (j < f.tokens.end && fx_.tokens[j].kind == TokenKind::Punct && kAssign.count(fx_.tokens[j].text))
+        if (j < f.tokens.end && fx_.tokens[j].kind == TokenKind::Punct &&
+            kAssign.count(fx_.tokens[j].text))
           return true;
       }
     }
@@ -237,9 +256,14 @@ class Emitter {
     for (const Item& item : fx_.items) {
       switch (item.kind) {
         case Item::Kind::Pragma:
-        case Item::Kind::Typedef: w_.tokens(fx_, fx_.raw_items[item.index]); break;
-        case Item::Kind::Struct: w_.tokens(fx_, fx_.structs[item.index].tokens); break;
-        case Item::Kind::Technique: break;
+        case Item::Kind::Typedef:
+          w_.tokens(fx_, fx_.raw_items[item.index]);
+          break;
+        case Item::Kind::Struct:
+          w_.tokens(fx_, fx_.structs[item.index].tokens);
+          break;
+        case Item::Kind::Technique:
+          break;
         case Item::Kind::Function: {
           const Function& f = fx_.functions[item.index];
           if (!req_.compile || !reached_.count(f.name)) break;
@@ -273,8 +297,8 @@ class Emitter {
                     v.loc);
           } else if (req_.compile && written(v.name)) {
             w_.line(mods + type + " fx9_uniform_" + v.name + dims(v.array_dims) + ";", v.loc);
-            w_.line("static " + mods + type + " " + v.name + dims(v.array_dims) + " = fx9_uniform_" +
-                        v.name + ";",
+            w_.line("static " + mods + type + " " + v.name + dims(v.array_dims) +
+                        " = fx9_uniform_" + v.name + ";",
                     v.loc);
           } else {
             w_.line(mods + type + " " + v.name + dims(v.array_dims) + ";", v.loc);
@@ -290,13 +314,15 @@ class Emitter {
     w_.tokens(fx_, f.tokens, [&](uint32_t i, HlslWriter& w) {
       const Token& t = fx_.tokens[i];
       if (t.is_ident() && t.text == "noise" && i + 1 < f.tokens.end && fx_.tokens[i + 1].is("(")) {
-        diags_.error(t.loc, "noise() is not supported (it has no GLSL equivalent and crashes glslang)");
+        diags_.error(t.loc,
+                     "noise() is not supported (it has no GLSL equivalent and crashes glslang)");
         return false;
       }
       // M._m00_m11 (several matrix components) -> floatN(M._m00, M._m11): glslang writes
       // invalid SPIR-V for multi-component matrix swizzles.
       if (t.is_ident() && i + 2 < f.tokens.end && fx_.tokens[i + 1].is(".") &&
-          fx_.tokens[i + 2].is_ident() && std::regex_match(fx_.tokens[i + 2].text, kMatrixSwizzle) &&
+          fx_.tokens[i + 2].is_ident() &&
+          std::regex_match(fx_.tokens[i + 2].text, kMatrixSwizzle) &&
           !(i > f.tokens.begin && fx_.tokens[i - 1].is("."))) {
         const std::string& sw = fx_.tokens[i + 2].text;
         size_t part = sw[1] == 'm' ? 4 : 3;
@@ -327,7 +353,8 @@ class Emitter {
 
   void wrapper(const Function& fn) {
     std::vector<InterfaceLeaf> ins, outs;
-    if (!entry_interface(fx_, fn, false, ins, diags_) || !entry_interface(fx_, fn, true, outs, diags_))
+    if (!entry_interface(fx_, fn, false, ins, diags_) ||
+        !entry_interface(fx_, fn, true, outs, diags_))
       return;
     SourceLoc at = req_.compile->loc;
     std::vector<std::string> params, pre, post;
@@ -351,7 +378,9 @@ class Emitter {
       std::string in = "fx9_in" + std::to_string(k);
       uint32_t n = leaf.type.cols;
       if (leaf.type.is_matrix) {
-        diags_.error(leaf.loc, "matrix-typed shader inputs are not supported; pass its rows as float4 inputs");
+        diags_.error(
+            leaf.loc,
+            "matrix-typed shader inputs are not supported; pass its rows as float4 inputs");
         continue;
       }
       std::string cast = "(" + leaf.type.name + ")";
@@ -362,7 +391,11 @@ class Emitter {
         fragcoord = true;
         // D3D9's VPOS is the integer pixel; GL's fragment centre is at +0.5.
         std::string v = leaf.semantic == "VPOS0" ? "(fx9_fragcoord.xy - 0.5)" : "fx9_fragcoord";
-        pre.push_back(leaf.path + " = " + cast + (n <= 2 && leaf.semantic == "VPOS0" ? v + "." + swizzle(n) : v + (leaf.semantic == "POSITION0" ? "." + swizzle(n) : "")) + ";");
+        pre.push_back(leaf.path + " = " + cast +
+                      (n <= 2 && leaf.semantic == "VPOS0"
+                           ? v + "." + swizzle(n)
+                           : v + (leaf.semantic == "POSITION0" ? "." + swizzle(n) : "")) +
+                      ";");
       } else if (leaf.semantic == "VFACE0") {
         front = true;
         pre.push_back(leaf.path + " = " + cast + "(fx9_front ? 1.0 : -1.0);");
@@ -373,7 +406,8 @@ class Emitter {
       } else {
         std::string interp;
         for (const std::string& m : leaf.modifiers)
-          if (m == "nointerpolation" || m == "centroid" || m == "linear" || m == "noperspective" || m == "sample")
+          if (m == "nointerpolation" || m == "centroid" || m == "linear" || m == "noperspective" ||
+              m == "sample")
             interp += m + " ";
         // D3D9 interpolates pixel-shader COLOR inputs with centroid sampling.
         if (leaf.semantic.rfind("COLOR", 0) == 0 && interp.find("centroid") == std::string::npos)
@@ -431,7 +465,9 @@ class Emitter {
       // 1/128 pixel short of half (as wined3d: more than llvmpipe's 1/256 subpixel step), so a
       // horizontal edge through pixel centres covers the row
       // below it as D3D9's top-left rule does (GL with an upper-left origin would drop it).
-      post.push_back("fx9_position.xy += float2(fx9_RenderTargetSize.z, -fx9_RenderTargetSize.w * (63.0 / 64.0)) * fx9_position.w;");
+      post.push_back(
+          "fx9_position.xy += float2(fx9_RenderTargetSize.z, -fx9_RenderTargetSize.w * (63.0 / "
+          "64.0)) * fx9_position.w;");
     if (!vertex() && has_color0 && opt_.alpha_test)
       post.push_back("if (!fx9_alpha_pass(fx9_color0.a)) discard;");
 
@@ -443,7 +479,8 @@ class Emitter {
       call = "fx9_ret = " + call;
     }
     w_.line("void fx9_entry(", at);
-    for (size_t i = 0; i < params.size(); ++i) w_.line("    " + params[i] + (i + 1 < params.size() ? "," : ""), at);
+    for (size_t i = 0; i < params.size(); ++i)
+      w_.line("    " + params[i] + (i + 1 < params.size() ? "," : ""), at);
     w_.line(") {", at);
     for (const std::string& s : pre) w_.line("  " + s, at);
     w_.line("  " + call, req_.compile->name_loc);
@@ -467,11 +504,15 @@ class Emitter {
     }
     params.push_back("out float4 fx9_position : SV_Position");
     w_.line("void fx9_entry(", at);
-    for (size_t i = 0; i < params.size(); ++i) w_.line("    " + params[i] + (i + 1 < params.size() ? "," : ""), at);
+    for (size_t i = 0; i < params.size(); ++i)
+      w_.line("    " + params[i] + (i + 1 < params.size() ? "," : ""), at);
     w_.line(") {", at);
     w_.line("  float w = fx9_xyzrhw.w != 0.0 ? 1.0 / fx9_xyzrhw.w : 1.0;", at);
     w_.line("  float2 ndc = float2((fx9_xyzrhw.x + 0.5) * 2.0 * fx9_RenderTargetSize.z - 1.0,", at);
-    w_.line("                      1.0 - (fx9_xyzrhw.y + 0.5 - 1.0 / 128.0) * 2.0 * fx9_RenderTargetSize.w);", at);
+    w_.line(
+        "                      1.0 - (fx9_xyzrhw.y + 0.5 - 1.0 / 128.0) * 2.0 * "
+        "fx9_RenderTargetSize.w);",
+        at);
     w_.line("  fx9_position = float4(ndc * w, fx9_xyzrhw.z * w, w);", at);
     for (const std::string& s : body) w_.line("  " + s, at);
     w_.line("}", at);
@@ -487,8 +528,8 @@ class Emitter {
   int skip_ = 0;
 };
 
-bool flatten(const Effect& fx, const Type& type, const std::string& path, const std::string& display,
-             const std::string& semantic,
+bool flatten(const Effect& fx, const Type& type, const std::string& path,
+             const std::string& display, const std::string& semantic,
              const std::vector<std::string>& modifiers, const std::vector<uint32_t>& array_dims,
              SourceLoc loc, const std::string& what, std::vector<InterfaceLeaf>& out,
              Diagnostics& diags, int depth) {
@@ -505,8 +546,8 @@ bool flatten(const Effect& fx, const Type& type, const std::string& path, const 
     bool ok = true;
     for (const StructMember& m : s->members)
       ok = flatten(fx, m.type, path + "." + m.name, display + "." + m.name, m.semantic, m.modifiers,
-                   m.array_dims, m.loc,
-                   what, out, diags, depth + 1) && ok;
+                   m.array_dims, m.loc, what, out, diags, depth + 1) &&
+           ok;
     return ok;
   }
   if (semantic.empty()) {
@@ -514,7 +555,8 @@ bool flatten(const Effect& fx, const Type& type, const std::string& path, const 
     return false;
   }
   if (!array_dims.empty()) {
-    diags.error(loc, "array-typed shader inputs and outputs are not supported ('" + semantic + "')");
+    diags.error(loc,
+                "array-typed shader inputs and outputs are not supported ('" + semantic + "')");
     return false;
   }
   if (!type.is_numeric()) {
@@ -533,10 +575,14 @@ std::string normalize_semantic(const std::string& semantic) {
   size_t d = s.size();
   while (d > 0 && std::isdigit(static_cast<unsigned char>(s[d - 1]))) --d;
   std::string base = s.substr(0, d), index = d < s.size() ? s.substr(d) : "0";
-  if (base == "SV_TARGET" || base == "COLOR") base = "COLOR";
-  else if (base == "SV_POSITION") base = "POSITION";
-  else if (base == "SV_DEPTH") base = "DEPTH";
-  else if (base == "SV_ISFRONTFACE") base = "VFACE";
+  if (base == "SV_TARGET" || base == "COLOR")
+    base = "COLOR";
+  else if (base == "SV_POSITION")
+    base = "POSITION";
+  else if (base == "SV_DEPTH")
+    base = "DEPTH";
+  else if (base == "SV_ISFRONTFACE")
+    base = "VFACE";
   return base + index;
 }
 
@@ -564,21 +610,23 @@ bool entry_interface(const Effect& fx, const Function& fn, bool outputs,
     const Param& p = fn.params[i];
     if (p.is_uniform()) continue;
     bool is_out = p.is_out();
-    bool is_in = !is_out || std::find(p.qualifiers.begin(), p.qualifiers.end(), "inout") != p.qualifiers.end();
+    bool is_in = !is_out ||
+                 std::find(p.qualifiers.begin(), p.qualifiers.end(), "inout") != p.qualifiers.end();
     if (outputs ? !is_out : !is_in) continue;
     if (p.type.base == BaseType::Sampler) {
-      diags.error(p.loc, "sampler parameter '" + p.name + "' of entry point " + what + " must be 'uniform'");
+      diags.error(p.loc, "sampler parameter '" + p.name + "' of entry point " + what +
+                             " must be 'uniform'");
       ok = false;
       continue;
     }
     ok = flatten(fx, p.type, "fx9_p" + std::to_string(i), "parameter '" + p.name + "'", p.semantic,
-                 p.qualifiers, p.array_dims,
-                 p.loc, what, leaves, diags, 0) && ok;
+                 p.qualifiers, p.array_dims, p.loc, what, leaves, diags, 0) &&
+         ok;
   }
   if (outputs && fn.return_type.base != BaseType::Void)
-    ok = flatten(fx, fn.return_type, "fx9_ret", "the return value", fn.return_semantic, {}, {}, fn.loc,
-                 what, leaves,
-                 diags, 0) && ok;
+    ok = flatten(fx, fn.return_type, "fx9_ret", "the return value", fn.return_semantic, {}, {},
+                 fn.loc, what, leaves, diags, 0) &&
+         ok;
   return ok;
 }
 

@@ -16,9 +16,9 @@ namespace fx {
 // Where each generated line (and each token on it) came from.
 struct LineMap {
   struct Line {
-    SourceLoc origin;                                      // first token's location
-    std::vector<std::pair<uint32_t, SourceLoc>> columns;   // generated column -> source location
-    std::vector<std::string> spellings;                    // token text at each column entry
+    SourceLoc origin;                                     // first token's location
+    std::vector<std::pair<uint32_t, SourceLoc>> columns;  // generated column -> source location
+    std::vector<std::string> spellings;                   // token text at each column entry
   };
   std::vector<Line> lines;  // lines[0] is generated line 1
   // Maps a generated line and an optional token spelling (glslang quotes the offending token)
@@ -35,7 +35,7 @@ struct StageSource {
 
 // One interface value of an entry point, flattened out of structs.
 struct InterfaceLeaf {
-  std::string path;      // how the wrapper reaches it: fx9_p0.color
+  std::string path;  // how the wrapper reaches it: fx9_p0.color
   Type type;
   std::string semantic;  // normalized: TEXCOORD0, COLOR1, POSITION0, VPOS0, DEPTH0, ...
   std::vector<std::string> modifiers;

@@ -16,16 +16,22 @@ bool iequals(std::string_view a, std::string_view b) {
 
 namespace {
 
-bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_ident_start(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
+bool is_ident_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 // Longest match first.
 constexpr std::string_view kPuncts[] = {
-    "<<=", ">>=", "...", "::", "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||",
-    "+=",  "-=",  "*=",  "/=", "%=", "&=", "|=", "^=", "##", "+",  "-",  "*",  "/",  "%",
-    "<",   ">",   "=",   "!",  "~",  "&",  "|",  "^",  "?",  ":",  ";",  ",",  ".",  "(",
-    ")",   "[",   "]",   "{",  "}",  "#",  "@",  "\\"};
+    "<<=", ">>=", "...", "::", "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&",
+    "||",  "+=",  "-=",  "*=", "/=", "%=", "&=", "|=", "^=", "##", "+",  "-",  "*",
+    "/",   "%",   "<",   ">",  "=",  "!",  "~",  "&",  "|",  "^",  "?",  ":",  ";",
+    ",",   ".",   "(",   ")",  "[",  "]",  "{",  "}",  "#",  "@",  "\\"};
 
 class Lexer {
  public:
@@ -73,8 +79,10 @@ class Lexer {
             closed = true;
             break;
           }
-          if (s[pos_] == '\n') newline();
-          else advance();
+          if (s[pos_] == '\n')
+            newline();
+          else
+            advance();
         }
         if (!closed) diags_.error(start, "unterminated /* comment");
         space = true;
@@ -96,7 +104,8 @@ class Lexer {
         advance();
         bool closed = false;
         while (pos_ < s.size() && s[pos_] != '\n') {
-          if (s[pos_] == '\\' && pos_ + 1 < s.size() && s[pos_ + 1] != '\n') advance();
+          if (s[pos_] == '\\' && pos_ + 1 < s.size() && s[pos_ + 1] != '\n')
+            advance();
           else if (s[pos_] == '"') {
             advance();
             closed = true;

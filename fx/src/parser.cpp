@@ -14,16 +14,16 @@ struct ParseError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-const std::set<std::string> kStorage = {"static", "const", "uniform", "shared", "extern",
-                                        "volatile", "inline", "groupshared"};
-const std::set<std::string> kTypeModifiers = {"row_major", "column_major", "precise", "snorm",
-                                              "unorm", "nointerpolation", "linear", "centroid",
-                                              "noperspective", "sample"};
-const std::set<std::string> kParamQualifiers = {"in", "out", "inout", "uniform", "const",
-                                                "centroid", "linear", "nointerpolation",
-                                                "noperspective", "sample", "precise",
-                                                "row_major", "column_major", "point", "line",
-                                                "triangle", "lineadj", "triangleadj"};
+const std::set<std::string> kStorage = {"static", "const",    "uniform", "shared",
+                                        "extern", "volatile", "inline",  "groupshared"};
+const std::set<std::string> kTypeModifiers = {
+    "row_major",       "column_major", "precise",  "snorm",         "unorm",
+    "nointerpolation", "linear",       "centroid", "noperspective", "sample"};
+const std::set<std::string> kParamQualifiers = {
+    "in",       "out",       "inout",           "uniform",       "const",
+    "centroid", "linear",    "nointerpolation", "noperspective", "sample",
+    "precise",  "row_major", "column_major",    "point",         "line",
+    "triangle", "lineadj",   "triangleadj"};
 
 bool is_technique_keyword(const std::string& s) {
   return s == "technique" || s == "technique9" || s == "technique10" || s == "technique11" ||
@@ -77,7 +77,8 @@ class Parser {
       fail(peek(), std::string("expected '") + s + "' " + context + ", found " + describe(peek()));
   }
   const Token& expect_ident(const char* what) {
-    if (!peek().is_ident()) fail(peek(), std::string("expected ") + what + ", found " + describe(peek()));
+    if (!peek().is_ident())
+      fail(peek(), std::string("expected ") + what + ", found " + describe(peek()));
     return next();
   }
   // Recovers after an error in the top-level item that began at `start`: skips to the end of
@@ -86,20 +87,24 @@ class Parser {
   void sync(size_t start) {
     int depth = 0;
     for (size_t i = start; i < pos_ && i < t_.size(); ++i) {
-      if (t_[i].is("{")) ++depth;
-      else if (t_[i].is("}")) --depth;
+      if (t_[i].is("{"))
+        ++depth;
+      else if (t_[i].is("}"))
+        --depth;
     }
     if (depth < 0) depth = 0;
     if (depth == 0 && pos_ > start && t_[pos_ - 1].is(";")) return;
     while (!at_end()) {
       const Token& t = next();
-      if (t.is("{")) ++depth;
+      if (t.is("{"))
+        ++depth;
       else if (t.is("}")) {
         if (--depth <= 0) {
           accept(";");
           return;
         }
-      } else if (t.is(";") && depth <= 0) return;
+      } else if (t.is(";") && depth <= 0)
+        return;
     }
   }
   // Skips a balanced (), [] or {} group starting at the current token.
@@ -110,8 +115,10 @@ class Parser {
     int depth = 0;
     while (!at_end()) {
       const Token& t = next();
-      if (t.is(o.c_str())) ++depth;
-      else if (t.is(c.c_str()) && --depth == 0) return;
+      if (t.is(o.c_str()))
+        ++depth;
+      else if (t.is(c.c_str()) && --depth == 0)
+        return;
     }
     fail(open, "unbalanced '" + o + "': no matching '" + c + "' before the end of the file");
   }
@@ -141,8 +148,10 @@ class Parser {
     std::string last;
     while (!at_end() && !check(";")) {
       if (peek().is_ident()) last = peek().text;
-      if (check("{")) skip_group();
-      else next();
+      if (check("{"))
+        skip_group();
+      else
+        next();
     }
     expect(";", "after typedef");
     if (!last.empty()) types_.insert(last);
@@ -180,7 +189,8 @@ class Parser {
     expect("{", "to open the struct");
     while (!at_end() && !check("}")) {
       std::vector<std::string> mods;
-      while (peek().is_ident() && (kTypeModifiers.count(peek().text) || kStorage.count(peek().text)))
+      while (peek().is_ident() &&
+             (kTypeModifiers.count(peek().text) || kStorage.count(peek().text)))
         mods.push_back(next().text);
       Type type = parse_type();
       for (;;) {
@@ -245,11 +255,16 @@ class Parser {
     if (e.kind == Expr::Kind::Binary) {
       long long a, b;
       if (!const_int(*e.children[0], a) || !const_int(*e.children[1], b)) return false;
-      if (e.text == "+") v = a + b;
-      else if (e.text == "-") v = a - b;
-      else if (e.text == "*") v = a * b;
-      else if (e.text == "/" && b != 0) v = a / b;
-      else return false;
+      if (e.text == "+")
+        v = a + b;
+      else if (e.text == "-")
+        v = a - b;
+      else if (e.text == "*")
+        v = a * b;
+      else if (e.text == "/" && b != 0)
+        v = a / b;
+      else
+        return false;
       return true;
     }
     return false;
@@ -328,9 +343,12 @@ class Parser {
     for (;;) {
       const Token& t = peek();
       if (!t.is_ident()) break;
-      if (kStorage.count(t.text)) storage.push_back(next().text);
-      else if (kTypeModifiers.count(t.text)) mods.push_back(next().text);
-      else break;
+      if (kStorage.count(t.text))
+        storage.push_back(next().text);
+      else if (kTypeModifiers.count(t.text))
+        mods.push_back(next().text);
+      else
+        break;
     }
     if (check("struct") && peek(1).is_ident() && !peek(2).is("{")) next();  // "struct S var;"
     size_t type_begin = pos_;
@@ -374,8 +392,7 @@ class Parser {
         size_t ib = pos_;
         v.initializer = initializer(v);
         v.init_tokens = {uint32_t(ib), uint32_t(pos_)};
-      }
-      else if (check("{") && (type.base == BaseType::Sampler)) {
+      } else if (check("{") && (type.base == BaseType::Sampler)) {
         // D3D10: SamplerState s { Filter = ...; };
         auto e = std::make_unique<Expr>();
         e->kind = Expr::Kind::SamplerState;
@@ -435,7 +452,8 @@ class Parser {
     if (check("void") && peek(1).is(")")) next();
     while (!at_end() && !check(")")) {
       Param p;
-      while (peek().is_ident() && kParamQualifiers.count(peek().text)) p.qualifiers.push_back(next().text);
+      while (peek().is_ident() && kParamQualifiers.count(peek().text))
+        p.qualifiers.push_back(next().text);
       size_t tb = pos_;
       p.type = parse_type_lenient();
       p.type_tokens = {uint32_t(tb), uint32_t(pos_)};
@@ -445,8 +463,10 @@ class Parser {
       p.array_dims = array_dims();
       while (accept(":")) {
         const Token& s = expect_ident("a semantic");
-        if (s.text == "register" && check("(")) skip_group();
-        else p.semantic = s.text;
+        if (s.text == "register" && check("("))
+          skip_group();
+        else
+          p.semantic = s.text;
       }
       if (accept("=")) {
         size_t db = pos_;
@@ -463,7 +483,9 @@ class Parser {
     if (accept(";")) {
       f.is_definition = false;
     } else {
-      if (!check("{")) fail(peek(), "expected '{' to open the body of '" + f.name + "', found " + describe(peek()));
+      if (!check("{"))
+        fail(peek(),
+             "expected '{' to open the body of '" + f.name + "', found " + describe(peek()));
       size_t body = pos_;
       skip_group();
       std::set<std::string> seen;
@@ -505,7 +527,8 @@ class Parser {
     while (!at_end() && !check("}")) {
       StateAssignment s;
       const Token& n = peek();
-      if (!n.is_ident()) fail(n, std::string("expected a state name in ") + what + ", found " + describe(n));
+      if (!n.is_ident())
+        fail(n, std::string("expected a state name in ") + what + ", found " + describe(n));
       next();
       s.name = n.text;
       s.loc = n.loc;
@@ -519,7 +542,8 @@ class Parser {
       }
       expect("=", ("after state '" + s.name + "'").c_str());
       s.value_loc = peek().loc;
-      if (check("asm")) fail(peek(), "asm shader blocks are not supported; write the shader in HLSL");
+      if (check("asm"))
+        fail(peek(), "asm shader blocks are not supported; write the shader in HLSL");
       s.value = expression(false);
       expect(";", ("after the value of state '" + s.name + "'").c_str());
       out.push_back(std::move(s));
@@ -606,9 +630,16 @@ class Parser {
   }
 
   std::unique_ptr<Expr> binary(int level, bool no_gt) {
-    static const std::vector<std::vector<std::string>> kLevels = {
-        {"||"}, {"&&"}, {"|"}, {"^"}, {"&"}, {"==", "!="}, {"<", ">", "<=", ">="},
-        {"<<", ">>"}, {"+", "-"}, {"*", "/", "%"}};
+    static const std::vector<std::vector<std::string>> kLevels = {{"||"},
+                                                                  {"&&"},
+                                                                  {"|"},
+                                                                  {"^"},
+                                                                  {"&"},
+                                                                  {"==", "!="},
+                                                                  {"<", ">", "<=", ">="},
+                                                                  {"<<", ">>"},
+                                                                  {"+", "-"},
+                                                                  {"*", "/", "%"}};
     if (level == int(kLevels.size())) return unary(no_gt);
     auto lhs = binary(level + 1, no_gt);
     for (;;) {
@@ -627,7 +658,8 @@ class Parser {
 
   std::unique_ptr<Expr> unary(bool no_gt) {
     const Token& t = peek();
-    if (t.kind == TokenKind::Punct && (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~")) {
+    if (t.kind == TokenKind::Punct &&
+        (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~")) {
       next();
       auto e = make(Expr::Kind::Unary, t, t.text);
       e->children.push_back(unary(no_gt));
@@ -670,15 +702,20 @@ class Parser {
   std::unique_ptr<Expr> primary(bool no_gt) {
     const Token& t = peek();
     switch (t.kind) {
-      case TokenKind::IntLiteral: next(); return make(Expr::Kind::Int, t, t.text);
-      case TokenKind::FloatLiteral: next(); return make(Expr::Kind::Float, t, t.text);
+      case TokenKind::IntLiteral:
+        next();
+        return make(Expr::Kind::Int, t, t.text);
+      case TokenKind::FloatLiteral:
+        next();
+        return make(Expr::Kind::Float, t, t.text);
       case TokenKind::StringLiteral: {
         std::string s;
         const Token& first = t;
         while (peek().kind == TokenKind::StringLiteral) s += unquote(next().text);
         return make(Expr::Kind::String, first, s);
       }
-      default: break;
+      default:
+        break;
     }
     if (t.is("(")) {
       next();
@@ -707,10 +744,13 @@ class Parser {
     if (t.is_ident()) {
       if (t.text == "compile") {
         next();
-        auto e = make(Expr::Kind::Compile, t, expect_ident("a shader profile after 'compile'").text);
+        auto e =
+            make(Expr::Kind::Compile, t, expect_ident("a shader profile after 'compile'").text);
         e->name_loc = peek().loc;
         e->name = expect_ident("a function name after the profile").text;
-        if (!check("(")) fail(peek(), "expected '(' after the function name in 'compile', found " + describe(peek()));
+        if (!check("("))
+          fail(peek(),
+               "expected '(' after the function name in 'compile', found " + describe(peek()));
         call_args(*e);
         return e;
       }

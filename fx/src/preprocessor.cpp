@@ -45,17 +45,21 @@ struct Macro {
 };
 
 HideSet with(const HideSet& h, const std::string& name) {
-  auto s = h ? std::make_shared<std::set<std::string>>(*h) : std::make_shared<std::set<std::string>>();
+  auto s =
+      h ? std::make_shared<std::set<std::string>>(*h) : std::make_shared<std::set<std::string>>();
   s->insert(name);
   return s;
 }
 HideSet intersect(const HideSet& a, const HideSet& b) {
   auto s = std::make_shared<std::set<std::string>>();
   if (a && b)
-    std::set_intersection(a->begin(), a->end(), b->begin(), b->end(), std::inserter(*s, s->begin()));
+    std::set_intersection(a->begin(), a->end(), b->begin(), b->end(),
+                          std::inserter(*s, s->begin()));
   return s;
 }
-bool hidden(const PPToken& t) { return t.hide && t.hide->count(t.tok.text); }
+bool hidden(const PPToken& t) {
+  return t.hide && t.hide->count(t.tok.text);
+}
 
 std::string spell(const std::vector<Token>& toks) {
   std::string s;
@@ -100,8 +104,8 @@ class Preprocessor {
 
  private:
   struct Cond {
-    bool active;      // this branch's tokens are emitted
-    bool taken;       // some branch of this #if has been active
+    bool active;  // this branch's tokens are emitted
+    bool taken;   // some branch of this #if has been active
     bool parent_active;
     bool seen_else;
     SourceLoc loc;
@@ -136,7 +140,8 @@ class Preprocessor {
       ++i;
     }
     flush(pending);
-    for (const Cond& c : conds) diags_.error(c.loc, "unterminated conditional directive (missing #endif)");
+    for (const Cond& c : conds)
+      diags_.error(c.loc, "unterminated conditional directive (missing #endif)");
     include_stack_.pop_back();
   }
 
@@ -186,15 +191,19 @@ class Preprocessor {
       return;
     }
     if (d == "endif") {
-      if (conds.empty()) diags_.error(name.loc, "#endif without #if");
-      else conds.pop_back();
+      if (conds.empty())
+        diags_.error(name.loc, "#endif without #if");
+      else
+        conds.pop_back();
       return;
     }
     if (!active) return;
     if (d == "define") return define(line, name.loc);
     if (d == "undef") {
-      if (line.size() < 2 || !line[1].is_ident()) diags_.error(name.loc, "#undef expects a macro name");
-      else macros_.erase(line[1].text);
+      if (line.size() < 2 || !line[1].is_ident())
+        diags_.error(name.loc, "#undef expects a macro name");
+      else
+        macros_.erase(line[1].text);
       return;
     }
     if (d == "include") return include(line, name.loc, file_id);
@@ -203,7 +212,8 @@ class Preprocessor {
       return;
     }
     if (d == "warning") {
-      diags_.warning(hash.loc, "#warning " + spell(std::vector<Token>(line.begin() + 1, line.end())));
+      diags_.warning(hash.loc,
+                     "#warning " + spell(std::vector<Token>(line.begin() + 1, line.end())));
       return;
     }
     if (d == "pragma") {
@@ -241,8 +251,10 @@ class Preprocessor {
           ++i;
           break;
         }
-        if (line[i].is("...")) m.variadic = true;
-        else if (line[i].is_ident()) m.params.push_back(line[i].text);
+        if (line[i].is("..."))
+          m.variadic = true;
+        else if (line[i].is_ident())
+          m.params.push_back(line[i].text);
         else if (!line[i].is(",")) {
           diags_.error(line[i].loc, "unexpected '" + line[i].text + "' in macro parameter list");
           return;
@@ -273,7 +285,8 @@ class Preprocessor {
     namespace fs = std::filesystem;
     std::vector<std::string> candidates;
     std::string here = fs::path(sources_.file(file_id).path).parent_path().string();
-    if (fs::path(target).is_absolute()) candidates.push_back(target);
+    if (fs::path(target).is_absolute())
+      candidates.push_back(target);
     else {
       if (!angled) candidates.push_back((fs::path(here) / target).lexically_normal().string());
       for (const std::string& dir : options_.include_dirs)
@@ -345,8 +358,7 @@ class Preprocessor {
           }
           --depth;
         }
-        if (a.tok.is(",") && depth == 0 &&
-            !(m.variadic && args.size() > m.params.size())) {
+        if (a.tok.is(",") && depth == 0 && !(m.variadic && args.size() > m.params.size())) {
           args.emplace_back();
           continue;
         }
@@ -473,7 +485,8 @@ class Preprocessor {
     }
     long long v = cond_ternary();
     if (!cond_error_ && cond_pos_ < cond_toks_.size())
-      cond_fail(cond_toks_[cond_pos_].loc, "unexpected '" + cond_toks_[cond_pos_].text + "' in #if expression");
+      cond_fail(cond_toks_[cond_pos_].loc,
+                "unexpected '" + cond_toks_[cond_pos_].text + "' in #if expression");
     return !cond_error_ && v != 0;
   }
 
@@ -481,7 +494,9 @@ class Preprocessor {
     if (!cond_error_) diags_.error(loc, std::move(msg));
     cond_error_ = true;
   }
-  const Token* cond_peek() const { return cond_pos_ < cond_toks_.size() ? &cond_toks_[cond_pos_] : nullptr; }
+  const Token* cond_peek() const {
+    return cond_pos_ < cond_toks_.size() ? &cond_toks_[cond_pos_] : nullptr;
+  }
   bool cond_accept(const char* p) {
     if (cond_peek() && cond_peek()->kind == TokenKind::Punct && cond_peek()->text == p) {
       ++cond_pos_;
@@ -500,12 +515,20 @@ class Preprocessor {
     return c;
   }
   SourceLoc cond_loc() const {
-    return cond_peek() ? cond_peek()->loc : (cond_toks_.empty() ? SourceLoc{} : cond_toks_.back().loc);
+    return cond_peek() ? cond_peek()->loc
+                       : (cond_toks_.empty() ? SourceLoc{} : cond_toks_.back().loc);
   }
   long long cond_binary(int level) {
-    static const std::vector<std::vector<std::string>> kLevels = {
-        {"||"}, {"&&"}, {"|"}, {"^"}, {"&"}, {"==", "!="}, {"<", ">", "<=", ">="}, {"<<", ">>"},
-        {"+", "-"}, {"*", "/", "%"}};
+    static const std::vector<std::vector<std::string>> kLevels = {{"||"},
+                                                                  {"&&"},
+                                                                  {"|"},
+                                                                  {"^"},
+                                                                  {"&"},
+                                                                  {"==", "!="},
+                                                                  {"<", ">", "<=", ">="},
+                                                                  {"<<", ">>"},
+                                                                  {"+", "-"},
+                                                                  {"*", "/", "%"}};
     if (level == int(kLevels.size())) return cond_unary();
     long long lhs = cond_binary(level + 1);
     for (;;) {
@@ -517,26 +540,43 @@ class Preprocessor {
       SourceLoc oploc = t->loc;
       ++cond_pos_;
       long long rhs = cond_binary(level + 1);
-      if (op == "||") lhs = lhs || rhs;
-      else if (op == "&&") lhs = lhs && rhs;
-      else if (op == "|") lhs |= rhs;
-      else if (op == "^") lhs ^= rhs;
-      else if (op == "&") lhs &= rhs;
-      else if (op == "==") lhs = lhs == rhs;
-      else if (op == "!=") lhs = lhs != rhs;
-      else if (op == "<") lhs = lhs < rhs;
-      else if (op == ">") lhs = lhs > rhs;
-      else if (op == "<=") lhs = lhs <= rhs;
-      else if (op == ">=") lhs = lhs >= rhs;
-      else if (op == "<<") lhs = (rhs >= 0 && rhs < 63) ? (long long)((unsigned long long)lhs << rhs) : 0;
-      else if (op == ">>") lhs = (rhs >= 0 && rhs < 63) ? lhs >> rhs : 0;
-      else if (op == "+") lhs = (long long)((unsigned long long)lhs + (unsigned long long)rhs);
-      else if (op == "-") lhs = (long long)((unsigned long long)lhs - (unsigned long long)rhs);
-      else if (op == "*") lhs = (long long)((unsigned long long)lhs * (unsigned long long)rhs);
+      if (op == "||")
+        lhs = lhs || rhs;
+      else if (op == "&&")
+        lhs = lhs && rhs;
+      else if (op == "|")
+        lhs |= rhs;
+      else if (op == "^")
+        lhs ^= rhs;
+      else if (op == "&")
+        lhs &= rhs;
+      else if (op == "==")
+        lhs = lhs == rhs;
+      else if (op == "!=")
+        lhs = lhs != rhs;
+      else if (op == "<")
+        lhs = lhs < rhs;
+      else if (op == ">")
+        lhs = lhs > rhs;
+      else if (op == "<=")
+        lhs = lhs <= rhs;
+      else if (op == ">=")
+        lhs = lhs >= rhs;
+      else if (op == "<<")
+        lhs = (rhs >= 0 && rhs < 63) ? (long long)((unsigned long long)lhs << rhs) : 0;
+      else if (op == ">>")
+        lhs = (rhs >= 0 && rhs < 63) ? lhs >> rhs : 0;
+      else if (op == "+")
+        lhs = (long long)((unsigned long long)lhs + (unsigned long long)rhs);
+      else if (op == "-")
+        lhs = (long long)((unsigned long long)lhs - (unsigned long long)rhs);
+      else if (op == "*")
+        lhs = (long long)((unsigned long long)lhs * (unsigned long long)rhs);
       else if (rhs == 0 || (lhs == LLONG_MIN && rhs == -1)) {
         cond_fail(oploc, "division by zero in #if expression");
         lhs = 0;
-      } else lhs = op == "/" ? lhs / rhs : lhs % rhs;
+      } else
+        lhs = op == "/" ? lhs / rhs : lhs % rhs;
     }
   }
   long long cond_unary() {

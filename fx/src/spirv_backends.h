@@ -17,8 +17,8 @@ namespace fx {
 // Messages are mapped through source.map to the user's file; lines without an origin are
 // reported against `fallback`.
 std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& source, Stage stage,
-                                                            bool validate, SourceLoc fallback,
-                                                            Diagnostics& diags);
+                                                           bool validate, SourceLoc fallback,
+                                                           Diagnostics& diags);
 
 struct GlslOutput {
   std::string glsl;
@@ -28,8 +28,9 @@ struct GlslOutput {
 // Emits GLSL with the interface fx9's runtime expects: uniform block fx9_VSGlobals (binding 0)
 // or fx9_PSGlobals (binding 1); samplers at `sampler_units`; vertex inputs a_<SEMANTIC>;
 // varyings v_<SEMANTIC> without locations (linked by name); pixel outputs fx9_Color<n>.
-std::optional<GlslOutput> spirv_to_glsl(std::vector<uint32_t> spirv, Stage stage,
-                                        const std::vector<std::pair<std::string, uint32_t>>& sampler_units,
-                                        SourceLoc at, Diagnostics& diags);
+std::optional<GlslOutput> spirv_to_glsl(
+    std::vector<uint32_t> spirv, Stage stage,
+    const std::vector<std::pair<std::string, uint32_t>>& sampler_units, SourceLoc at,
+    Diagnostics& diags);
 
 }  // namespace fx

@@ -15,6 +15,9 @@ using S = Support;
 using V = ValueKind;
 using C = StateClass;
 
+// The tables are laid out as tables; keep clang-format away from them.
+// clang-format off
+
 constexpr E kBool[] = {{"FALSE", 0}, {"TRUE", 1}};
 constexpr E kZBuffer[] = {{"FALSE", 0}, {"TRUE", 1}, {"USEW", 2}};
 constexpr E kFill[] = {{"POINT", 1}, {"WIREFRAME", 2}, {"SOLID", 3}};
@@ -290,6 +293,8 @@ constexpr StateInfo kPassOther[] = {
      "D3D10 state objects are not evaluated; fx9 targets D3D9 effects", 0, 0},
 };
 
+// clang-format on
+
 const StateInfo* find_in(std::span<const StateInfo> table, std::string_view name) {
   for (const StateInfo& s : table)
     if (iequals(s.name, name)) return &s;
@@ -313,8 +318,12 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-std::span<const StateInfo> render_states() { return kRender; }
-std::span<const StateInfo> sampler_states() { return kSampler; }
+std::span<const StateInfo> render_states() {
+  return kRender;
+}
+std::span<const StateInfo> sampler_states() {
+  return kSampler;
+}
 
 const StateInfo* find_pass_state(std::string_view name) {
   if (const StateInfo* s = find_in(kRender, name)) return s;
@@ -369,17 +378,21 @@ std::string suggest_state(std::string_view name, bool sampler_block) {
 
 std::string_view support_name(Support s) {
   switch (s) {
-    case Support::Implemented: return "implemented";
-    case Support::Ignored: return "ignored";
-    case Support::Rejected: return "rejected";
+    case Support::Implemented:
+      return "implemented";
+    case Support::Ignored:
+      return "ignored";
+    case Support::Rejected:
+      return "rejected";
   }
   return "";
 }
 
 std::string_view value_kind_name(ValueKind k) {
   static constexpr std::array<std::string_view, 13> kNames = {
-      "bool", "dword", "float", "enum", "flags", "color", "float4", "matrix", "vertex shader",
-      "pixel shader", "geometry shader", "texture", "sampler"};
+      "bool",   "dword",  "float",         "enum",         "flags",           "color",
+      "float4", "matrix", "vertex shader", "pixel shader", "geometry shader", "texture",
+      "sampler"};
   return kNames[size_t(k)];
 }
 

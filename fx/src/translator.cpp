@@ -20,11 +20,16 @@ namespace fx {
 namespace {
 const char* scalar_name(ScalarKind k) {
   switch (k) {
-    case ScalarKind::Float: return "float";
-    case ScalarKind::Int: return "int";
-    case ScalarKind::Uint: return "uint";
-    case ScalarKind::Bool: return "bool";
-    case ScalarKind::Struct: return "struct";
+    case ScalarKind::Float:
+      return "float";
+    case ScalarKind::Int:
+      return "int";
+    case ScalarKind::Uint:
+      return "uint";
+    case ScalarKind::Bool:
+      return "bool";
+    case ScalarKind::Struct:
+      return "struct";
   }
   return "";
 }
@@ -38,10 +43,18 @@ ScalarKind scalar_from(const std::string& s) {
 }  // namespace
 
 void to_json(nlohmann::json& j, const UniformField& f) {
-  j = {{"name", f.name},           {"scalar", scalar_name(f.scalar)}, {"rows", f.rows},
-       {"cols", f.cols},           {"matrix", f.is_matrix},           {"offset", f.offset},
-       {"size", f.size},           {"array_size", f.array_size},      {"array_stride", f.array_stride},
-       {"matrix_stride", f.matrix_stride}, {"row_major", f.row_major}, {"internal", f.internal}};
+  j = {{"name", f.name},
+       {"scalar", scalar_name(f.scalar)},
+       {"rows", f.rows},
+       {"cols", f.cols},
+       {"matrix", f.is_matrix},
+       {"offset", f.offset},
+       {"size", f.size},
+       {"array_size", f.array_size},
+       {"array_stride", f.array_stride},
+       {"matrix_stride", f.matrix_stride},
+       {"row_major", f.row_major},
+       {"internal", f.internal}};
   if (!f.members.empty()) j["members"] = f.members;
 }
 void from_json(const nlohmann::json& j, UniformField& f) {
@@ -62,14 +75,20 @@ void from_json(const nlohmann::json& j, UniformField& f) {
 void to_json(nlohmann::json& j, const StageReflection& r) {
   j = nlohmann::json::object();
   if (r.has_globals)
-    j["uniform_block"] = {{"name", r.globals.name}, {"binding", r.globals.binding},
-                          {"size", r.globals.size}, {"fields", r.globals.fields}};
+    j["uniform_block"] = {{"name", r.globals.name},
+                          {"binding", r.globals.binding},
+                          {"size", r.globals.size},
+                          {"fields", r.globals.fields}};
   j["samplers"] = nlohmann::json::array();
   for (const auto& s : r.samplers)
-    j["samplers"].push_back({{"name", s.name}, {"type", s.glsl_type}, {"unit", s.unit}, {"array_size", s.array_size}});
+    j["samplers"].push_back(
+        {{"name", s.name}, {"type", s.glsl_type}, {"unit", s.unit}, {"array_size", s.array_size}});
   j["inputs"] = nlohmann::json::array();
   for (const auto& a : r.inputs)
-    j["inputs"].push_back({{"semantic", a.semantic}, {"name", a.glsl_name}, {"location", a.location}, {"components", a.components}});
+    j["inputs"].push_back({{"semantic", a.semantic},
+                           {"name", a.glsl_name},
+                           {"location", a.location},
+                           {"components", a.components}});
   auto varyings = [](const std::vector<Varying>& vs) {
     nlohmann::json a = nlohmann::json::array();
     for (const auto& v : vs) a.push_back({{"semantic", v.semantic}, {"name", v.glsl_name}});
@@ -94,8 +113,10 @@ void from_json(const nlohmann::json& j, StageReflection& r) {
     r.samplers.push_back({s.at("name"), s.at("type"), s.at("unit"), s.at("array_size")});
   for (const auto& a : j.at("inputs"))
     r.inputs.push_back({a.at("semantic"), a.at("name"), a.at("location"), a.at("components")});
-  for (const auto& v : j.at("varyings_in")) r.varyings_in.push_back({v.at("semantic"), v.at("name")});
-  for (const auto& v : j.at("varyings_out")) r.varyings_out.push_back({v.at("semantic"), v.at("name")});
+  for (const auto& v : j.at("varyings_in"))
+    r.varyings_in.push_back({v.at("semantic"), v.at("name")});
+  for (const auto& v : j.at("varyings_out"))
+    r.varyings_out.push_back({v.at("semantic"), v.at("name")});
   r.color_outputs = j.at("color_outputs").get<std::vector<uint32_t>>();
   r.writes_depth = j.at("writes_depth");
 }
@@ -177,11 +198,14 @@ std::optional<ShaderChoice> choose_shader(const Effect& fx, const Pass& pass, co
       const Expr& ix = *e->children[1];
       std::optional<double> index = eval_number(fx, ix, nullptr, &opt.parameter_value);
       if (!index) {
-        diags.error(ix.loc, "the shader index '" + expr_to_hlsl(ix) + "' has no value (give the parameters it uses a value)");
+        diags.error(ix.loc, "the shader index '" + expr_to_hlsl(ix) +
+                                "' has no value (give the parameters it uses a value)");
         return std::nullopt;
       }
-      if (init->kind != Expr::Kind::InitList || *index < 0 || size_t(*index) >= init->children.size()) {
-        diags.error(ix.loc, "shader index " + std::to_string(int64_t(*index)) + " is outside '" + v->name + "'");
+      if (init->kind != Expr::Kind::InitList || *index < 0 ||
+          size_t(*index) >= init->children.size()) {
+        diags.error(ix.loc, "shader index " + std::to_string(int64_t(*index)) + " is outside '" +
+                                v->name + "'");
         return std::nullopt;
       }
       init = init->children[size_t(*index)].get();
@@ -197,17 +221,18 @@ std::optional<ShaderChoice> choose_shader(const Effect& fx, const Pass& pass, co
 }
 
 std::optional<GlslOutput> compile_here(const StageSource& src, Stage stage, bool validate,
-                                      const std::vector<std::pair<std::string, uint32_t>>& units,
-                                      SourceLoc fallback, Diagnostics& diags) {
+                                       const std::vector<std::pair<std::string, uint32_t>>& units,
+                                       SourceLoc fallback, Diagnostics& diags) {
   auto spirv = compile_hlsl_to_spirv(src, stage, validate, fallback, diags);
   if (!spirv) return std::nullopt;
   return spirv_to_glsl(std::move(*spirv), stage, units, fallback, diags);
 }
 
 // The same, in a forked child that sends its result back as JSON through a pipe.
-std::optional<GlslOutput> compile_in_child(const StageSource& src, Stage stage, bool validate,
-                                           const std::vector<std::pair<std::string, uint32_t>>& units,
-                                           SourceLoc fallback, Diagnostics& diags) {
+std::optional<GlslOutput> compile_in_child(
+    const StageSource& src, Stage stage, bool validate,
+    const std::vector<std::pair<std::string, uint32_t>>& units, SourceLoc fallback,
+    Diagnostics& diags) {
   int fds[2];
   if (pipe(fds) != 0) return compile_here(src, stage, validate, units, fallback, diags);
   pid_t pid = fork();
@@ -256,9 +281,11 @@ std::optional<GlslOutput> compile_in_child(const StageSource& src, Stage stage, 
   }
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || j.is_discarded()) {
-    std::string how = WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : "";
-    diags.error(fallback, "the HLSL compiler (glslang) crashed on this shader" + how +
-                              "; look for malformed expressions in the functions this pass compiles");
+    std::string how =
+        WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : "";
+    diags.error(fallback,
+                "the HLSL compiler (glslang) crashed on this shader" + how +
+                    "; look for malformed expressions in the functions this pass compiles");
     return std::nullopt;
   }
   for (const auto& d : j.at("diagnostics"))
@@ -270,10 +297,9 @@ std::optional<GlslOutput> compile_in_child(const StageSource& src, Stage stage, 
   return out;
 }
 
-std::optional<StageProgram> compile_stage(const Effect& fx, const StageRequest& req,
-                                          const TranslateOptions& opt,
-                                          const std::vector<std::pair<std::string, uint32_t>>& units,
-                                          Diagnostics& diags) {
+std::optional<StageProgram> compile_stage(
+    const Effect& fx, const StageRequest& req, const TranslateOptions& opt,
+    const std::vector<std::pair<std::string, uint32_t>>& units, Diagnostics& diags) {
   std::optional<StageSource> src = emit_stage_hlsl(fx, req, opt, diags);
   if (!src) return std::nullopt;
   StageProgram p;
@@ -299,9 +325,10 @@ std::optional<StageProgram> compile_stage(const Effect& fx, const StageRequest& 
     ++c.misses;
   }
   Diagnostics local;
-  std::optional<GlslOutput> glsl = opt.isolate_compiler
-                                       ? compile_in_child(*src, req.stage, opt.validate_spirv, units, fallback, local)
-                                       : compile_here(*src, req.stage, opt.validate_spirv, units, fallback, local);
+  std::optional<GlslOutput> glsl =
+      opt.isolate_compiler
+          ? compile_in_child(*src, req.stage, opt.validate_spirv, units, fallback, local)
+          : compile_here(*src, req.stage, opt.validate_spirv, units, fallback, local);
   diags.append(local);
   if (!glsl) return std::nullopt;
   p.glsl = std::move(glsl->glsl);
@@ -358,7 +385,8 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
   if (!vs || !ps) return std::nullopt;
   if (!ps->compile) {
     diags.error(ps->assigned ? ps->loc : pass.loc,
-                "pass '" + pass.name + "' has no pixel shader; fixed-function pixel processing is not emulated");
+                "pass '" + pass.name +
+                    "' has no pixel shader; fixed-function pixel processing is not emulated");
     return std::nullopt;
   }
   // Texture units: the effect's samplers in declaration order; arrays take consecutive units.
@@ -397,8 +425,8 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
     out.generated_vertex = true;
     vreq.profile = Profile{Stage::Vertex, 3, 0, "vs_3_0"};
     for (const InterfaceLeaf& l : ps_inputs) {
-      if (std::find(vreq.passthrough_semantics.begin(), vreq.passthrough_semantics.end(), l.semantic) ==
-          vreq.passthrough_semantics.end())
+      if (std::find(vreq.passthrough_semantics.begin(), vreq.passthrough_semantics.end(),
+                    l.semantic) == vreq.passthrough_semantics.end())
         vreq.passthrough_semantics.push_back(l.semantic);
       vs_outputs.insert(l.semantic);
     }

@@ -10,10 +10,12 @@ std::optional<Profile> parse_profile(const std::string& name) {
   // vs_1_1 vs_2_0 vs_2_a vs_2_sw vs_3_0 vs_3_sw ps_1_1..ps_1_4 ps_2_0 ps_2_a ps_2_b ps_2_sw
   // ps_3_0 ps_3_sw, and the D3D10+ spellings vs_4_0 vs_4_1 vs_5_0 (and *_level_9_x).
   static const std::set<std::string> kKnown = {
-      "vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_3_sw", "ps_1_1", "ps_1_2",
-      "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2_b", "ps_2_sw", "ps_3_0", "ps_3_sw",
-      "vs_4_0", "vs_4_1", "vs_5_0", "ps_4_0", "ps_4_1", "ps_5_0", "vs_4_0_level_9_1",
-      "vs_4_0_level_9_3", "ps_4_0_level_9_1", "ps_4_0_level_9_3"};
+      "vs_1_1",          "vs_2_0", "vs_2_a",           "vs_2_sw",          "vs_3_0",
+      "vs_3_sw",         "ps_1_1", "ps_1_2",           "ps_1_3",           "ps_1_4",
+      "ps_2_0",          "ps_2_a", "ps_2_b",           "ps_2_sw",          "ps_3_0",
+      "ps_3_sw",         "vs_4_0", "vs_4_1",           "vs_5_0",           "ps_4_0",
+      "ps_4_1",          "ps_5_0", "vs_4_0_level_9_1", "vs_4_0_level_9_3", "ps_4_0_level_9_1",
+      "ps_4_0_level_9_3"};
   if (!kKnown.count(name)) return std::nullopt;
   Profile p;
   p.name = name;
@@ -33,8 +35,10 @@ std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateIn
       unsigned long long v = std::strtoull(s, &end, 0);
       return double(v);
     }
-    case Expr::Kind::Float: return std::strtod(e.text.c_str(), nullptr);
-    case Expr::Kind::Bool: return e.text == "true" ? 1.0 : 0.0;
+    case Expr::Kind::Float:
+      return std::strtod(e.text.c_str(), nullptr);
+    case Expr::Kind::Bool:
+      return e.text == "true" ? 1.0 : 0.0;
     case Expr::Kind::Name: {
       if (state) {
         if (auto v = find_state_value(*state, e.text)) return double(*v);
@@ -91,7 +95,8 @@ std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateIn
     case Expr::Kind::Call:
       if (e.name == "cast" || (e.children.size() == 1 && builtin_type(e.text))) return sub(0);
       return std::nullopt;
-    default: return std::nullopt;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -133,7 +138,8 @@ class Validator {
       unknown_state(s, "sampler state", true);
       return;
     }
-    if (s.index) diags_.error(s.loc, "sampler state '" + s.name + "' takes no index inside sampler_state");
+    if (s.index)
+      diags_.error(s.loc, "sampler state '" + s.name + "' takes no index inside sampler_state");
     value(*info, s);
   }
 
@@ -148,10 +154,12 @@ class Validator {
         diags_.error(s.loc, "state '" + std::string(info->name) + "' takes no index");
       } else if (auto ix = eval_number(fx_, *s.index, nullptr)) {
         if (*ix < 0 || *ix >= info->index_limit || *ix != std::floor(*ix))
-          diags_.error(s.index->loc, "index " + format(*ix) + " of state '" + std::string(info->name) +
-                                         "' is out of range 0.." + std::to_string(info->index_limit - 1));
+          diags_.error(s.index->loc, "index " + format(*ix) + " of state '" +
+                                         std::string(info->name) + "' is out of range 0.." +
+                                         std::to_string(info->index_limit - 1));
       } else {
-        diags_.error(s.index->loc, "the index of state '" + std::string(info->name) + "' must be a constant");
+        diags_.error(s.index->loc,
+                     "the index of state '" + std::string(info->name) + "' must be a constant");
       }
     }
     value(*info, s);
@@ -175,12 +183,17 @@ class Validator {
     switch (info.kind) {
       case ValueKind::VertexShader:
       case ValueKind::PixelShader:
-      case ValueKind::GeometryShader: shader_value(info, e); break;
-      case ValueKind::Texture: texture_value(e, name); break;
+      case ValueKind::GeometryShader:
+        shader_value(info, e);
+        break;
+      case ValueKind::Texture:
+        texture_value(e, name);
+        break;
       case ValueKind::Sampler: {
         const Expr* n = &e;
         if (n->kind != Expr::Kind::Name) {
-          diags_.error(e.loc, "state '" + name + "' expects a sampler, found '" + expr_to_hlsl(e) + "'");
+          diags_.error(e.loc,
+                       "state '" + name + "' expects a sampler, found '" + expr_to_hlsl(e) + "'");
           break;
         }
         const Variable* v = fx_.find_variable(n->text);
@@ -193,9 +206,13 @@ class Validator {
       case ValueKind::Bool:
       case ValueKind::Dword:
       case ValueKind::Float:
-      case ValueKind::Color: scalar_value(info, e); break;
+      case ValueKind::Color:
+        scalar_value(info, e);
+        break;
       case ValueKind::Float4:
-      case ValueKind::Matrix: vector_value(info, e); break;
+      case ValueKind::Matrix:
+        vector_value(info, e);
+        break;
     }
     if (info.support == Support::Rejected && info.kind != ValueKind::GeometryShader) {
       auto v = eval_number(fx_, e, &info);
@@ -216,8 +233,10 @@ class Validator {
       const Variable* v = fx_.find_variable(e.text);
       if (v && v->type.is_numeric()) return;
       std::string msg = "unknown value '" + e.text + "' for state '" + std::string(info.name) + "'";
-      if (!info.values.empty()) msg += " (expected " + list_state_values(info) + ")";
-      else if (v) msg += ": '" + e.text + "' is a " + v->type.name + ", not a number";
+      if (!info.values.empty())
+        msg += " (expected " + list_state_values(info) + ")";
+      else if (v)
+        msg += ": '" + e.text + "' is a " + v->type.name + ", not a number";
       diags_.error(e.loc, msg);
       return;
     }
@@ -234,14 +253,16 @@ class Validator {
       return;
     }
     if (e.kind == Expr::Kind::Binary && e.text == "|" && info.kind == ValueKind::Enum) {
-      diags_.error(e.loc, "state '" + std::string(info.name) + "' takes one value; '|' combines flags only");
+      diags_.error(
+          e.loc, "state '" + std::string(info.name) + "' takes one value; '|' combines flags only");
       return;
     }
     for (const auto& c : e.children) check_names(info, *c);
   }
 
   void scalar_value(const StateInfo& info, const Expr& e) {
-    if (info.kind == ValueKind::Color && (e.kind == Expr::Kind::InitList || e.kind == Expr::Kind::Call)) {
+    if (info.kind == ValueKind::Color &&
+        (e.kind == Expr::Kind::InitList || e.kind == Expr::Kind::Call)) {
       return vector_value(info, e);
     }
     size_t before = diags_.error_count();
@@ -253,7 +274,8 @@ class Validator {
         for (const EnumValue& ev : info.values) known = known || ev.value == uint32_t(int64_t(*v));
         if (!known)
           diags_.error(e.loc, "value " + format(*v) + " is not valid for state '" +
-                                  std::string(info.name) + "' (expected " + list_state_values(info) + ")");
+                                  std::string(info.name) + "' (expected " +
+                                  list_state_values(info) + ")");
       }
     }
   }
@@ -263,8 +285,8 @@ class Validator {
       const Variable* v = fx_.find_variable(e.text);
       if (!v || !v->type.is_numeric())
         diags_.error(e.loc, "state '" + std::string(info.name) + "' expects a " +
-                                std::string(value_kind_name(info.kind)) + " value or parameter, found '" +
-                                e.text + "'");
+                                std::string(value_kind_name(info.kind)) +
+                                " value or parameter, found '" + e.text + "'");
       return;
     }
     if (e.kind == Expr::Kind::InitList || e.kind == Expr::Kind::Call) {
@@ -274,12 +296,14 @@ class Validator {
       }
       for (const auto& c : e.children)
         if (!eval_number(fx_, *c, nullptr) && c->kind != Expr::Kind::Name)
-          diags_.error(c->loc, "expected a number in the value of state '" + std::string(info.name) + "'");
+          diags_.error(c->loc,
+                       "expected a number in the value of state '" + std::string(info.name) + "'");
       return;
     }
     if (!eval_number(fx_, e, nullptr))
       diags_.error(e.loc, "state '" + std::string(info.name) + "' expects a " +
-                              std::string(value_kind_name(info.kind)) + ", found '" + expr_to_hlsl(e) + "'");
+                              std::string(value_kind_name(info.kind)) + ", found '" +
+                              expr_to_hlsl(e) + "'");
   }
 
   void texture_value(const Expr& e, const std::string& state) {
@@ -293,7 +317,8 @@ class Validator {
       return;
     }
     const Variable* v = fx_.find_variable(n->text);
-    if (!v) diags_.error(n->loc, "unknown texture '" + n->text + "'");
+    if (!v)
+      diags_.error(n->loc, "unknown texture '" + n->text + "'");
     else if (v->type.base != BaseType::Texture)
       diags_.error(n->loc, "'" + n->text + "' is a " + v->type.name + ", not a texture");
   }
@@ -302,15 +327,18 @@ class Validator {
     Stage want = info.kind == ValueKind::VertexShader ? Stage::Vertex : Stage::Pixel;
     if (info.kind == ValueKind::GeometryShader) return;
     switch (e.kind) {
-      case Expr::Kind::Null: return;
-      case Expr::Kind::Compile: return compile(e, want);
+      case Expr::Kind::Null:
+        return;
+      case Expr::Kind::Compile:
+        return compile(e, want);
       case Expr::Kind::Name:
       case Expr::Kind::Index: {
         const Expr& base = e.kind == Expr::Kind::Index ? *e.children[0] : e;
         const Variable* v = base.kind == Expr::Kind::Name ? fx_.find_variable(base.text) : nullptr;
         BaseType bt = want == Stage::Vertex ? BaseType::VertexShader : BaseType::PixelShader;
         if (!v || v->type.base != bt) {
-          diags_.error(e.loc, "state '" + std::string(info.name) + "' expects 'compile <profile> fn(...)', NULL or a " +
+          diags_.error(e.loc, "state '" + std::string(info.name) +
+                                  "' expects 'compile <profile> fn(...)', NULL or a " +
                                   (want == Stage::Vertex ? "VertexShader" : "PixelShader") +
                                   " variable, found '" + expr_to_hlsl(e) + "'");
           return;
@@ -322,7 +350,8 @@ class Validator {
         return;
       }
       default:
-        diags_.error(e.loc, "state '" + std::string(info.name) + "' expects 'compile <profile> fn(...)' or NULL, found '" +
+        diags_.error(e.loc, "state '" + std::string(info.name) +
+                                "' expects 'compile <profile> fn(...)' or NULL, found '" +
                                 expr_to_hlsl(e) + "'");
     }
   }
@@ -340,9 +369,11 @@ class Validator {
     if (e.kind == Expr::Kind::InitList) {
       if (!v.array_dims.empty() && v.array_dims[0] && e.children.size() != v.array_dims[0])
         diags_.error(e.loc, "'" + v.name + "' has " + std::to_string(v.array_dims[0]) +
-                                " elements but " + std::to_string(e.children.size()) + " initializers");
+                                " elements but " + std::to_string(e.children.size()) +
+                                " initializers");
       for (const auto& c : e.children) {
-        if (c->kind == Expr::Kind::Compile) compile(*c, want);
+        if (c->kind == Expr::Kind::Compile)
+          compile(*c, want);
         else if (c->kind != Expr::Kind::Null)
           diags_.error(c->loc, "expected 'compile <profile> fn(...)' in the shader array");
       }
@@ -370,8 +401,9 @@ class Validator {
     for (const Function* f : fns)
       if (f->is_definition) def = f;
     if (!def) {
-      diags_.error(e.name_loc, fns.empty() ? "unknown function '" + e.name + "' in compile"
-                                           : "function '" + e.name + "' is declared but never defined");
+      diags_.error(e.name_loc, fns.empty()
+                                   ? "unknown function '" + e.name + "' in compile"
+                                   : "function '" + e.name + "' is declared but never defined");
       return;
     }
     size_t uniforms = def->uniform_param_count();
@@ -381,9 +413,10 @@ class Validator {
     if (e.children.size() > uniforms || e.children.size() < required) {
       diags_.error(e.name_loc, "'" + e.name + "' takes " +
                                    (required == uniforms ? std::to_string(uniforms)
-                                                         : std::to_string(required) + " to " + std::to_string(uniforms)) +
-                                   " uniform argument" + (uniforms == 1 ? "" : "s") + ", but compile passes " +
-                                   std::to_string(e.children.size()));
+                                                         : std::to_string(required) + " to " +
+                                                               std::to_string(uniforms)) +
+                                   " uniform argument" + (uniforms == 1 ? "" : "s") +
+                                   ", but compile passes " + std::to_string(e.children.size()));
     }
     for (const auto& arg : e.children) compile_arg(*arg);
   }

@@ -9,10 +9,18 @@ namespace hostmath {
 namespace {
 
 using RowMajor4 = Eigen::Matrix<float, 4, 4, Eigen::RowMajor>;
-Eigen::Map<RowMajor4> view(Matrix& m) { return Eigen::Map<RowMajor4>(&m.m[0][0]); }
-Eigen::Map<const RowMajor4> view(const Matrix& m) { return Eigen::Map<const RowMajor4>(&m.m[0][0]); }
-Eigen::Vector3f v3(const Vector3& v) { return {v.x, v.y, v.z}; }
-Vector3 v3(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Map<RowMajor4> view(Matrix& m) {
+  return Eigen::Map<RowMajor4>(&m.m[0][0]);
+}
+Eigen::Map<const RowMajor4> view(const Matrix& m) {
+  return Eigen::Map<const RowMajor4>(&m.m[0][0]);
+}
+Eigen::Vector3f v3(const Vector3& v) {
+  return {v.x, v.y, v.z};
+}
+Vector3 v3(const Eigen::Vector3f& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 Matrix from(const RowMajor4& e) {
   Matrix m;
@@ -38,14 +46,28 @@ Matrix look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& zaxis, const V
 
 }  // namespace
 
-bool Matrix::operator==(const Matrix& o) const { return std::memcmp(m, o.m, sizeof m) == 0; }
+bool Matrix::operator==(const Matrix& o) const {
+  return std::memcmp(m, o.m, sizeof m) == 0;
+}
 
-Matrix MatrixIdentity() { return Matrix(); }
-bool MatrixIsIdentity(const Matrix& m) { return m == Matrix(); }
-Matrix MatrixMultiply(const Matrix& a, const Matrix& b) { return from(view(a) * view(b)); }
-Matrix MatrixMultiplyTranspose(const Matrix& a, const Matrix& b) { return from((view(a) * view(b)).transpose()); }
-Matrix MatrixTranspose(const Matrix& m) { return from(view(m).transpose()); }
-float MatrixDeterminant(const Matrix& m) { return view(m).determinant(); }
+Matrix MatrixIdentity() {
+  return Matrix();
+}
+bool MatrixIsIdentity(const Matrix& m) {
+  return m == Matrix();
+}
+Matrix MatrixMultiply(const Matrix& a, const Matrix& b) {
+  return from(view(a) * view(b));
+}
+Matrix MatrixMultiplyTranspose(const Matrix& a, const Matrix& b) {
+  return from((view(a) * view(b)).transpose());
+}
+Matrix MatrixTranspose(const Matrix& m) {
+  return from(view(m).transpose());
+}
+float MatrixDeterminant(const Matrix& m) {
+  return view(m).determinant();
+}
 
 std::optional<Matrix> MatrixInverse(const Matrix& m, float* determinant) {
   float det = view(m).determinant();
@@ -74,7 +96,8 @@ Matrix MatrixRotationZ(float a) {
 }
 Matrix MatrixRotationAxis(const Vector3& axis, float angle) {
   // Row-vector form: the transpose of Eigen's (column-vector) angle-axis rotation.
-  Eigen::Matrix3f r = Eigen::AngleAxisf(angle, v3(axis).normalized()).toRotationMatrix().transpose();
+  Eigen::Matrix3f r =
+      Eigen::AngleAxisf(angle, v3(axis).normalized()).toRotationMatrix().transpose();
   Matrix m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m.m[i][j] = r(i, j);
@@ -82,7 +105,8 @@ Matrix MatrixRotationAxis(const Vector3& axis, float angle) {
 }
 Matrix MatrixRotationYawPitchRoll(float yaw, float pitch, float roll) {
   // Roll about z, then pitch about x, then yaw about y (row vectors multiply left to right).
-  return MatrixMultiply(MatrixMultiply(MatrixRotationZ(roll), MatrixRotationX(pitch)), MatrixRotationY(yaw));
+  return MatrixMultiply(MatrixMultiply(MatrixRotationZ(roll), MatrixRotationX(pitch)),
+                        MatrixRotationY(yaw));
 }
 Matrix MatrixRotationQuaternion(const Quaternion& q) {
   float x = q.x, y = q.y, z = q.z, w = q.w;
@@ -105,18 +129,20 @@ Matrix MatrixPerspectiveFovRH(float fovy, float aspect, float zn, float zf) {
   return rows({xs, 0, 0, 0, 0, ys, 0, 0, 0, 0, zf / (zn - zf), -1, 0, 0, zn * zf / (zn - zf), 0});
 }
 Matrix MatrixPerspectiveLH(float w, float h, float zn, float zf) {
-  return rows({2 * zn / w, 0, 0, 0, 0, 2 * zn / h, 0, 0, 0, 0, zf / (zf - zn), 1, 0, 0, zn * zf / (zn - zf), 0});
+  return rows({2 * zn / w, 0, 0, 0, 0, 2 * zn / h, 0, 0, 0, 0, zf / (zf - zn), 1, 0, 0,
+               zn * zf / (zn - zf), 0});
 }
 Matrix MatrixPerspectiveRH(float w, float h, float zn, float zf) {
-  return rows({2 * zn / w, 0, 0, 0, 0, 2 * zn / h, 0, 0, 0, 0, zf / (zn - zf), -1, 0, 0, zn * zf / (zn - zf), 0});
+  return rows({2 * zn / w, 0, 0, 0, 0, 2 * zn / h, 0, 0, 0, 0, zf / (zn - zf), -1, 0, 0,
+               zn * zf / (zn - zf), 0});
 }
 Matrix MatrixPerspectiveOffCenterLH(float l, float r, float b, float t, float zn, float zf) {
-  return rows({2 * zn / (r - l), 0, 0, 0, 0, 2 * zn / (t - b), 0, 0, (l + r) / (l - r), (t + b) / (b - t),
-               zf / (zf - zn), 1, 0, 0, zn * zf / (zn - zf), 0});
+  return rows({2 * zn / (r - l), 0, 0, 0, 0, 2 * zn / (t - b), 0, 0, (l + r) / (l - r),
+               (t + b) / (b - t), zf / (zf - zn), 1, 0, 0, zn * zf / (zn - zf), 0});
 }
 Matrix MatrixPerspectiveOffCenterRH(float l, float r, float b, float t, float zn, float zf) {
-  return rows({2 * zn / (r - l), 0, 0, 0, 0, 2 * zn / (t - b), 0, 0, (l + r) / (r - l), (t + b) / (t - b),
-               zf / (zn - zf), -1, 0, 0, zn * zf / (zn - zf), 0});
+  return rows({2 * zn / (r - l), 0, 0, 0, 0, 2 * zn / (t - b), 0, 0, (l + r) / (r - l),
+               (t + b) / (t - b), zf / (zn - zf), -1, 0, 0, zn * zf / (zn - zf), 0});
 }
 Matrix MatrixOrthoLH(float w, float h, float zn, float zf) {
   return rows({2 / w, 0, 0, 0, 0, 2 / h, 0, 0, 0, 0, 1 / (zf - zn), 0, 0, 0, zn / (zn - zf), 1});
@@ -125,12 +151,12 @@ Matrix MatrixOrthoRH(float w, float h, float zn, float zf) {
   return rows({2 / w, 0, 0, 0, 0, 2 / h, 0, 0, 0, 0, 1 / (zn - zf), 0, 0, 0, zn / (zn - zf), 1});
 }
 Matrix MatrixOrthoOffCenterLH(float l, float r, float b, float t, float zn, float zf) {
-  return rows({2 / (r - l), 0, 0, 0, 0, 2 / (t - b), 0, 0, 0, 0, 1 / (zf - zn), 0, (l + r) / (l - r), (t + b) / (b - t),
-               zn / (zn - zf), 1});
+  return rows({2 / (r - l), 0, 0, 0, 0, 2 / (t - b), 0, 0, 0, 0, 1 / (zf - zn), 0,
+               (l + r) / (l - r), (t + b) / (b - t), zn / (zn - zf), 1});
 }
 Matrix MatrixOrthoOffCenterRH(float l, float r, float b, float t, float zn, float zf) {
-  return rows({2 / (r - l), 0, 0, 0, 0, 2 / (t - b), 0, 0, 0, 0, 1 / (zn - zf), 0, (l + r) / (l - r), (t + b) / (b - t),
-               zn / (zn - zf), 1});
+  return rows({2 / (r - l), 0, 0, 0, 0, 2 / (t - b), 0, 0, 0, 0, 1 / (zn - zf), 0,
+               (l + r) / (l - r), (t + b) / (b - t), zn / (zn - zf), 1});
 }
 
 std::optional<Decomposition> MatrixDecompose(const Matrix& m) {
@@ -147,19 +173,29 @@ std::optional<Decomposition> MatrixDecompose(const Matrix& m) {
   return d;
 }
 
-float Vec3Dot(const Vector3& a, const Vector3& b) { return v3(a).dot(v3(b)); }
-Vector3 Vec3Cross(const Vector3& a, const Vector3& b) { return v3(v3(a).cross(v3(b))); }
-float Vec3Length(const Vector3& v) { return v3(v).norm(); }
+float Vec3Dot(const Vector3& a, const Vector3& b) {
+  return v3(a).dot(v3(b));
+}
+Vector3 Vec3Cross(const Vector3& a, const Vector3& b) {
+  return v3(v3(a).cross(v3(b)));
+}
+float Vec3Length(const Vector3& v) {
+  return v3(v).norm();
+}
 Vector3 Vec3Normalize(const Vector3& v) {
   float n = v3(v).norm();
   return n == 0 ? Vector3{} : v3(v3(v) / n);
 }
-Vector3 Vec3Lerp(const Vector3& a, const Vector3& b, float s) { return v3(v3(a) + s * (v3(b) - v3(a))); }
+Vector3 Vec3Lerp(const Vector3& a, const Vector3& b, float s) {
+  return v3(v3(a) + s * (v3(b) - v3(a)));
+}
 Vector4 Vec4Transform(const Vector4& v, const Matrix& m) {
   Eigen::RowVector4f r = Eigen::RowVector4f(v.x, v.y, v.z, v.w) * view(m);
   return {r(0), r(1), r(2), r(3)};
 }
-Vector4 Vec3Transform(const Vector3& v, const Matrix& m) { return Vec4Transform({v.x, v.y, v.z, 1}, m); }
+Vector4 Vec3Transform(const Vector3& v, const Matrix& m) {
+  return Vec4Transform({v.x, v.y, v.z, 1}, m);
+}
 Vector3 Vec3TransformCoord(const Vector3& v, const Matrix& m) {
   Vector4 r = Vec3Transform(v, m);
   return {r.x / r.w, r.y / r.w, r.z / r.w};
@@ -175,7 +211,8 @@ Quaternion QuaternionRotationAxis(const Vector3& axis, float angle) {
 }
 Quaternion QuaternionMultiply(const Quaternion& a, const Quaternion& b) {
   // D3DX: the rotation a followed by b, i.e. the Hamilton product b * a.
-  Eigen::Quaternionf r = Eigen::Quaternionf(b.w, b.x, b.y, b.z) * Eigen::Quaternionf(a.w, a.x, a.y, a.z);
+  Eigen::Quaternionf r =
+      Eigen::Quaternionf(b.w, b.x, b.y, b.z) * Eigen::Quaternionf(a.w, a.x, a.y, a.z);
   return {r.x(), r.y(), r.z(), r.w()};
 }
 Quaternion QuaternionNormalize(const Quaternion& q) {
@@ -192,7 +229,8 @@ Quaternion QuaternionRotationMatrix(const Matrix& m) {
   return {q.x(), q.y(), q.z(), q.w()};
 }
 Quaternion QuaternionSlerp(const Quaternion& a, const Quaternion& b, float t) {
-  Eigen::Quaternionf r = Eigen::Quaternionf(a.w, a.x, a.y, a.z).slerp(t, Eigen::Quaternionf(b.w, b.x, b.y, b.z));
+  Eigen::Quaternionf r =
+      Eigen::Quaternionf(a.w, a.x, a.y, a.z).slerp(t, Eigen::Quaternionf(b.w, b.x, b.y, b.z));
   return {r.x(), r.y(), r.z(), r.w()};
 }
 

@@ -9,13 +9,13 @@
 
 namespace rt {
 
-GLenum DecodeBlend(uint32_t d3dblend);           // D3DBLEND
-GLenum DecodeBlendOp(uint32_t d3dblendop);       // D3DBLENDOP
-GLenum DecodeCompare(uint32_t d3dcmp);           // D3DCMPFUNC
-GLenum DecodeStencilOp(uint32_t d3dstencilop);   // D3DSTENCILOP
-GLenum DecodeFillMode(uint32_t d3dfill);         // D3DFILLMODE
-GLenum DecodeAddress(uint32_t d3dtaddress);      // D3DTEXTUREADDRESS
-GLenum DecodeMagFilter(uint32_t d3dtexf);        // D3DTEXTUREFILTERTYPE
+GLenum DecodeBlend(uint32_t d3dblend);          // D3DBLEND
+GLenum DecodeBlendOp(uint32_t d3dblendop);      // D3DBLENDOP
+GLenum DecodeCompare(uint32_t d3dcmp);          // D3DCMPFUNC
+GLenum DecodeStencilOp(uint32_t d3dstencilop);  // D3DSTENCILOP
+GLenum DecodeFillMode(uint32_t d3dfill);        // D3DFILLMODE
+GLenum DecodeAddress(uint32_t d3dtaddress);     // D3DTEXTUREADDRESS
+GLenum DecodeMagFilter(uint32_t d3dtexf);       // D3DTEXTUREFILTERTYPE
 // GL's min filter combines D3D9's MinFilter and MipFilter; MipFilter NONE samples level 0 only.
 GLenum DecodeMinFilter(uint32_t min_filter, uint32_t mip_filter);
 // D3DCOLOR (0xAARRGGBB) -> RGBA floats.

@@ -28,9 +28,20 @@ float bits_float(uint32_t u) {
 }
 
 // D3DSAMPLERSTATETYPE ids.
-enum : uint32_t { SAMP_ADDRESSU = 1, SAMP_ADDRESSV, SAMP_ADDRESSW, SAMP_BORDERCOLOR, SAMP_MAGFILTER,
-                  SAMP_MINFILTER, SAMP_MIPFILTER, SAMP_MIPMAPLODBIAS, SAMP_MAXMIPLEVEL,
-                  SAMP_MAXANISOTROPY, SAMP_SRGBTEXTURE, SAMP_COUNT = 14 };
+enum : uint32_t {
+  SAMP_ADDRESSU = 1,
+  SAMP_ADDRESSV,
+  SAMP_ADDRESSW,
+  SAMP_BORDERCOLOR,
+  SAMP_MAGFILTER,
+  SAMP_MINFILTER,
+  SAMP_MIPFILTER,
+  SAMP_MIPMAPLODBIAS,
+  SAMP_MAXMIPLEVEL,
+  SAMP_MAXANISOTROPY,
+  SAMP_SRGBTEXTURE,
+  SAMP_COUNT = 14
+};
 constexpr GLenum kTextureMaxAnisotropy = 0x84FE;  // GL_TEXTURE_MAX_ANISOTROPY(_EXT)
 constexpr GLenum kTextureSrgbDecode = 0x8A48;     // GL_TEXTURE_SRGB_DECODE_EXT
 constexpr GLenum kDecode = 0x8A49, kSkipDecode = 0x8A4A;
@@ -52,15 +63,16 @@ struct Effect::Impl {
     const fx::Variable* var = nullptr;  // the declaration (top level) or null
     const std::vector<fx::Annotation>* annotations = nullptr;
     fx::Type type;
-    uint32_t elements = 0;  // array length, 0 when not an array
-    uint32_t elem_size = 0; // 32-bit words per element
-    uint32_t offset = 0;    // first word in `values`
+    uint32_t elements = 0;         // array length, 0 when not an array
+    uint32_t elem_size = 0;        // 32-bit words per element
+    uint32_t offset = 0;           // first word in `values`
     std::vector<Handle> children;  // elements, or struct members
     Handle parent = kNoHandle;
     Texture* texture = nullptr;
     std::string string_value;
     bool is_int() const {
-      return type.base == fx::BaseType::Int || type.base == fx::BaseType::Uint || type.base == fx::BaseType::Bool;
+      return type.base == fx::BaseType::Int || type.base == fx::BaseType::Uint ||
+             type.base == fx::BaseType::Bool;
     }
     uint32_t words() const { return elem_size * std::max(1u, elements); }
     bool numeric() const { return type.is_numeric() || type.base == fx::BaseType::Struct; }
@@ -76,16 +88,17 @@ struct Effect::Impl {
     size_t technique = 0, pass = 0;
     std::map<std::string, Program> programs;  // by the GLSL pair
     Program* current = nullptr;
-    std::vector<std::unique_ptr<fx::PassProgram>> translations;  // retranslated for shader-array indices
+    std::vector<std::unique_ptr<fx::PassProgram>>
+        translations;  // retranslated for shader-array indices
     bool shader_depends_on_parameters = false;
     std::string error;
   };
 
   std::vector<Param> params;
   std::vector<uint32_t> values;
-  std::map<std::string, GLuint> samplers;  // GL sampler object per effect sampler
+  std::map<std::string, GLuint> samplers;           // GL sampler object per effect sampler
   std::map<GLuint, SamplerValues> sampler_applied;  // what each GL sampler object holds
-  std::vector<GlPass> passes;               // technique-major
+  std::vector<GlPass> passes;                       // technique-major
   std::vector<size_t> technique_first_pass;
   GLuint ubo[2] = {0, 0};
   std::optional<RenderStates> saved;
@@ -134,20 +147,22 @@ bool Effect::adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& er
 }
 
 std::unique_ptr<Effect> Effect::create_from_file(Renderer& renderer, const std::string& path,
-                                                 const fx::CompileOptions& options, std::string& errors) {
+                                                 const fx::CompileOptions& options,
+                                                 std::string& errors) {
   auto e = std::unique_ptr<Effect>(new Effect(renderer));
   return e->adopt(fx::compile_effect_file(path, options), errors) ? std::move(e) : nullptr;
 }
 
 std::unique_ptr<Effect> Effect::create_from_memory(Renderer& renderer, const std::string& name,
-                                                   const std::string& text, const fx::CompileOptions& options,
+                                                   const std::string& text,
+                                                   const fx::CompileOptions& options,
                                                    std::string& errors) {
   auto e = std::unique_ptr<Effect>(new Effect(renderer));
   return e->adopt(fx::compile_effect_source(name, text, options), errors) ? std::move(e) : nullptr;
 }
 
-Handle Effect::add_param(const std::string& name, const fx::Type& type, const std::vector<uint32_t>& dims,
-                         Handle parent, uint32_t offset) {
+Handle Effect::add_param(const std::string& name, const fx::Type& type,
+                         const std::vector<uint32_t>& dims, Handle parent, uint32_t offset) {
   Handle h = Handle(impl_->params.size());
   impl_->params.emplace_back();
   {
@@ -161,7 +176,8 @@ Handle Effect::add_param(const std::string& name, const fx::Type& type, const st
     if (dims.empty()) p.elements = 0;
   }
   uint32_t elem_size = 0;
-  const fx::Struct* st = type.base == fx::BaseType::Struct ? compiled_->effect->find_struct(type.name) : nullptr;
+  const fx::Struct* st =
+      type.base == fx::BaseType::Struct ? compiled_->effect->find_struct(type.name) : nullptr;
   if (type.is_numeric()) elem_size = type.rows * type.cols;
   uint32_t elements = impl_->params[size_t(h)].elements;
   std::vector<Handle> children;
@@ -178,7 +194,8 @@ Handle Effect::add_param(const std::string& name, const fx::Type& type, const st
       one = elem_size;
     elem_size = one;
     for (uint32_t i = 0; i < elements; ++i)
-      children.push_back(add_param(name + "[" + std::to_string(i) + "]", type, {}, h, offset + i * one));
+      children.push_back(
+          add_param(name + "[" + std::to_string(i) + "]", type, {}, h, offset + i * one));
   } else if (st) {
     uint32_t at = offset;
     for (const fx::StructMember& m : st->members) {
@@ -254,7 +271,9 @@ std::string Effect::init_impl() {
 // ---------------------------------------------------------------------------------------------
 // Techniques
 
-size_t Effect::technique_count() const { return compiled_->techniques.size(); }
+size_t Effect::technique_count() const {
+  return compiled_->techniques.size();
+}
 
 Handle Effect::technique(uint32_t index) const {
   return index < technique_count() ? kTechniqueBase + Handle(index) : kNoHandle;
@@ -281,7 +300,9 @@ Status Effect::set_technique(Handle t) {
 
 Handle Effect::pass(Handle t, uint32_t index) const {
   size_t ti = size_t(t - kTechniqueBase);
-  if (t < kTechniqueBase || ti >= technique_count() || index >= compiled_->techniques[ti].passes.size()) return kNoHandle;
+  if (t < kTechniqueBase || ti >= technique_count() ||
+      index >= compiled_->techniques[ti].passes.size())
+    return kNoHandle;
   return kPassBase + Handle(ti * 1024 + index);
 }
 
@@ -296,7 +317,8 @@ Handle Effect::pass_by_name(Handle t, const std::string& name) const {
 
 Status Effect::validate_technique(Handle t) {
   size_t ti = size_t(t - kTechniqueBase);
-  if (t < kTechniqueBase || ti >= technique_count()) return Status::fail("ValidateTechnique: not a technique handle");
+  if (t < kTechniqueBase || ti >= technique_count())
+    return Status::fail("ValidateTechnique: not a technique handle");
   const fx::TechniqueResult& tr = compiled_->techniques[ti];
   if (!tr.valid) return Status::fail("technique '" + tr.name + "' did not translate");
   for (size_t p = 0; p < tr.passes.size(); ++p) {
@@ -409,7 +431,8 @@ std::optional<ParameterDesc> Effect::describe(Handle h) const {
   } else if (!p.type.is_numeric()) {
     d.cls = ParameterClass::Object;
   } else if (p.type.is_matrix) {
-    bool row_major = p.var && std::find(p.var->modifiers.begin(), p.var->modifiers.end(), "row_major") != p.var->modifiers.end();
+    bool row_major = p.var && std::find(p.var->modifiers.begin(), p.var->modifiers.end(),
+                                        "row_major") != p.var->modifiers.end();
     d.cls = row_major ? ParameterClass::MatrixRows : ParameterClass::MatrixColumns;
   } else {
     d.cls = p.type.cols > 1 ? ParameterClass::Vector : ParameterClass::Scalar;
@@ -423,7 +446,8 @@ std::optional<AnnotationValue> Effect::annotation(Handle object, const std::stri
   const fx::Effect& fx = *compiled_->effect;
   if (object >= kPassBase) {
     size_t t = size_t(object - kPassBase) / 1024, p = size_t(object - kPassBase) % 1024;
-    if (t < fx.techniques.size() && p < fx.techniques[t].passes.size()) list = &fx.techniques[t].passes[p].annotations;
+    if (t < fx.techniques.size() && p < fx.techniques[t].passes.size())
+      list = &fx.techniques[t].passes[p].annotations;
   } else if (object >= kTechniqueBase) {
     size_t t = size_t(object - kTechniqueBase);
     if (t < fx.techniques.size()) list = &fx.techniques[t].annotations;
@@ -452,7 +476,8 @@ Status Effect::store(Handle h, const std::vector<double>& v, bool pad) {
   const Impl::Param& p = impl_->params[size_t(h)];
   size_t n = std::min<size_t>(v.size(), p.words());
   if (!pad && v.size() < p.words()) n = v.size();
-  std::function<void(const Impl::Param&, size_t&, uint32_t)> write = [&](const Impl::Param& q, size_t& k, uint32_t base) {
+  std::function<void(const Impl::Param&, size_t&, uint32_t)> write = [&](const Impl::Param& q,
+                                                                         size_t& k, uint32_t base) {
     if (q.type.base == fx::BaseType::Struct || q.elements > 0) {
       for (Handle c : q.children) write(impl_->params[size_t(c)], k, 0);
       return;
@@ -461,9 +486,12 @@ Status Effect::store(Handle h, const std::vector<double>& v, bool pad) {
     for (uint32_t i = 0; i < q.words() && k < n; ++i, ++k) {
       double x = v[k];
       uint32_t& dst = impl_->values[q.offset + i];
-      if (q.type.base == fx::BaseType::Bool) dst = x != 0 ? 1u : 0u;
-      else if (q.is_int()) dst = uint32_t(int32_t(x));
-      else dst = float_bits(float(x));
+      if (q.type.base == fx::BaseType::Bool)
+        dst = x != 0 ? 1u : 0u;
+      else if (q.is_int())
+        dst = uint32_t(int32_t(x));
+      else
+        dst = float_bits(float(x));
     }
   };
   size_t k = 0;
@@ -481,18 +509,27 @@ std::vector<double> Effect::load(Handle h) const {
     }
     for (uint32_t i = 0; i < q.words(); ++i) {
       uint32_t w = impl_->values[q.offset + i];
-      if (q.type.base == fx::BaseType::Bool) out.push_back(w ? 1.0 : 0.0);
-      else if (q.is_int()) out.push_back(double(int32_t(w)));
-      else out.push_back(double(bits_float(w)));
+      if (q.type.base == fx::BaseType::Bool)
+        out.push_back(w ? 1.0 : 0.0);
+      else if (q.is_int())
+        out.push_back(double(int32_t(w)));
+      else
+        out.push_back(double(bits_float(w)));
     }
   };
   read(p);
   return out;
 }
 
-Status Effect::set_bool(Handle p, bool v) { return store(p, {v ? 1.0 : 0.0}, true); }
-Status Effect::set_int(Handle p, int v) { return store(p, {double(v)}, true); }
-Status Effect::set_float(Handle p, float v) { return store(p, {double(v)}, true); }
+Status Effect::set_bool(Handle p, bool v) {
+  return store(p, {v ? 1.0 : 0.0}, true);
+}
+Status Effect::set_int(Handle p, int v) {
+  return store(p, {double(v)}, true);
+}
+Status Effect::set_float(Handle p, float v) {
+  return store(p, {double(v)}, true);
+}
 Status Effect::set_vector(Handle p, const std::array<float, 4>& v) {
   return store(p, {v[0], v[1], v[2], v[3]}, true);
 }
@@ -511,7 +548,8 @@ Status Effect::set_matrix(Handle h, const float* m) {
   Status s = check_param(h, true);
   if (!s) return s;
   const Impl::Param& p = impl_->params[size_t(h)];
-  if (!p.type.is_matrix || p.elements) return Status::fail("SetMatrix: '" + p.name + "' is not a matrix");
+  if (!p.type.is_matrix || p.elements)
+    return Status::fail("SetMatrix: '" + p.name + "' is not a matrix");
   return store(h, matrix_part(m, p.type.rows, p.type.cols, false), true);
 }
 
@@ -519,7 +557,8 @@ Status Effect::set_matrix_transpose(Handle h, const float* m) {
   Status s = check_param(h, true);
   if (!s) return s;
   const Impl::Param& p = impl_->params[size_t(h)];
-  if (!p.type.is_matrix || p.elements) return Status::fail("SetMatrixTranspose: '" + p.name + "' is not a matrix");
+  if (!p.type.is_matrix || p.elements)
+    return Status::fail("SetMatrixTranspose: '" + p.name + "' is not a matrix");
   return store(h, matrix_part(m, p.type.rows, p.type.cols, true), true);
 }
 
@@ -540,8 +579,8 @@ Status Effect::set_value(Handle h, const void* data, size_t bytes) {
   if (!s) return s;
   const Impl::Param& p = impl_->params[size_t(h)];
   if (bytes != p.words() * 4)
-    return Status::fail("SetValue: '" + p.name + "' holds " + std::to_string(p.words() * 4) + " bytes, " +
-                        std::to_string(bytes) + " given");
+    return Status::fail("SetValue: '" + p.name + "' holds " + std::to_string(p.words() * 4) +
+                        " bytes, " + std::to_string(bytes) + " given");
   // Struct members are contiguous in `values`, so the raw layout is the parameter's.
   std::memcpy(&impl_->values[p.offset], data, bytes);
   return Status::success();
@@ -551,7 +590,8 @@ Status Effect::set_string(Handle h, const std::string& str) {
   Status s = check_param(h, false);
   if (!s) return s;
   Impl::Param& p = impl_->params[size_t(h)];
-  if (p.type.base != fx::BaseType::String) return Status::fail("SetString: '" + p.name + "' is not a string");
+  if (p.type.base != fx::BaseType::String)
+    return Status::fail("SetString: '" + p.name + "' is not a string");
   p.string_value = str;
   return Status::success();
 }
@@ -560,14 +600,18 @@ Status Effect::set_texture(Handle h, Texture* texture) {
   Status s = check_param(h, false);
   if (!s) return s;
   Impl::Param& p = impl_->params[size_t(h)];
-  if (p.type.base != fx::BaseType::Texture) return Status::fail("SetTexture: '" + p.name + "' is not a texture");
+  if (p.type.base != fx::BaseType::Texture)
+    return Status::fail("SetTexture: '" + p.name + "' is not a texture");
   if (texture) {
     fx::TextureDim want = p.type.dim;
-    bool ok = want == fx::TextureDim::Any || (want == fx::TextureDim::Tex2D && texture->type() == TextureType::Tex2D) ||
+    bool ok = want == fx::TextureDim::Any ||
+              (want == fx::TextureDim::Tex2D && texture->type() == TextureType::Tex2D) ||
               (want == fx::TextureDim::Cube && texture->type() == TextureType::Cube) ||
               (want == fx::TextureDim::Tex3D && texture->type() == TextureType::Tex3D) ||
               (want == fx::TextureDim::Tex1D && texture->type() == TextureType::Tex2D);
-    if (!ok) return Status::fail("SetTexture: '" + p.name + "' is a " + p.type.name + "; the texture has another dimension");
+    if (!ok)
+      return Status::fail("SetTexture: '" + p.name + "' is a " + p.type.name +
+                          "; the texture has another dimension");
   }
   p.texture = texture;
   return Status::success();
@@ -626,7 +670,9 @@ Status Effect::get_value(Handle h, void* data, size_t bytes) const {
   Status s = check_param(h, true);
   if (!s) return s;
   const Impl::Param& p = impl_->params[size_t(h)];
-  if (bytes != p.words() * 4) return Status::fail("GetValue: '" + p.name + "' holds " + std::to_string(p.words() * 4) + " bytes");
+  if (bytes != p.words() * 4)
+    return Status::fail("GetValue: '" + p.name + "' holds " + std::to_string(p.words() * 4) +
+                        " bytes");
   std::memcpy(data, &impl_->values[p.offset], bytes);
   return s;
 }
@@ -634,7 +680,8 @@ Status Effect::get_string(Handle h, std::string& str) const {
   Status s = check_param(h, false);
   if (!s) return s;
   const Impl::Param& p = impl_->params[size_t(h)];
-  if (p.type.base != fx::BaseType::String) return Status::fail("GetString: '" + p.name + "' is not a string");
+  if (p.type.base != fx::BaseType::String)
+    return Status::fail("GetString: '" + p.name + "' is not a string");
   str = p.string_value;
   return s;
 }
@@ -656,7 +703,8 @@ std::optional<double> Effect::current_value(const std::string& name) const {
 
 namespace {
 
-std::string compile_and_link(const Gl& g, const std::string& vs, const std::string& ps, GLuint& program) {
+std::string compile_and_link(const Gl& g, const std::string& vs, const std::string& ps,
+                             GLuint& program) {
   auto compile = [&](GLenum stage, const std::string& src, GLuint& out) -> std::string {
     out = g.CreateShader(stage);
     const char* text = src.c_str();
@@ -718,7 +766,8 @@ Status Effect::link_pass(size_t index) {
   if (it == gp.programs.end()) {
     Impl::Program prog;
     prog.source = source;
-    std::string err = compile_and_link(renderer_.gl(), source->vertex.glsl, source->pixel.glsl, prog.program);
+    std::string err =
+        compile_and_link(renderer_.gl(), source->vertex.glsl, source->pixel.glsl, prog.program);
     if (!err.empty()) return Status::fail(where + ": the GL driver rejected the program: " + err);
     it = gp.programs.emplace(key, std::move(prog)).first;
   } else if (gp.translations.size() > 1) {
@@ -736,15 +785,21 @@ Status Effect::begin(uint32_t* passes, uint32_t flags) {
   if (current_technique_ == kNoHandle) return Status::fail("Begin: the effect has no technique");
   begun_ = true;
   begin_flags_ = flags;
-  if (!(flags & kDoNotSaveState)) impl_->saved = renderer_.states();
-  else impl_->saved.reset();
-  if (passes) *passes = uint32_t(compiled_->techniques[size_t(current_technique_ - kTechniqueBase)].passes.size());
+  if (!(flags & kDoNotSaveState))
+    impl_->saved = renderer_.states();
+  else
+    impl_->saved.reset();
+  if (passes)
+    *passes =
+        uint32_t(compiled_->techniques[size_t(current_technique_ - kTechniqueBase)].passes.size());
   return Status::success();
 }
 
 Status Effect::begin_pass(uint32_t pass) {
   if (!begun_) return Status::fail("BeginPass: invalid call outside Begin/End");
-  if (in_pass_) return Status::fail("BeginPass: invalid call, pass " + std::to_string(current_pass_) + " is active (EndPass first)");
+  if (in_pass_)
+    return Status::fail("BeginPass: invalid call, pass " + std::to_string(current_pass_) +
+                        " is active (EndPass first)");
   size_t t = size_t(current_technique_ - kTechniqueBase);
   if (pass >= compiled_->techniques[t].passes.size())
     return Status::fail("BeginPass: technique '" + compiled_->techniques[t].name + "' has " +
@@ -760,14 +815,19 @@ Status Effect::begin_pass(uint32_t pass) {
     renderer_.gl().GenQueries(1, &q);
     renderer_.gl().BeginQuery(GL_TIME_ELAPSED, q);
     const fx::Technique& tech = compiled_->effect->techniques[t];
-    impl_->queries.push_back({q, {tech.name, tech.passes[pass].name.empty() ? std::to_string(pass) : tech.passes[pass].name, 0}});
+    impl_->queries.push_back(
+        {q,
+         {tech.name, tech.passes[pass].name.empty() ? std::to_string(pass) : tech.passes[pass].name,
+          0}});
   }
   return commit_changes();
 }
 
 Status Effect::commit_changes() {
   if (!in_pass_) return Status::fail("CommitChanges: invalid call outside BeginPass/EndPass");
-  Impl::GlPass& gp = impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] + size_t(current_pass_)];
+  Impl::GlPass& gp =
+      impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
+                    size_t(current_pass_)];
   if (gp.shader_depends_on_parameters) {
     Status s = link_pass(size_t(&gp - impl_->passes.data()));
     if (!s) return s;
@@ -792,7 +852,9 @@ Status Effect::end_pass() {
 
 Status Effect::end() {
   if (!begun_) return Status::fail("End: invalid call without Begin");
-  if (in_pass_) return Status::fail("End: invalid call, pass " + std::to_string(current_pass_) + " is active (EndPass first)");
+  if (in_pass_)
+    return Status::fail("End: invalid call, pass " + std::to_string(current_pass_) +
+                        " is active (EndPass first)");
   begun_ = false;
   if (impl_->saved) {
     renderer_.states() = *impl_->saved;
@@ -840,7 +902,9 @@ Status Effect::apply_pass_states() {
       value = c;
     } else {
       auto v = fx::eval_number(fx, *s.value, info, &lookup);
-      if (!v) return Status::fail("pass '" + pass.name + "': the value of state '" + s.name + "' cannot be evaluated");
+      if (!v)
+        return Status::fail("pass '" + pass.name + "': the value of state '" + s.name +
+                            "' cannot be evaluated");
       value = info->kind == fx::ValueKind::Float ? float_bits(float(*v)) : uint32_t(int64_t(*v));
     }
     if (info->cls == fx::StateClass::Render) {
@@ -849,7 +913,8 @@ Status Effect::apply_pass_states() {
       uint32_t index = 0;
       if (s.index)
         if (auto ix = fx::eval_number(fx, *s.index, nullptr, &lookup)) index = uint32_t(*ix);
-      if (index < impl_->pass_sampler_overrides.size()) impl_->pass_sampler_overrides[index][info->d3d_id] = value;
+      if (index < impl_->pass_sampler_overrides.size())
+        impl_->pass_sampler_overrides[index][info->d3d_id] = value;
     }
   }
   return Status::success();
@@ -858,39 +923,41 @@ Status Effect::apply_pass_states() {
 void Effect::fill_block(const fx::StageReflection& r, std::vector<uint8_t>& block) const {
   block.assign(r.has_globals ? r.globals.size : 0, 0);
   if (!r.has_globals) return;
-  std::function<void(const fx::UniformField&, Handle, uint32_t)> write = [&](const fx::UniformField& f, Handle h,
-                                                                             uint32_t base) {
-    const Impl::Param& p = impl_->params[size_t(h)];
-    uint32_t count = f.array_size ? f.array_size : 1;
-    for (uint32_t e = 0; e < count; ++e) {
-      Handle eh = p.elements ? (e < p.children.size() ? p.children[e] : kNoHandle) : h;
-      if (eh == kNoHandle) break;
-      const Impl::Param& q = impl_->params[size_t(eh)];
-      uint32_t at = base + f.offset + e * f.array_stride;
-      if (f.scalar == fx::ScalarKind::Struct) {
-        for (const fx::UniformField& m : f.members)
-          for (Handle c : q.children)
-            if (impl_->params[size_t(c)].name == m.name) write(m, c, at);
-        continue;
-      }
-      auto word = [&](uint32_t i) { return impl_->values[q.offset + i]; };
-      auto put = [&](uint32_t byte, uint32_t w) {
-        if (byte + 4 <= block.size()) std::memcpy(&block[byte], &w, 4);
-      };
-      if (f.is_matrix) {
-        uint32_t R = q.type.rows, C = q.type.cols;
-        // HLSL column_major (GL row_major in the block): register j holds column j.
-        for (uint32_t r2 = 0; r2 < R; ++r2)
-          for (uint32_t c = 0; c < C; ++c) {
-            uint32_t w = word(r2 * C + c);
-            if (f.row_major) put(at + c * f.matrix_stride + r2 * 4, w);
-            else put(at + r2 * f.matrix_stride + c * 4, w);
+  std::function<void(const fx::UniformField&, Handle, uint32_t)> write =
+      [&](const fx::UniformField& f, Handle h, uint32_t base) {
+        const Impl::Param& p = impl_->params[size_t(h)];
+        uint32_t count = f.array_size ? f.array_size : 1;
+        for (uint32_t e = 0; e < count; ++e) {
+          Handle eh = p.elements ? (e < p.children.size() ? p.children[e] : kNoHandle) : h;
+          if (eh == kNoHandle) break;
+          const Impl::Param& q = impl_->params[size_t(eh)];
+          uint32_t at = base + f.offset + e * f.array_stride;
+          if (f.scalar == fx::ScalarKind::Struct) {
+            for (const fx::UniformField& m : f.members)
+              for (Handle c : q.children)
+                if (impl_->params[size_t(c)].name == m.name) write(m, c, at);
+            continue;
           }
-      } else {
-        for (uint32_t c = 0; c < q.elem_size && c < 4; ++c) put(at + c * 4, word(c));
-      }
-    }
-  };
+          auto word = [&](uint32_t i) { return impl_->values[q.offset + i]; };
+          auto put = [&](uint32_t byte, uint32_t w) {
+            if (byte + 4 <= block.size()) std::memcpy(&block[byte], &w, 4);
+          };
+          if (f.is_matrix) {
+            uint32_t R = q.type.rows, C = q.type.cols;
+            // HLSL column_major (GL row_major in the block): register j holds column j.
+            for (uint32_t r2 = 0; r2 < R; ++r2)
+              for (uint32_t c = 0; c < C; ++c) {
+                uint32_t w = word(r2 * C + c);
+                if (f.row_major)
+                  put(at + c * f.matrix_stride + r2 * 4, w);
+                else
+                  put(at + r2 * f.matrix_stride + c * 4, w);
+              }
+          } else {
+            for (uint32_t c = 0; c < q.elem_size && c < 4; ++c) put(at + c * 4, word(c));
+          }
+        }
+      };
   for (const fx::UniformField& f : r.globals.fields) {
     if (f.internal) continue;
     for (Handle h : top_level_)
@@ -901,10 +968,14 @@ void Effect::fill_block(const fx::StageReflection& r, std::vector<uint8_t>& bloc
 void Effect::bind_samplers() {
   const Gl& g = renderer_.gl();
   const fx::Effect& fx = *compiled_->effect;
-  const Impl::Program& prog = *impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
-                                             size_t(current_pass_)].current;
+  const Impl::Program& prog =
+      *impl_
+           ->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
+                    size_t(current_pass_)]
+           .current;
   fx::ValueLookup lookup = [this](const std::string& n) { return current_value(n); };
-  for (const fx::StageReflection* r : {&prog.source->vertex.reflection, &prog.source->pixel.reflection}) {
+  for (const fx::StageReflection* r :
+       {&prog.source->vertex.reflection, &prog.source->pixel.reflection}) {
     for (const fx::SamplerBinding& b : r->samplers) {
       const fx::Variable* var = fx.find_variable(b.name);
       auto so = impl_->samplers.find(b.name);
@@ -927,16 +998,18 @@ void Effect::bind_samplers() {
             }
             continue;
           }
-          if (info->kind == fx::ValueKind::Color &&
-              (s.value->kind == fx::Expr::Kind::Call || s.value->kind == fx::Expr::Kind::InitList)) {
+          if (info->kind == fx::ValueKind::Color && (s.value->kind == fx::Expr::Kind::Call ||
+                                                     s.value->kind == fx::Expr::Kind::InitList)) {
             for (size_t i = 0; i < 4 && i < s.value->children.size(); ++i)
-              sv.border[i] = float(fx::eval_number(fx, *s.value->children[i], nullptr, &lookup).value_or(0));
+              sv.border[i] =
+                  float(fx::eval_number(fx, *s.value->children[i], nullptr, &lookup).value_or(0));
             sv.v[SAMP_BORDERCOLOR] = 0xfffffffeu;  // marks "border from floats"
             continue;
           }
           auto v = fx::eval_number(fx, *s.value, info, &lookup);
           if (!v) continue;
-          apply(info->d3d_id, info->kind == fx::ValueKind::Float ? float_bits(float(*v)) : uint32_t(int64_t(*v)));
+          apply(info->d3d_id,
+                info->kind == fx::ValueKind::Float ? float_bits(float(*v)) : uint32_t(int64_t(*v)));
         }
       }
       if (b.unit < impl_->pass_sampler_overrides.size())
@@ -946,22 +1019,28 @@ void Effect::bind_samplers() {
       bool same = applied != impl_->sampler_applied.end() && applied->second == sv;
       impl_->sampler_applied[s] = sv;
       if (!same) {
-      g.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GLint(DecodeAddress(sv.v[SAMP_ADDRESSU])));
-      g.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GLint(DecodeAddress(sv.v[SAMP_ADDRESSV])));
-      g.SamplerParameteri(s, GL_TEXTURE_WRAP_R, GLint(DecodeAddress(sv.v[SAMP_ADDRESSW])));
-      std::array<float, 4> border = sv.v[SAMP_BORDERCOLOR] == 0xfffffffeu ? sv.border : DecodeColor(sv.v[SAMP_BORDERCOLOR]);
-      g.SamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border.data());
-      g.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GLint(DecodeMagFilter(sv.v[SAMP_MAGFILTER])));
-      g.SamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GLint(DecodeMinFilter(sv.v[SAMP_MINFILTER], sv.v[SAMP_MIPFILTER])));
-      g.SamplerParameterf(s, GL_TEXTURE_LOD_BIAS, bits_float(sv.v[SAMP_MIPMAPLODBIAS]));
-      // MaxMipLevel is the largest (most detailed) level used: a minimum LOD.
-      g.SamplerParameterf(s, GL_TEXTURE_MIN_LOD, float(sv.v[SAMP_MAXMIPLEVEL]));
-      bool aniso = sv.v[SAMP_MINFILTER] == 3;
-      g.SamplerParameterf(s, kTextureMaxAnisotropy, aniso ? float(std::max(1u, sv.v[SAMP_MAXANISOTROPY])) : 1.0f);
-      g.SamplerParameteri(s, kTextureSrgbDecode, GLint(sv.v[SAMP_SRGBTEXTURE] ? kDecode : kSkipDecode));
+        g.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GLint(DecodeAddress(sv.v[SAMP_ADDRESSU])));
+        g.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GLint(DecodeAddress(sv.v[SAMP_ADDRESSV])));
+        g.SamplerParameteri(s, GL_TEXTURE_WRAP_R, GLint(DecodeAddress(sv.v[SAMP_ADDRESSW])));
+        std::array<float, 4> border =
+            sv.v[SAMP_BORDERCOLOR] == 0xfffffffeu ? sv.border : DecodeColor(sv.v[SAMP_BORDERCOLOR]);
+        g.SamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border.data());
+        g.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GLint(DecodeMagFilter(sv.v[SAMP_MAGFILTER])));
+        g.SamplerParameteri(s, GL_TEXTURE_MIN_FILTER,
+                            GLint(DecodeMinFilter(sv.v[SAMP_MINFILTER], sv.v[SAMP_MIPFILTER])));
+        g.SamplerParameterf(s, GL_TEXTURE_LOD_BIAS, bits_float(sv.v[SAMP_MIPMAPLODBIAS]));
+        // MaxMipLevel is the largest (most detailed) level used: a minimum LOD.
+        g.SamplerParameterf(s, GL_TEXTURE_MIN_LOD, float(sv.v[SAMP_MAXMIPLEVEL]));
+        bool aniso = sv.v[SAMP_MINFILTER] == 3;
+        g.SamplerParameterf(s, kTextureMaxAnisotropy,
+                            aniso ? float(std::max(1u, sv.v[SAMP_MAXANISOTROPY])) : 1.0f);
+        g.SamplerParameteri(s, kTextureSrgbDecode,
+                            GLint(sv.v[SAMP_SRGBTEXTURE] ? kDecode : kSkipDecode));
       }
       g.ActiveTexture(GL_TEXTURE0 + b.unit);
-      GLenum target = b.glsl_type == "samplerCube" ? GL_TEXTURE_CUBE_MAP : b.glsl_type == "sampler3D" ? GL_TEXTURE_3D : GL_TEXTURE_2D;
+      GLenum target = b.glsl_type == "samplerCube" ? GL_TEXTURE_CUBE_MAP
+                      : b.glsl_type == "sampler3D" ? GL_TEXTURE_3D
+                                                   : GL_TEXTURE_2D;
       g.BindTexture(target, tex ? tex->id() : 0);
       g.BindSampler(b.unit, s);
     }
@@ -969,12 +1048,17 @@ void Effect::bind_samplers() {
   g.ActiveTexture(GL_TEXTURE0);
 }
 
-Status Effect::draw_quad() { return draw(false); }
-Status Effect::draw_clip_quad() { return draw(true); }
+Status Effect::draw_quad() {
+  return draw(false);
+}
+Status Effect::draw_clip_quad() {
+  return draw(true);
+}
 
 bool Effect::pass_has_generated_vertex_stage() const {
-  const Impl::GlPass& gp = impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
-                                         size_t(current_pass_)];
+  const Impl::GlPass& gp =
+      impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
+                    size_t(current_pass_)];
   return gp.current && gp.current->source->generated_vertex;
 }
 
@@ -984,7 +1068,8 @@ Status Effect::draw(bool clip_space) {
   float W = float(std::max(1u, vp.width)), H = float(std::max(1u, vp.height));
   bool pretransformed = pass_has_generated_vertex_stage();
   Vertex v[4];
-  const float uv[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};  // a clockwise strip, as D3D9 front faces
+  const float uv[4][2] = {
+      {0, 0}, {1, 0}, {0, 1}, {1, 1}};  // a clockwise strip, as D3D9 front faces
   for (int i = 0; i < 4; ++i) {
     float u = uv[i][0], t = uv[i][1];
     if (pretransformed) {
@@ -1003,18 +1088,23 @@ Status Effect::draw(bool clip_space) {
 Status Effect::draw_vertices(const Vertex* vertices, size_t count, bool strip) {
   if (!in_pass_) return Status::fail("draw: invalid call outside BeginPass/EndPass");
   const Gl& g = renderer_.gl();
-  Impl::GlPass& gp = impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] + size_t(current_pass_)];
+  Impl::GlPass& gp =
+      impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
+                    size_t(current_pass_)];
   Impl::Program& prog = *gp.current;
   const Viewport& vp = renderer_.viewport();
   float W = float(std::max(1u, vp.width)), H = float(std::max(1u, vp.height));
   renderer_.apply_states();
   g.UseProgram(prog.program);
   // fx9's own uniforms: the render-target size and the alpha test.
-  auto patch = [&](const fx::StageReflection& r, std::vector<uint8_t>& block, const char* name, std::array<float, 4> v) {
+  auto patch = [&](const fx::StageReflection& r, std::vector<uint8_t>& block, const char* name,
+                   std::array<float, 4> v) {
     for (const fx::UniformField& f : r.globals.fields)
-      if (f.internal && f.name == name && f.offset + 16 <= block.size()) std::memcpy(&block[f.offset], v.data(), 16);
+      if (f.internal && f.name == name && f.offset + 16 <= block.size())
+        std::memcpy(&block[f.offset], v.data(), 16);
   };
-  patch(prog.source->vertex.reflection, prog.vs_block, "fx9_RenderTargetSize", {W, H, 1.0f / W, 1.0f / H});
+  patch(prog.source->vertex.reflection, prog.vs_block, "fx9_RenderTargetSize",
+        {W, H, 1.0f / W, 1.0f / H});
   const RenderStates& rs = renderer_.states();
   patch(prog.source->pixel.reflection, prog.ps_block, "fx9_AlphaTest",
         {rs.get(15) ? float(rs.get(25)) : 0.0f, float(rs.get(24) & 0xff) / 255.0f, 0, 0});
@@ -1043,12 +1133,13 @@ Status Effect::draw_vertices(const Vertex* vertices, size_t count, bool strip) {
     }
   }
   g.DrawArrays(strip ? GL_TRIANGLE_STRIP : GL_TRIANGLES, 0, GLsizei(count));
-  for (const fx::StageInput& in : prog.source->vertex.reflection.inputs) g.DisableVertexAttribArray(in.location);
+  for (const fx::StageInput& in : prog.source->vertex.reflection.inputs)
+    g.DisableVertexAttribArray(in.location);
   g.BindVertexArray(0);
   std::string err = take_gl_errors(g);
   if (!err.empty())
-    return Status::fail("draw in technique '" + compiled_->techniques[gp.technique].name + "', pass " +
-                        std::to_string(gp.pass) + ": " + err);
+    return Status::fail("draw in technique '" + compiled_->techniques[gp.technique].name +
+                        "', pass " + std::to_string(gp.pass) + ": " + err);
   return Status::success();
 }
 

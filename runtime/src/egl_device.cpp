@@ -9,7 +9,9 @@ namespace rt {
 
 namespace {
 
-void* egl_proc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
+void* egl_proc(const char* name) {
+  return reinterpret_cast<void*>(eglGetProcAddress(name));
+}
 
 class EglDevice final : public Device {
  public:
@@ -34,22 +36,27 @@ class EglDevice final : public Device {
     display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ != EGL_NO_DISPLAY && try_display("surfaceless", why)) return finish();
     display_ = EGL_NO_DISPLAY;
-    auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    auto query_devices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
     if (query_devices) {
       EGLDeviceEXT devices[8];
       EGLint count = 0;
       if (query_devices(8, devices, &count)) {
         for (EGLint i = 0; i < count; ++i) {
           display_ = get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-          if (display_ != EGL_NO_DISPLAY && try_display("device " + std::to_string(i), why)) return finish();
+          if (display_ != EGL_NO_DISPLAY && try_display("device " + std::to_string(i), why))
+            return finish();
         }
       }
     }
     display_ = EGL_NO_DISPLAY;
-    return "no EGL display gave a 4.5 core context" + (why.empty() ? std::string() : " (" + why + ")");
+    return "no EGL display gave a 4.5 core context" +
+           (why.empty() ? std::string() : " (" + why + ")");
   }
 
-  void make_current() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_); }
+  void make_current() override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+  }
 
  private:
   bool try_display(const std::string& name, std::string& why) {
@@ -63,11 +70,16 @@ class EglDevice final : public Device {
       eglTerminate(display_);
       return false;
     }
-    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                              4,
+                              EGL_CONTEXT_MINOR_VERSION,
+                              5,
+                              EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                               EGL_NONE};
     context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
-    if (context_ == EGL_NO_CONTEXT || !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+    if (context_ == EGL_NO_CONTEXT ||
+        !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       why += name + ": no 4.5 core context without a surface; ";
       if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
       context_ = EGL_NO_CONTEXT;

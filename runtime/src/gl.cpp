@@ -6,8 +6,8 @@ namespace rt {
 
 std::string Gl::load(void* (*get_proc)(const char* name)) {
   std::string missing;
-#define FX9_GL_LOAD(type, name)                                              \
-  name = reinterpret_cast<type>(get_proc("gl" #name));                       \
+#define FX9_GL_LOAD(type, name)                        \
+  name = reinterpret_cast<type>(get_proc("gl" #name)); \
   if (!name) missing += std::string(missing.empty() ? "" : ", ") + "gl" #name;
   FX9_GL_FUNCTIONS(FX9_GL_LOAD)
 #undef FX9_GL_LOAD
@@ -21,12 +21,23 @@ std::string take_gl_errors(const Gl& gl) {
     if (e == GL_NO_ERROR) break;
     const char* name = "GL error";
     switch (e) {
-      case GL_INVALID_ENUM: name = "GL_INVALID_ENUM"; break;
-      case GL_INVALID_VALUE: name = "GL_INVALID_VALUE"; break;
-      case GL_INVALID_OPERATION: name = "GL_INVALID_OPERATION"; break;
-      case GL_INVALID_FRAMEBUFFER_OPERATION: name = "GL_INVALID_FRAMEBUFFER_OPERATION"; break;
-      case GL_OUT_OF_MEMORY: name = "GL_OUT_OF_MEMORY"; break;
-      default: break;
+      case GL_INVALID_ENUM:
+        name = "GL_INVALID_ENUM";
+        break;
+      case GL_INVALID_VALUE:
+        name = "GL_INVALID_VALUE";
+        break;
+      case GL_INVALID_OPERATION:
+        name = "GL_INVALID_OPERATION";
+        break;
+      case GL_INVALID_FRAMEBUFFER_OPERATION:
+        name = "GL_INVALID_FRAMEBUFFER_OPERATION";
+        break;
+      case GL_OUT_OF_MEMORY:
+        name = "GL_OUT_OF_MEMORY";
+        break;
+      default:
+        break;
     }
     out += std::string(out.empty() ? "" : ", ") + name;
   }
@@ -39,7 +50,9 @@ std::string Device::initialise_gl(void* (*get_proc)(const char*)) {
   GLint major = 0, minor = 0;
   gl_.GetIntegerv(GL_MAJOR_VERSION, &major);
   gl_.GetIntegerv(GL_MINOR_VERSION, &minor);
-  if (major * 10 + minor < 45) return "fx9 needs OpenGL 4.5; the context is " + std::to_string(major) + "." + std::to_string(minor);
+  if (major * 10 + minor < 45)
+    return "fx9 needs OpenGL 4.5; the context is " + std::to_string(major) + "." +
+           std::to_string(minor);
   description_ += reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
   description_ += ", ";
   description_ += reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
@@ -51,9 +64,12 @@ std::string Device::initialise_gl(void* (*get_proc)(const char*)) {
 }
 
 bool parse_device_kind(const std::string& name, DeviceKind& kind) {
-  if (name == "osmesa") kind = DeviceKind::OSMesa;
-  else if (name == "egl") kind = DeviceKind::EGL;
-  else return false;
+  if (name == "osmesa")
+    kind = DeviceKind::OSMesa;
+  else if (name == "egl")
+    kind = DeviceKind::EGL;
+  else
+    return false;
   return true;
 }
 

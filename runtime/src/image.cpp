@@ -1,7 +1,7 @@
 #include "runtime/image.h"
 
-#include <png.h>
 #include <jpeglib.h>
+#include <png.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,7 +27,8 @@ Image Image::with_channels(uint32_t n) const {
       } else {
         for (uint32_t c = 0; c < channels && c < 4; ++c) px[c] = at(x, y, c);
       }
-      if (n == 1) out.at(x, y, 0) = channels <= 2 ? px[0] : px[0];
+      if (n == 1)
+        out.at(x, y, 0) = channels <= 2 ? px[0] : px[0];
       else if (n == 2) {
         out.at(x, y, 0) = px[0];
         out.at(x, y, 1) = px[3];
@@ -55,21 +56,28 @@ std::string read_png(const std::string& path, Image& img) {
   png_image p;
   std::memset(&p, 0, sizeof p);
   p.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_stdio(&p, f.get())) return "'" + path + "' is not a readable PNG: " + p.message;
-  bool sixteen = (p.format & PNG_FORMAT_FLAG_LINEAR) != 0 || PNG_IMAGE_SAMPLE_COMPONENT_SIZE(p.format) == 2;
+  if (!png_image_begin_read_from_stdio(&p, f.get()))
+    return "'" + path + "' is not a readable PNG: " + p.message;
+  bool sixteen =
+      (p.format & PNG_FORMAT_FLAG_LINEAR) != 0 || PNG_IMAGE_SAMPLE_COMPONENT_SIZE(p.format) == 2;
   uint32_t channels = PNG_IMAGE_SAMPLE_CHANNELS(p.format);
-  png_uint_32 fmt = channels == 1 ? PNG_FORMAT_GRAY : channels == 2 ? PNG_FORMAT_GA : channels == 3 ? PNG_FORMAT_RGB : PNG_FORMAT_RGBA;
+  png_uint_32 fmt = channels == 1   ? PNG_FORMAT_GRAY
+                    : channels == 2 ? PNG_FORMAT_GA
+                    : channels == 3 ? PNG_FORMAT_RGB
+                                    : PNG_FORMAT_RGBA;
   if (sixteen) fmt |= PNG_FORMAT_FLAG_LINEAR;
   p.format = fmt;
   size_t n = size_t(p.width) * p.height * channels;
   img = Image(p.width, p.height, channels);
   if (sixteen) {
     std::vector<uint16_t> buf(n);
-    if (!png_image_finish_read(&p, nullptr, buf.data(), 0, nullptr)) return "'" + path + "': " + p.message;
+    if (!png_image_finish_read(&p, nullptr, buf.data(), 0, nullptr))
+      return "'" + path + "': " + p.message;
     for (size_t i = 0; i < n; ++i) img.data[i] = buf[i] / 65535.0f;
   } else {
     std::vector<uint8_t> buf(n);
-    if (!png_image_finish_read(&p, nullptr, buf.data(), 0, nullptr)) return "'" + path + "': " + p.message;
+    if (!png_image_finish_read(&p, nullptr, buf.data(), 0, nullptr))
+      return "'" + path + "': " + p.message;
     for (size_t i = 0; i < n; ++i) img.data[i] = buf[i] / 255.0f;
   }
   return "";
@@ -82,17 +90,22 @@ std::string write_png(const std::string& path, const Image& img, int bits) {
   p.width = img.width;
   p.height = img.height;
   uint32_t c = img.channels;
-  p.format = c == 1 ? PNG_FORMAT_GRAY : c == 2 ? PNG_FORMAT_GA : c == 3 ? PNG_FORMAT_RGB : PNG_FORMAT_RGBA;
+  p.format = c == 1   ? PNG_FORMAT_GRAY
+             : c == 2 ? PNG_FORMAT_GA
+             : c == 3 ? PNG_FORMAT_RGB
+                      : PNG_FORMAT_RGBA;
   size_t n = img.data.size();
   int ok;
   if (bits == 16) {
     p.format |= PNG_FORMAT_FLAG_LINEAR;
     std::vector<uint16_t> buf(n);
-    for (size_t i = 0; i < n; ++i) buf[i] = uint16_t(std::lround(std::clamp(img.data[i], 0.0f, 1.0f) * 65535.0f));
+    for (size_t i = 0; i < n; ++i)
+      buf[i] = uint16_t(std::lround(std::clamp(img.data[i], 0.0f, 1.0f) * 65535.0f));
     ok = png_image_write_to_file(&p, path.c_str(), 0, buf.data(), 0, nullptr);
   } else {
     std::vector<uint8_t> buf(n);
-    for (size_t i = 0; i < n; ++i) buf[i] = uint8_t(std::lround(std::clamp(img.data[i], 0.0f, 1.0f) * 255.0f));
+    for (size_t i = 0; i < n; ++i)
+      buf[i] = uint8_t(std::lround(std::clamp(img.data[i], 0.0f, 1.0f) * 255.0f));
     ok = png_image_write_to_file(&p, path.c_str(), 0, buf.data(), 0, nullptr);
   }
   return ok ? "" : "cannot write PNG '" + path + "': " + p.message;
@@ -164,8 +177,10 @@ std::string read_pnm(const std::string& path, Image& img) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "cannot open '" + path + "'";
   std::string magic, w, h, maxv;
-  if (!read_token(in, magic) || (magic != "P5" && magic != "P6")) return "'" + path + "' is not a binary PGM/PPM (P5/P6)";
-  if (!read_token(in, w) || !read_token(in, h) || !read_token(in, maxv)) return "'" + path + "': truncated header";
+  if (!read_token(in, magic) || (magic != "P5" && magic != "P6"))
+    return "'" + path + "' is not a binary PGM/PPM (P5/P6)";
+  if (!read_token(in, w) || !read_token(in, h) || !read_token(in, maxv))
+    return "'" + path + "': truncated header";
   long width = std::strtol(w.c_str(), nullptr, 10), height = std::strtol(h.c_str(), nullptr, 10);
   long maxval = std::strtol(maxv.c_str(), nullptr, 10);
   if (width <= 0 || height <= 0 || width > 65536 || height > 65536 || maxval <= 0 || maxval > 65535)
@@ -175,12 +190,15 @@ std::string read_pnm(const std::string& path, Image& img) {
   size_t n = img.data.size();
   if (maxval < 256) {
     std::vector<uint8_t> buf(n);
-    if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(n))) return "'" + path + "': truncated pixel data";
+    if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(n)))
+      return "'" + path + "': truncated pixel data";
     for (size_t i = 0; i < n; ++i) img.data[i] = buf[i] / float(maxval);
   } else {
     std::vector<uint8_t> buf(n * 2);
-    if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(n * 2))) return "'" + path + "': truncated pixel data";
-    for (size_t i = 0; i < n; ++i) img.data[i] = float((buf[2 * i] << 8) | buf[2 * i + 1]) / float(maxval);
+    if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(n * 2)))
+      return "'" + path + "': truncated pixel data";
+    for (size_t i = 0; i < n; ++i)
+      img.data[i] = float((buf[2 * i] << 8) | buf[2 * i + 1]) / float(maxval);
   }
   return "";
 }
@@ -189,7 +207,9 @@ std::string encode_pnm(const Image& img, int bits, std::string& out) {
   if (img.channels != 1 && img.channels != 3) return "PGM takes 1 channel and PPM 3";
   std::ostringstream os;
   int maxval = bits == 16 ? 65535 : 255;
-  os << (img.channels == 1 ? "P5" : "P6") << "\n" << img.width << " " << img.height << "\n" << maxval << "\n";
+  os << (img.channels == 1 ? "P5" : "P6") << "\n"
+     << img.width << " " << img.height << "\n"
+     << maxval << "\n";
   out = os.str();
   for (float v : img.data) {
     long q = std::lround(std::clamp(v, 0.0f, 1.0f) * float(maxval));
@@ -204,17 +224,21 @@ std::string read_pfm(const std::string& path, Image& img) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "cannot open '" + path + "'";
   std::string magic, w, h, scale;
-  if (!read_token(in, magic) || (magic != "Pf" && magic != "PF")) return "'" + path + "' is not a PFM file";
-  if (!read_token(in, w) || !read_token(in, h) || !read_token(in, scale)) return "'" + path + "': truncated header";
+  if (!read_token(in, magic) || (magic != "Pf" && magic != "PF"))
+    return "'" + path + "' is not a PFM file";
+  if (!read_token(in, w) || !read_token(in, h) || !read_token(in, scale))
+    return "'" + path + "': truncated header";
   long width = std::strtol(w.c_str(), nullptr, 10), height = std::strtol(h.c_str(), nullptr, 10);
-  if (width <= 0 || height <= 0 || width > 65536 || height > 65536) return "'" + path + "': bad size";
+  if (width <= 0 || height <= 0 || width > 65536 || height > 65536)
+    return "'" + path + "': bad size";
   bool little = std::strtod(scale.c_str(), nullptr) < 0;
   uint32_t c = magic == "Pf" ? 1 : 3;
   img = Image(uint32_t(width), uint32_t(height), c);
   size_t row = size_t(width) * c;
   std::vector<uint8_t> buf(row * 4);
   for (long y = height - 1; y >= 0; --y) {
-    if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(buf.size()))) return "'" + path + "': truncated pixel data";
+    if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(buf.size())))
+      return "'" + path + "': truncated pixel data";
     for (size_t i = 0; i < row; ++i) {
       uint8_t b[4] = {buf[4 * i], buf[4 * i + 1], buf[4 * i + 2], buf[4 * i + 3]};
       if (!little) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
@@ -233,7 +257,8 @@ std::string encode_pfm(const Image& img, std::string& out) {
   out = os.str();
   size_t row = size_t(img.width) * img.channels;
   for (uint32_t y = img.height; y-- > 0;)
-    out.append(reinterpret_cast<const char*>(&img.data[y * row]), row * sizeof(float));  // x86: little-endian
+    out.append(reinterpret_cast<const char*>(&img.data[y * row]),
+               row * sizeof(float));  // x86: little-endian
   return "";
 }
 
@@ -261,7 +286,8 @@ std::string read_image(const std::string& path, Image& image) {
 }
 
 std::string write_image(const std::string& path, const Image& image, int bits) {
-  if (image.width == 0 || image.height == 0 || image.data.size() != size_t(image.width) * image.height * image.channels)
+  if (image.width == 0 || image.height == 0 ||
+      image.data.size() != size_t(image.width) * image.height * image.channels)
     return "cannot write '" + path + "': the image is empty or inconsistent";
   if (bits != 8 && bits != 16) return "cannot write '" + path + "': bits must be 8 or 16";
   std::string e = extension(path);
@@ -276,7 +302,9 @@ std::string write_image(const std::string& path, const Image& image, int bits) {
   }
   std::string bytes, err;
   if (e == ".pgm" || e == ".ppm") {
-    Image conv = image.channels == 1 || image.channels == 3 ? image : image.with_channels(e == ".pgm" ? 1 : 3);
+    Image conv = image.channels == 1 || image.channels == 3
+                     ? image
+                     : image.with_channels(e == ".pgm" ? 1 : 3);
     err = encode_pnm(conv, bits, bytes);
   } else if (e == ".pfm") {
     Image conv = image.channels == 1 || image.channels == 3 ? image : image.with_channels(3);

@@ -8,7 +8,9 @@ namespace rt {
 
 namespace {
 
-void* osmesa_proc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+void* osmesa_proc(const char* name) {
+  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+}
 
 class OSMesaDevice final : public Device {
  public:
@@ -18,9 +20,19 @@ class OSMesaDevice final : public Device {
 
   std::string init() {
     kind_ = DeviceKind::OSMesa;
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                           OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           8,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           4,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           5,
+                           0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!context_) return "OSMesaCreateContextAttribs could not create a 4.5 core context";
     make_current();

@@ -11,16 +11,42 @@ namespace rt {
 namespace {
 // D3DRENDERSTATETYPE values used here.
 enum : uint32_t {
-  RS_ZENABLE = 7, RS_FILLMODE = 8, RS_ZWRITEENABLE = 14, RS_SRCBLEND = 19, RS_DESTBLEND = 20,
-  RS_CULLMODE = 22, RS_ZFUNC = 23, RS_DITHERENABLE = 26, RS_ALPHABLENDENABLE = 27,
-  RS_STENCILENABLE = 52, RS_STENCILFAIL = 53, RS_STENCILZFAIL = 54, RS_STENCILPASS = 55,
-  RS_STENCILFUNC = 56, RS_STENCILREF = 57, RS_STENCILMASK = 58, RS_STENCILWRITEMASK = 59,
-  RS_MULTISAMPLEANTIALIAS = 161, RS_MULTISAMPLEMASK = 162, RS_COLORWRITEENABLE = 168,
-  RS_BLENDOP = 171, RS_SCISSORTESTENABLE = 174, RS_SLOPESCALEDEPTHBIAS = 175,
-  RS_ANTIALIASEDLINEENABLE = 176, RS_TWOSIDEDSTENCILMODE = 185, RS_CCW_STENCILFAIL = 186,
-  RS_CCW_STENCILZFAIL = 187, RS_CCW_STENCILPASS = 188, RS_CCW_STENCILFUNC = 189,
-  RS_COLORWRITEENABLE1 = 190, RS_BLENDFACTOR = 193, RS_SRGBWRITEENABLE = 194, RS_DEPTHBIAS = 195,
-  RS_SEPARATEALPHABLENDENABLE = 206, RS_SRCBLENDALPHA = 207, RS_DESTBLENDALPHA = 208,
+  RS_ZENABLE = 7,
+  RS_FILLMODE = 8,
+  RS_ZWRITEENABLE = 14,
+  RS_SRCBLEND = 19,
+  RS_DESTBLEND = 20,
+  RS_CULLMODE = 22,
+  RS_ZFUNC = 23,
+  RS_DITHERENABLE = 26,
+  RS_ALPHABLENDENABLE = 27,
+  RS_STENCILENABLE = 52,
+  RS_STENCILFAIL = 53,
+  RS_STENCILZFAIL = 54,
+  RS_STENCILPASS = 55,
+  RS_STENCILFUNC = 56,
+  RS_STENCILREF = 57,
+  RS_STENCILMASK = 58,
+  RS_STENCILWRITEMASK = 59,
+  RS_MULTISAMPLEANTIALIAS = 161,
+  RS_MULTISAMPLEMASK = 162,
+  RS_COLORWRITEENABLE = 168,
+  RS_BLENDOP = 171,
+  RS_SCISSORTESTENABLE = 174,
+  RS_SLOPESCALEDEPTHBIAS = 175,
+  RS_ANTIALIASEDLINEENABLE = 176,
+  RS_TWOSIDEDSTENCILMODE = 185,
+  RS_CCW_STENCILFAIL = 186,
+  RS_CCW_STENCILZFAIL = 187,
+  RS_CCW_STENCILPASS = 188,
+  RS_CCW_STENCILFUNC = 189,
+  RS_COLORWRITEENABLE1 = 190,
+  RS_BLENDFACTOR = 193,
+  RS_SRGBWRITEENABLE = 194,
+  RS_DEPTHBIAS = 195,
+  RS_SEPARATEALPHABLENDENABLE = 206,
+  RS_SRCBLENDALPHA = 207,
+  RS_DESTBLENDALPHA = 208,
   RS_BLENDOPALPHA = 209,
 };
 }  // namespace
@@ -61,11 +87,13 @@ void Renderer::bind_framebuffer() {
   GLenum bufs[4];
   for (uint32_t i = 0; i < 4; ++i) {
     Texture* t = targets_[i];
-    g.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, t ? t->id() : 0, 0);
+    g.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, t ? t->id() : 0,
+                           0);
     bufs[i] = t ? GL_COLOR_ATTACHMENT0 + i : GL_NONE;
   }
   g.DrawBuffers(4, bufs);
-  g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+  g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            depth_rb_);
 }
 
 std::string Renderer::set_render_target(uint32_t index, Texture* target) {
@@ -119,18 +147,23 @@ void Renderer::clear(uint32_t flags, uint32_t color, float z, uint32_t stencil) 
   clear_float(flags, DecodeColor(color), z, stencil);
 }
 
-void Renderer::clear_float(uint32_t flags, const std::array<float, 4>& color, float z, uint32_t stencil) {
+void Renderer::clear_float(uint32_t flags, const std::array<float, 4>& color, float z,
+                           uint32_t stencil) {
   const Gl& g = gl();
   g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
   // D3D9 clears the viewport rectangle (and the scissor rect when scissoring is on), ignoring
   // the colour write mask.
   g.Enable(GL_SCISSOR_TEST);
   if (states_.get(RS_SCISSORTESTENABLE)) {
-    g.Scissor(GLint(std::max(scissor_.left, viewport_.x)), GLint(std::max(scissor_.top, viewport_.y)),
-              GLsizei(std::min(scissor_.right, viewport_.x + viewport_.width) - std::max(scissor_.left, viewport_.x)),
-              GLsizei(std::min(scissor_.bottom, viewport_.y + viewport_.height) - std::max(scissor_.top, viewport_.y)));
+    g.Scissor(GLint(std::max(scissor_.left, viewport_.x)),
+              GLint(std::max(scissor_.top, viewport_.y)),
+              GLsizei(std::min(scissor_.right, viewport_.x + viewport_.width) -
+                      std::max(scissor_.left, viewport_.x)),
+              GLsizei(std::min(scissor_.bottom, viewport_.y + viewport_.height) -
+                      std::max(scissor_.top, viewport_.y)));
   } else {
-    g.Scissor(GLint(viewport_.x), GLint(viewport_.y), GLsizei(viewport_.width), GLsizei(viewport_.height));
+    g.Scissor(GLint(viewport_.x), GLint(viewport_.y), GLsizei(viewport_.width),
+              GLsizei(viewport_.height));
   }
   GLbitfield mask = 0;
   if (flags & kClearTarget) {
@@ -163,8 +196,10 @@ void Renderer::apply_states() {
   applied_valid_ = true;
   bool has_depth = depth_rb_ != 0;
   // Depth: D3D9 with no depth buffer neither tests nor writes.
-  if (has_depth && s.get(RS_ZENABLE)) g.Enable(GL_DEPTH_TEST);
-  else g.Disable(GL_DEPTH_TEST);
+  if (has_depth && s.get(RS_ZENABLE))
+    g.Enable(GL_DEPTH_TEST);
+  else
+    g.Disable(GL_DEPTH_TEST);
   g.DepthMask(s.get(RS_ZWRITEENABLE) ? GL_TRUE : GL_FALSE);
   g.DepthFunc(DecodeCompare(s.get(RS_ZFUNC)));
   g.PolygonMode(GL_FRONT_AND_BACK, DecodeFillMode(s.get(RS_FILLMODE)));
@@ -172,7 +207,9 @@ void Renderer::apply_states() {
   // orientation is computed in the same y-down window space (verified by the culling tests).
   g.FrontFace(GL_CW);
   switch (s.get(RS_CULLMODE)) {
-    case 1: g.Disable(GL_CULL_FACE); break;
+    case 1:
+      g.Disable(GL_CULL_FACE);
+      break;
     case 2:  // cull clockwise = cull front
       g.Enable(GL_CULL_FACE);
       g.CullFace(GL_FRONT);
@@ -183,8 +220,10 @@ void Renderer::apply_states() {
       break;
   }
   // Blending.
-  if (s.get(RS_ALPHABLENDENABLE)) g.Enable(GL_BLEND);
-  else g.Disable(GL_BLEND);
+  if (s.get(RS_ALPHABLENDENABLE))
+    g.Enable(GL_BLEND);
+  else
+    g.Disable(GL_BLEND);
   auto factors = [](uint32_t src, uint32_t dst, GLenum& gs, GLenum& gd) {
     gs = DecodeBlend(src);
     gd = DecodeBlend(dst);
@@ -212,22 +251,28 @@ void Renderer::apply_states() {
     g.ColorMaski(i, (cw[i] & 1) != 0, (cw[i] & 2) != 0, (cw[i] & 4) != 0, (cw[i] & 8) != 0);
   // Stencil: clockwise (GL front) faces use the plain ops, counter-clockwise ones the CCW_ ops
   // when two-sided stencil is on.
-  if (has_depth && s.get(RS_STENCILENABLE)) g.Enable(GL_STENCIL_TEST);
-  else g.Disable(GL_STENCIL_TEST);
+  if (has_depth && s.get(RS_STENCILENABLE))
+    g.Enable(GL_STENCIL_TEST);
+  else
+    g.Disable(GL_STENCIL_TEST);
   GLint ref = GLint(s.get(RS_STENCILREF));
   GLuint mask = s.get(RS_STENCILMASK);
   bool two_sided = s.get(RS_TWOSIDEDSTENCILMODE) != 0;
   g.StencilFuncSeparate(GL_FRONT, DecodeCompare(s.get(RS_STENCILFUNC)), ref, mask);
-  g.StencilOpSeparate(GL_FRONT, DecodeStencilOp(s.get(RS_STENCILFAIL)), DecodeStencilOp(s.get(RS_STENCILZFAIL)),
+  g.StencilOpSeparate(GL_FRONT, DecodeStencilOp(s.get(RS_STENCILFAIL)),
+                      DecodeStencilOp(s.get(RS_STENCILZFAIL)),
                       DecodeStencilOp(s.get(RS_STENCILPASS)));
   uint32_t bf_func = two_sided ? RS_CCW_STENCILFUNC : RS_STENCILFUNC;
   g.StencilFuncSeparate(GL_BACK, DecodeCompare(s.get(bf_func)), ref, mask);
-  g.StencilOpSeparate(GL_BACK, DecodeStencilOp(s.get(two_sided ? RS_CCW_STENCILFAIL : RS_STENCILFAIL)),
+  g.StencilOpSeparate(GL_BACK,
+                      DecodeStencilOp(s.get(two_sided ? RS_CCW_STENCILFAIL : RS_STENCILFAIL)),
                       DecodeStencilOp(s.get(two_sided ? RS_CCW_STENCILZFAIL : RS_STENCILZFAIL)),
                       DecodeStencilOp(s.get(two_sided ? RS_CCW_STENCILPASS : RS_STENCILPASS)));
   g.StencilMaskSeparate(GL_FRONT_AND_BACK, s.get(RS_STENCILWRITEMASK));
-  if (s.get(RS_SCISSORTESTENABLE)) g.Enable(GL_SCISSOR_TEST);
-  else g.Disable(GL_SCISSOR_TEST);
+  if (s.get(RS_SCISSORTESTENABLE))
+    g.Enable(GL_SCISSOR_TEST);
+  else
+    g.Disable(GL_SCISSOR_TEST);
   // Depth bias: D3D9 gives it in normalized depth units; GL's units are 1/2^24 for D24.
   float bias = s.get_float(RS_DEPTHBIAS), slope = s.get_float(RS_SLOPESCALEDEPTHBIAS);
   if (bias != 0.0f || slope != 0.0f) {
@@ -236,14 +281,22 @@ void Renderer::apply_states() {
   } else {
     g.Disable(GL_POLYGON_OFFSET_FILL);
   }
-  if (s.get(RS_SRGBWRITEENABLE)) g.Enable(GL_FRAMEBUFFER_SRGB);
-  else g.Disable(GL_FRAMEBUFFER_SRGB);
-  if (s.get(RS_DITHERENABLE)) g.Enable(GL_DITHER);
-  else g.Disable(GL_DITHER);
-  if (s.get(RS_MULTISAMPLEANTIALIAS)) g.Enable(GL_MULTISAMPLE);
-  else g.Disable(GL_MULTISAMPLE);
-  if (s.get(RS_ANTIALIASEDLINEENABLE)) g.Enable(GL_LINE_SMOOTH);
-  else g.Disable(GL_LINE_SMOOTH);
+  if (s.get(RS_SRGBWRITEENABLE))
+    g.Enable(GL_FRAMEBUFFER_SRGB);
+  else
+    g.Disable(GL_FRAMEBUFFER_SRGB);
+  if (s.get(RS_DITHERENABLE))
+    g.Enable(GL_DITHER);
+  else
+    g.Disable(GL_DITHER);
+  if (s.get(RS_MULTISAMPLEANTIALIAS))
+    g.Enable(GL_MULTISAMPLE);
+  else
+    g.Disable(GL_MULTISAMPLE);
+  if (s.get(RS_ANTIALIASEDLINEENABLE))
+    g.Enable(GL_LINE_SMOOTH);
+  else
+    g.Disable(GL_LINE_SMOOTH);
   if (s.get(RS_MULTISAMPLEMASK) != 0xffffffffu) {
     g.Enable(GL_SAMPLE_MASK);
     g.SampleMaski(0, s.get(RS_MULTISAMPLEMASK));
@@ -261,7 +314,8 @@ Image Renderer::read_target(uint32_t index) {
   const FormatInfo& fi = decode_format(t->format());
   Image out(t->width(), t->height(), fi.channels);
   g.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  g.ReadPixels(0, 0, GLsizei(t->width()), GLsizei(t->height()), fi.format, GL_FLOAT, out.data.data());
+  g.ReadPixels(0, 0, GLsizei(t->width()), GLsizei(t->height()), fi.format, GL_FLOAT,
+               out.data.data());
   return out;
 }
 

@@ -21,7 +21,9 @@ constexpr FormatInfo kFormats[] = {
 };
 }  // namespace
 
-const FormatInfo& decode_format(Format f) { return kFormats[size_t(f)]; }
+const FormatInfo& decode_format(Format f) {
+  return kFormats[size_t(f)];
+}
 
 bool parse_format(const std::string& name, Format& f) {
   std::string n = name;
@@ -36,7 +38,11 @@ bool parse_format(const std::string& name, Format& f) {
 
 Texture::Texture(const Device& device, TextureType type, Format format, uint32_t width,
                  uint32_t height, uint32_t depth, uint32_t levels)
-    : gl_(device.gl()), type_(type), format_(format), width_(width), height_(height),
+    : gl_(device.gl()),
+      type_(type),
+      format_(format),
+      width_(width),
+      height_(height),
       depth_(type == TextureType::Tex3D ? depth : 1) {
   uint32_t largest = std::max({width, height, depth_});
   uint32_t full = 1;
@@ -49,12 +55,12 @@ Texture::Texture(const Device& device, TextureType type, Format format, uint32_t
   for (uint32_t l = 0; l < levels_; ++l) {
     GLsizei w = GLsizei(std::max(1u, width >> l)), h = GLsizei(std::max(1u, height >> l));
     if (type == TextureType::Tex3D) {
-      gl_.TexImage3D(t, GLint(l), GLint(fi.internal_format), w, h, GLsizei(std::max(1u, depth_ >> l)), 0,
-                     fi.format, fi.type, nullptr);
+      gl_.TexImage3D(t, GLint(l), GLint(fi.internal_format), w, h,
+                     GLsizei(std::max(1u, depth_ >> l)), 0, fi.format, fi.type, nullptr);
     } else if (type == TextureType::Cube) {
       for (GLenum face = 0; face < 6; ++face)
-        gl_.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, GLint(l), GLint(fi.internal_format), w, h, 0, fi.format,
-                       fi.type, nullptr);
+        gl_.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, GLint(l), GLint(fi.internal_format),
+                       w, h, 0, fi.format, fi.type, nullptr);
     } else {
       gl_.TexImage2D(t, GLint(l), GLint(fi.internal_format), w, h, 0, fi.format, fi.type, nullptr);
     }
@@ -73,9 +79,12 @@ Texture::~Texture() {
 
 GLenum Texture::target() const {
   switch (type_) {
-    case TextureType::Cube: return GL_TEXTURE_CUBE_MAP;
-    case TextureType::Tex3D: return GL_TEXTURE_3D;
-    default: return GL_TEXTURE_2D;
+    case TextureType::Cube:
+      return GL_TEXTURE_CUBE_MAP;
+    case TextureType::Tex3D:
+      return GL_TEXTURE_3D;
+    default:
+      return GL_TEXTURE_2D;
   }
 }
 
@@ -84,8 +93,8 @@ std::string Texture::upload(const Image& image, uint32_t level, uint32_t face) {
   if (level >= levels_) return "mip level " + std::to_string(level) + " does not exist";
   uint32_t rows = type_ == TextureType::Tex3D ? h * std::max(1u, depth_ >> level) : h;
   if (image.width != w || image.height != rows)
-    return "image is " + std::to_string(image.width) + "x" + std::to_string(image.height) + ", texture level is " +
-           std::to_string(w) + "x" + std::to_string(rows);
+    return "image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+           ", texture level is " + std::to_string(w) + "x" + std::to_string(rows);
   const FormatInfo& fi = decode_format(format_);
   Image conv = image.channels == fi.channels ? image : image.with_channels(fi.channels);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -95,14 +104,15 @@ std::string Texture::upload(const Image& image, uint32_t level, uint32_t face) {
     // A 3D image arrives as its slices stacked vertically: height * depth rows.
     uint32_t d = std::max(1u, depth_ >> level);
     (void)face;
-    gl_.TexImage3D(t, GLint(level), GLint(fi.internal_format), GLsizei(w), GLsizei(h / 1), GLsizei(d), 0, fi.format,
-                   GL_FLOAT, conv.data.data());
+    gl_.TexImage3D(t, GLint(level), GLint(fi.internal_format), GLsizei(w), GLsizei(h / 1),
+                   GLsizei(d), 0, fi.format, GL_FLOAT, conv.data.data());
     gl_.BindTexture(t, 0);
     std::string err = take_gl_errors(gl_);
     return err.empty() ? "" : "texture upload failed: " + err;
   }
   GLenum target_face = type_ == TextureType::Cube ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + face : t;
-  gl_.TexSubImage2D(target_face, GLint(level), 0, 0, GLsizei(w), GLsizei(h), fi.format, GL_FLOAT, conv.data.data());
+  gl_.TexSubImage2D(target_face, GLint(level), 0, 0, GLsizei(w), GLsizei(h), fi.format, GL_FLOAT,
+                    conv.data.data());
   gl_.BindTexture(t, 0);
   std::string err = take_gl_errors(gl_);
   return err.empty() ? "" : "texture upload failed: " + err;

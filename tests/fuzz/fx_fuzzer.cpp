@@ -13,10 +13,11 @@ namespace {
 const std::map<std::string, std::string>& headers() {
   static const std::map<std::string, std::string> h = [] {
     std::map<std::string, std::string> m;
-    for (const char* rel : {"effects/common.fxh", "effects/undistort.fx", "tests/fx/errors/common.fxh",
-                            "tests/fx/golden/features.fxh"}) {
+    for (const char* rel : {"effects/common.fxh", "effects/undistort.fx",
+                            "tests/fx/errors/common.fxh", "tests/fx/golden/features.fxh"}) {
       std::string path = std::string(FX9_SOURCE_DIR) + "/" + rel;
-      if (auto text = fx::read_text_file(path)) m[std::filesystem::path(rel).filename().string()] = *text;
+      if (auto text = fx::read_text_file(path))
+        m[std::filesystem::path(rel).filename().string()] = *text;
     }
     return m;
   }();
@@ -35,7 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (it == headers().end()) return std::nullopt;
     return it->second;
   };
-  auto result = fx::compile_effect_source("fuzz.fx", std::string(reinterpret_cast<const char*>(data), size), options);
+  auto result = fx::compile_effect_source(
+      "fuzz.fx", std::string(reinterpret_cast<const char*>(data), size), options);
   // Formatting walks every location: it must stay in bounds.
   std::string text = result->format_diagnostics();
   (void)text;

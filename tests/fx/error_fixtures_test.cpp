@@ -34,7 +34,8 @@ std::vector<Expectation> expectations_in(const std::string& path, const std::str
         uint32_t k = uint32_t(std::stoul(m[4]));
         target = m[3] == "+" ? n + k : m[3] == "-" ? n - k : k;
       }
-      out.push_back({path, target, m[1] == "error" ? fx::Severity::Error : fx::Severity::Warning, m[5], false});
+      out.push_back({path, target, m[1] == "error" ? fx::Severity::Error : fx::Severity::Warning,
+                     m[5], false});
     }
   }
   return out;
@@ -67,10 +68,13 @@ TEST_P(ErrorFixture, ReportsExactlyTheExpectedDiagnostics) {
       e.met = matched = true;
       break;
     }
-    EXPECT_TRUE(matched) << "unexpected diagnostic:\n" << fx::Diagnostics::format_one(d, &result->sources, true);
+    EXPECT_TRUE(matched) << "unexpected diagnostic:\n"
+                         << fx::Diagnostics::format_one(d, &result->sources, true);
   }
   for (const Expectation& e : expected)
-    EXPECT_TRUE(e.met) << "expected at " << e.file << ":" << e.line << ": {{" << e.text << "}}\nactual:\n" << all;
+    EXPECT_TRUE(e.met) << "expected at " << e.file << ":" << e.line << ": {{" << e.text
+                       << "}}\nactual:\n"
+                       << all;
 }
 
 std::vector<std::string> fixtures() {
@@ -79,12 +83,15 @@ std::vector<std::string> fixtures() {
 
 INSTANTIATE_TEST_SUITE_P(All, ErrorFixture, ::testing::ValuesIn(fixtures()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
-                           std::string name = std::filesystem::path(param_info.param).stem().string();
+                           std::string name =
+                               std::filesystem::path(param_info.param).stem().string();
                            for (char& ch : name)
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return name;
                          });
 
-TEST(ErrorFixtures, ThereAreAtLeastThirty) { EXPECT_GE(fixtures().size(), 30u); }
+TEST(ErrorFixtures, ThereAreAtLeastThirty) {
+  EXPECT_GE(fixtures().size(), 30u);
+}
 
 }  // namespace

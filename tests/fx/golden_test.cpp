@@ -35,8 +35,10 @@ class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
 void compare_or_write(const std::string& path, const std::string& actual) {
   if (fx9_test::regenerate_goldens()) {
-    if (actual.empty()) std::filesystem::remove(path);
-    else fx9_test::write_file(path, actual);
+    if (actual.empty())
+      std::filesystem::remove(path);
+    else
+      fx9_test::write_file(path, actual);
     return;
   }
   std::string expected = fx9_test::read_file(path);
@@ -63,19 +65,22 @@ TEST_P(Golden, MatchesExpectedAstAndGlsl) {
       if (!p) continue;
       ++programs;
       EXPECT_EQ(fx9_test::check_glsl_program(p->vertex.glsl, p->pixel.glsl), "")
-          << t.name << "\n" << p->vertex.glsl << p->pixel.glsl;
+          << t.name << "\n"
+          << p->vertex.glsl << p->pixel.glsl;
     }
   }
   EXPECT_GT(programs, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(All, Golden, ::testing::ValuesIn(golden_cases()),
-                         [](const ::testing::TestParamInfo<GoldenCase>& param_info) {
-                           std::string dir = std::filesystem::path(param_info.param.effect).parent_path().filename().string();
-                           std::string name = dir + "_" + std::filesystem::path(param_info.param.effect).stem().string();
-                           for (char& ch : name)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    All, Golden, ::testing::ValuesIn(golden_cases()),
+    [](const ::testing::TestParamInfo<GoldenCase>& param_info) {
+      std::string dir =
+          std::filesystem::path(param_info.param.effect).parent_path().filename().string();
+      std::string name = dir + "_" + std::filesystem::path(param_info.param.effect).stem().string();
+      for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return name;
+    });
 
 }  // namespace

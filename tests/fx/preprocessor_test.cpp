@@ -42,21 +42,23 @@ TEST(Preprocessor, ObjectAndFunctionMacros) {
 }
 
 TEST(Preprocessor, StringifyPasteAndSelfReference) {
-  auto r = pp("#define S(x) #x\n#define CAT(a, b) a##b\n#define loop loop + 1\nS(a b) CAT(tex, 2D) loop");
+  auto r = pp(
+      "#define S(x) #x\n#define CAT(a, b) a##b\n#define loop loop + 1\nS(a b) CAT(tex, 2D) loop");
   EXPECT_FALSE(r->diags.has_errors());
   EXPECT_EQ(r->text, "\"a b\" tex2D loop + 1");
 }
 
 TEST(Preprocessor, ConditionalsWithDefinedAndArithmetic) {
-  auto r = pp(
-      "#define A 2\n#if defined(A) && A * 3 == 6\nyes\n#elif 1\nno1\n#else\nno2\n#endif\n"
-      "#ifdef B\nno3\n#endif\n#ifndef B\nyes2\n#endif\n#if UNDEFINED_NAME\nno4\n#endif");
+  auto r =
+      pp("#define A 2\n#if defined(A) && A * 3 == 6\nyes\n#elif 1\nno1\n#else\nno2\n#endif\n"
+         "#ifdef B\nno3\n#endif\n#ifndef B\nyes2\n#endif\n#if UNDEFINED_NAME\nno4\n#endif");
   EXPECT_FALSE(r->diags.has_errors());
   EXPECT_EQ(r->text, "yes yes2");
 }
 
 TEST(Preprocessor, CommandLineDefines) {
-  auto r = pp("#if QUALITY > 1\nhigh\n#else\nlow\n#endif PROFILE", {}, {{"QUALITY", "2"}, {"PROFILE", "ps_3_0"}});
+  auto r = pp("#if QUALITY > 1\nhigh\n#else\nlow\n#endif PROFILE", {},
+              {{"QUALITY", "2"}, {"PROFILE", "ps_3_0"}});
   EXPECT_EQ(r->text, "high");
   auto r2 = pp("PROFILE", {}, {{"PROFILE", "ps_3_0"}});
   EXPECT_EQ(r2->text, "ps_3_0");
@@ -113,7 +115,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"#endif", "#endif without #if", 1},
                       BadCase{"#if 1\n#else\n#else\n#endif", "#else after #else", 3},
                       BadCase{"\n#error stop here", "#error stop here", 2},
-                      BadCase{"#include \"missing.fxh\"", "cannot open include file 'missing.fxh'", 1},
+                      BadCase{"#include \"missing.fxh\"", "cannot open include file 'missing.fxh'",
+                              1},
                       BadCase{"#include \"self.fxh\"", "recursive #include", 1},
                       BadCase{"#if 1 / 0\n#endif", "division by zero", 1},
                       BadCase{"#define F(a, b) a\nF(1)", "takes 2 arguments, 1 given", 2},

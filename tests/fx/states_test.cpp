@@ -21,7 +21,8 @@ TEST(States, EveryD3D9RenderStateIsInTheTableOnce) {
     }
   }
   EXPECT_EQ(ids.size(), 103u);
-  for (uint32_t id : {7u, 8u, 14u, 22u, 27u, 168u, 171u, 190u, 194u, 195u, 206u, 209u}) EXPECT_TRUE(ids.count(id)) << id;
+  for (uint32_t id : {7u, 8u, 14u, 22u, 27u, 168u, 171u, 190u, 194u, 195u, 206u, 209u})
+    EXPECT_TRUE(ids.count(id)) << id;
   EXPECT_EQ(fx::sampler_states().size(), 13u);
 }
 
@@ -45,16 +46,16 @@ TEST(States, LookupIsCaseInsensitiveAndPrefixOptional) {
 TEST(States, DefaultsMatchD3D9) {
   auto def = [](const char* n) { return fx::find_pass_state(n)->default_value; };
   EXPECT_EQ(def("ZEnable"), 1u);
-  EXPECT_EQ(def("ZFunc"), 4u);       // LESSEQUAL
-  EXPECT_EQ(def("CullMode"), 3u);    // CCW
-  EXPECT_EQ(def("SrcBlend"), 2u);    // ONE
-  EXPECT_EQ(def("DestBlend"), 1u);   // ZERO
-  EXPECT_EQ(def("AlphaFunc"), 8u);   // ALWAYS
+  EXPECT_EQ(def("ZFunc"), 4u);      // LESSEQUAL
+  EXPECT_EQ(def("CullMode"), 3u);   // CCW
+  EXPECT_EQ(def("SrcBlend"), 2u);   // ONE
+  EXPECT_EQ(def("DestBlend"), 1u);  // ZERO
+  EXPECT_EQ(def("AlphaFunc"), 8u);  // ALWAYS
   EXPECT_EQ(def("ColorWriteEnable"), 0xfu);
   EXPECT_EQ(def("StencilMask"), 0xffffffffu);
-  EXPECT_EQ(def("AddressU"), 1u);    // WRAP
-  EXPECT_EQ(def("MagFilter"), 1u);   // POINT
-  EXPECT_EQ(def("MipFilter"), 0u);   // NONE
+  EXPECT_EQ(def("AddressU"), 1u);   // WRAP
+  EXPECT_EQ(def("MagFilter"), 1u);  // POINT
+  EXPECT_EQ(def("MipFilter"), 0u);  // NONE
 }
 
 TEST(States, SuggestionsForTypos) {

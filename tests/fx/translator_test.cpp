@@ -9,7 +9,9 @@ namespace {
 
 struct Translated {
   std::unique_ptr<fx::CompiledEffect> result;
-  const fx::PassProgram& pass(size_t t = 0, size_t p = 0) const { return *result->techniques.at(t).passes.at(p); }
+  const fx::PassProgram& pass(size_t t = 0, size_t p = 0) const {
+    return *result->techniques.at(t).passes.at(p);
+  }
 };
 
 Translated translate(const std::string& source, fx::CompileOptions options = {}) {
@@ -19,7 +21,8 @@ Translated translate(const std::string& source, fx::CompileOptions options = {})
 }
 
 void expect_links(const fx::PassProgram& p) {
-  EXPECT_EQ(fx9_test::check_glsl_program(p.vertex.glsl, p.pixel.glsl), "") << p.vertex.glsl << p.pixel.glsl;
+  EXPECT_EQ(fx9_test::check_glsl_program(p.vertex.glsl, p.pixel.glsl), "")
+      << p.vertex.glsl << p.pixel.glsl;
 }
 
 const char* kQuad = R"(
@@ -112,7 +115,8 @@ TEST(Translator, Vs2ColorOutputsSaturateVs3DoNot) {
 TEST(Translator, PixelOffsetAndAlphaTestCanBeSwitchedOff) {
   std::string src = std::string(kQuad) +
                     "float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }\n"
-                    "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }";
+                    "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = "
+                    "compile ps_3_0 PS(); } }";
   auto on = translate(src);
   ASSERT_TRUE(on.result->ok());
   EXPECT_NE(on.pass().vertex.glsl.find("fx9_RenderTargetSize"), std::string::npos);
@@ -222,7 +226,8 @@ TEST(Translator, SecondLoadComesFromTheCache) {
   fx::clear_translation_cache();
   std::string src = std::string(kQuad) +
                     "float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv) * 3; }\n"
-                    "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }";
+                    "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = "
+                    "compile ps_3_0 PS(); } }";
   auto first = translate(src);
   ASSERT_TRUE(first.result->ok());
   EXPECT_FALSE(first.pass().pixel.from_cache);
@@ -234,8 +239,11 @@ TEST(Translator, SecondLoadComesFromTheCache) {
   EXPECT_EQ(second.pass().pixel.glsl, first.pass().pixel.glsl);
   EXPECT_EQ(fx::translation_cache_stats().hits, 2u);
   // A different compile argument is a different program.
-  auto other = translate(src + "\ntechnique U { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_2_0 PS(); } }");
-  EXPECT_TRUE(other.pass(1).pixel.from_cache) << "same HLSL, other profile name: cached (profile does not change code)";
+  auto other = translate(src +
+                         "\ntechnique U { pass P { VertexShader = compile vs_3_0 VS(); PixelShader "
+                         "= compile ps_2_0 PS(); } }");
+  EXPECT_TRUE(other.pass(1).pixel.from_cache)
+      << "same HLSL, other profile name: cached (profile does not change code)";
   fx::CompileOptions nocache;
   nocache.translate.use_cache = false;
   auto fresh = translate(src, nocache);
@@ -248,7 +256,8 @@ TEST(Translator, HlslErrorsPointAtTheUsersLine) {
                      "  float4 c = tex2D(s, uv);\n"
                      "  return c * brightnes;\n"
                      "}\n"
-                     "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }");
+                     "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = "
+                     "compile ps_3_0 PS(); } }");
   ASSERT_FALSE(t.result->ok());
   const fx::Diagnostic& d = t.result->diagnostics.list()[0];
   EXPECT_EQ(d.loc.line, 7u) << t.result->format_diagnostics();
@@ -262,7 +271,8 @@ TEST(Translator, UnreachableBrokenHelpersDoNotMatter) {
   auto t = translate(std::string(kQuad) +
                      "float broken() { return undefined_symbol; }\n"
                      "float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }\n"
-                     "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }");
+                     "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = "
+                     "compile ps_3_0 PS(); } }");
   EXPECT_TRUE(t.result->ok()) << t.result->format_diagnostics();
 }
 

@@ -48,7 +48,8 @@ TEST(Validate, EvaluatesConstantStateExpressions) {
                             fx::find_pass_state("ColorWriteEnable")),
             9.0);
   auto c3 = check(with_pass("StencilRef = amount > 0.25 ? 7 : 1;"));
-  EXPECT_EQ(fx::eval_number(*c3->fx, *c3->fx->techniques[0].passes[0].states[0].value, nullptr), 7.0);
+  EXPECT_EQ(fx::eval_number(*c3->fx, *c3->fx->techniques[0].passes[0].states[0].value, nullptr),
+            7.0);
 }
 
 struct Bad {
@@ -69,7 +70,8 @@ INSTANTIATE_TEST_SUITE_P(
     All, ValidateErrors,
     ::testing::Values(
         Bad{"CulMode = NONE;", "unknown state 'CulMode'; did you mean 'CullMode'?"},
-        Bad{"CullMode = SIDEWAYS;", "unknown value 'SIDEWAYS' for state 'CullMode' (expected NONE, CW or CCW)"},
+        Bad{"CullMode = SIDEWAYS;",
+            "unknown value 'SIDEWAYS' for state 'CullMode' (expected NONE, CW or CCW)"},
         Bad{"CullMode = CW | CCW;", "takes one value"},
         Bad{"CullMode = 9;", "value 9 is not valid for state 'CullMode'"},
         Bad{"ZEnable = \"yes\";", "expects a value of type enum, found '\"yes\"'"},
@@ -80,16 +82,22 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"PointSpriteEnable = TRUE;", "is not supported: point sprites"},
         Bad{"VertexShaderConstantF[0] = float4(1, 2, 3, 4);", "set effect parameters instead"},
         Bad{"PixelShader = compile ps_9_9 PS(1);", "unknown shader profile 'ps_9_9'"},
-        Bad{"VertexShader = compile ps_3_0 PS(1);", "compiles a pixel shader, but this state takes a vertex shader"},
+        Bad{"VertexShader = compile ps_3_0 PS(1);",
+            "compiles a pixel shader, but this state takes a vertex shader"},
         Bad{"PixelShader = compile ps_3_0 Nope();", "unknown function 'Nope'"},
-        Bad{"PixelShader = compile ps_3_0 PS();", "'PS' takes 1 uniform argument, but compile passes 0"},
-        Bad{"PixelShader = compile ps_3_0 PS(1, 2);", "takes 1 uniform argument, but compile passes 2"},
+        Bad{"PixelShader = compile ps_3_0 PS();",
+            "'PS' takes 1 uniform argument, but compile passes 0"},
+        Bad{"PixelShader = compile ps_3_0 PS(1, 2);",
+            "takes 1 uniform argument, but compile passes 2"},
         Bad{"PixelShader = compile ps_3_0 PS(undefinedName);", "unknown name 'undefinedName'"},
-        Bad{"PixelShader = amount;", "expects 'compile <profile> fn(...)', NULL or a PixelShader variable"},
+        Bad{"PixelShader = amount;",
+            "expects 'compile <profile> fn(...)', NULL or a PixelShader variable"},
         Bad{"Sampler[0] = t;", "'t' is not a sampler"}));
 
 TEST(Validate, SamplerStateBlocks) {
-  auto c = check("texture t; float f;\nsampler s = sampler_state {\n AdressU = WRAP;\n MinFilter = BILINEAR;\n Texture = <f>;\n};");
+  auto c = check(
+      "texture t; float f;\nsampler s = sampler_state {\n AdressU = WRAP;\n MinFilter = "
+      "BILINEAR;\n Texture = <f>;\n};");
   ASSERT_EQ(c->diags.error_count(), 3u) << c->diags.format(&c->sources);
   EXPECT_NE(c->diags.list()[0].message.find("did you mean 'AddressU'"), std::string::npos);
   EXPECT_EQ(c->diags.list()[0].loc.line, 3u);

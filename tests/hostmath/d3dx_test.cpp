@@ -12,7 +12,8 @@ constexpr float kPi = 3.14159265358979f;
 
 void expect_near(const Matrix& a, const Matrix& b, float tol = 1e-5f) {
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) EXPECT_NEAR(a.m[r][c], b.m[r][c], tol) << "m[" << r << "][" << c << "]";
+    for (int c = 0; c < 4; ++c)
+      EXPECT_NEAR(a.m[r][c], b.m[r][c], tol) << "m[" << r << "][" << c << "]";
 }
 void expect_near(const Vector3& a, const Vector3& b, float tol = 1e-5f) {
   EXPECT_NEAR(a.x, b.x, tol);
@@ -37,7 +38,8 @@ TEST(D3DX, RowVectorsTransformLeftToRight) {
   expect_near(Vec3TransformNormal({1, 1, 1}, m), {2, 3, 4});  // no translation for normals
   Vector4 h = Vec3Transform({1, 0, 0}, m);
   EXPECT_FLOAT_EQ(h.w, 1);
-  expect_near(MatrixMultiplyTranspose(MatrixScaling(2, 3, 4), MatrixTranslation(1, 1, 1)), MatrixTranspose(m));
+  expect_near(MatrixMultiplyTranspose(MatrixScaling(2, 3, 4), MatrixTranslation(1, 1, 1)),
+              MatrixTranspose(m));
 }
 
 TEST(D3DX, RotationsAreLeftHandedAndAgree) {
@@ -46,31 +48,38 @@ TEST(D3DX, RotationsAreLeftHandedAndAgree) {
   expect_near(Vec3TransformCoord({1, 0, 0}, MatrixRotationY(kPi / 2)), {0, 0, -1});
   expect_near(Vec3TransformCoord({0, 1, 0}, MatrixRotationX(kPi / 2)), {0, 0, 1});
   expect_near(MatrixRotationAxis({1, 0, 0}, 0.7f), MatrixRotationX(0.7f));
-  expect_near(MatrixRotationAxis({0, 2, 0}, 0.7f), MatrixRotationY(0.7f));  // the axis is normalized
+  expect_near(MatrixRotationAxis({0, 2, 0}, 0.7f),
+              MatrixRotationY(0.7f));  // the axis is normalized
   expect_near(MatrixRotationAxis({0, 0, 1}, -1.1f), MatrixRotationZ(-1.1f));
   Vector3 axis{1, 2, 3};
-  expect_near(MatrixRotationQuaternion(QuaternionRotationAxis(axis, 0.9f)), MatrixRotationAxis(axis, 0.9f));
+  expect_near(MatrixRotationQuaternion(QuaternionRotationAxis(axis, 0.9f)),
+              MatrixRotationAxis(axis, 0.9f));
   // YawPitchRoll = roll (z), then pitch (x), then yaw (y).
   Matrix ypr = MatrixRotationYawPitchRoll(0.3f, -0.4f, 0.5f);
-  expect_near(ypr, MatrixMultiply(MatrixMultiply(MatrixRotationZ(0.5f), MatrixRotationX(-0.4f)), MatrixRotationY(0.3f)));
+  expect_near(ypr, MatrixMultiply(MatrixMultiply(MatrixRotationZ(0.5f), MatrixRotationX(-0.4f)),
+                                  MatrixRotationY(0.3f)));
   EXPECT_NEAR(MatrixDeterminant(ypr), 1, 1e-5f);
 }
 
 TEST(D3DX, QuaternionsComposeInD3DXOrder) {
-  Quaternion a = QuaternionRotationAxis({0, 0, 1}, 0.4f), b = QuaternionRotationAxis({1, 0, 0}, 0.8f);
+  Quaternion a = QuaternionRotationAxis({0, 0, 1}, 0.4f),
+             b = QuaternionRotationAxis({1, 0, 0}, 0.8f);
   // "a followed by b" == M(a) M(b) for row vectors.
   expect_near(MatrixRotationQuaternion(QuaternionMultiply(a, b)),
               MatrixMultiply(MatrixRotationQuaternion(a), MatrixRotationQuaternion(b)));
   Quaternion back = QuaternionRotationMatrix(MatrixRotationAxis({1, 2, 3}, 0.9f));
   Quaternion want = QuaternionRotationAxis({1, 2, 3}, 0.9f);
-  EXPECT_NEAR(std::fabs(back.x * want.x + back.y * want.y + back.z * want.z + back.w * want.w), 1, 1e-5f);
-  Quaternion half = QuaternionSlerp(QuaternionRotationAxis({0, 1, 0}, 0), QuaternionRotationAxis({0, 1, 0}, 1.0f), 0.5f);
+  EXPECT_NEAR(std::fabs(back.x * want.x + back.y * want.y + back.z * want.z + back.w * want.w), 1,
+              1e-5f);
+  Quaternion half = QuaternionSlerp(QuaternionRotationAxis({0, 1, 0}, 0),
+                                    QuaternionRotationAxis({0, 1, 0}, 1.0f), 0.5f);
   expect_near(MatrixRotationQuaternion(half), MatrixRotationY(0.5f));
 }
 
 TEST(D3DX, InverseAndDeterminant) {
-  Matrix m = MatrixMultiply(MatrixMultiply(MatrixScaling(2, 0.5f, 4), MatrixRotationYawPitchRoll(0.1f, 0.2f, 0.3f)),
-                            MatrixTranslation(5, -6, 7));
+  Matrix m = MatrixMultiply(
+      MatrixMultiply(MatrixScaling(2, 0.5f, 4), MatrixRotationYawPitchRoll(0.1f, 0.2f, 0.3f)),
+      MatrixTranslation(5, -6, 7));
   float det = 0;
   auto inv = MatrixInverse(m, &det);
   ASSERT_TRUE(inv);
@@ -110,7 +119,8 @@ TEST(D3DX, OrthographicProjections) {
   Matrix o = MatrixOrthoOffCenterLH(10, 20, -5, 5, 1, 3);
   expect_near(Vec3TransformCoord({10, -5, 1}, o), {-1, -1, 0});
   expect_near(Vec3TransformCoord({20, 5, 3}, o), {1, 1, 1});
-  expect_near(Vec3TransformCoord({20, 5, -3}, MatrixOrthoOffCenterRH(10, 20, -5, 5, 1, 3)), {1, 1, 1});
+  expect_near(Vec3TransformCoord({20, 5, -3}, MatrixOrthoOffCenterRH(10, 20, -5, 5, 1, 3)),
+              {1, 1, 1});
 }
 
 TEST(D3DX, LookAtPutsTheTargetOnThePositiveOrNegativeZAxis) {
@@ -126,12 +136,15 @@ TEST(D3DX, LookAtPutsTheTargetOnThePositiveOrNegativeZAxis) {
 
 TEST(D3DX, DecomposeRecoversScaleRotationTranslation) {
   Quaternion q = QuaternionRotationAxis({1, 1, 0}, 0.6f);
-  Matrix m = MatrixMultiply(MatrixMultiply(MatrixScaling(2, 3, 4), MatrixRotationQuaternion(q)), MatrixTranslation(7, 8, 9));
+  Matrix m = MatrixMultiply(MatrixMultiply(MatrixScaling(2, 3, 4), MatrixRotationQuaternion(q)),
+                            MatrixTranslation(7, 8, 9));
   auto d = MatrixDecompose(m);
   ASSERT_TRUE(d);
   expect_near(d->scale, {2, 3, 4});
   expect_near(d->translation, {7, 8, 9});
-  EXPECT_NEAR(std::fabs(d->rotation.x * q.x + d->rotation.y * q.y + d->rotation.z * q.z + d->rotation.w * q.w), 1, 1e-5f);
+  EXPECT_NEAR(std::fabs(d->rotation.x * q.x + d->rotation.y * q.y + d->rotation.z * q.z +
+                        d->rotation.w * q.w),
+              1, 1e-5f);
   EXPECT_FALSE(MatrixDecompose(MatrixScaling(1, 0, 1)));
 }
 

@@ -111,14 +111,16 @@ technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
     ASSERT_EQ(cube.upload(face, 0, f), "");
   }
   ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "env"), &cube).ok);
-  const std::array<float, 4> dirs[6] = {{1, 0, 0, 0}, {-1, 0, 0, 0}, {0, 1, 0, 0}, {0, -1, 0, 0}, {0, 0, 1, 0}, {0, 0, -1, 0}};
+  const std::array<float, 4> dirs[6] = {{1, 0, 0, 0},  {-1, 0, 0, 0}, {0, 1, 0, 0},
+                                        {0, -1, 0, 0}, {0, 0, 1, 0},  {0, 0, -1, 0}};
   for (uint32_t f = 0; f < 6; ++f) {
     ASSERT_TRUE(e->set_vector(e->parameter_by_name(rt::kNoHandle, "dir"), dirs[f]).ok);
     EXPECT_FLOAT_EQ(render(*e, 1, 1).at(0, 0, 0), float(f) / 8) << "face " << f;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Devices, RenderTest, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+INSTANTIATE_TEST_SUITE_P(Devices, RenderTest,
+                         ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
 
 }  // namespace

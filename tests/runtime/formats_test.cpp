@@ -21,15 +21,18 @@ TEST_P(Formats, UploadAndDownloadKeepValues) {
     uint32_t channels;
     float tolerance;  // 8-bit formats quantise to 1/255; half floats to 2^-11 relative
   };
-  for (Case c : {Case{rt::Format::A8R8G8B8, 4, 0.5f / 255}, Case{rt::Format::L8, 1, 0.5f / 255},
-                 Case{rt::Format::R32F, 1, 0}, Case{rt::Format::G32R32F, 2, 0},
-                 Case{rt::Format::A16B16G16R16F, 4, 1.0f / 2048}, Case{rt::Format::A32B32G32R32F, 4, 0}}) {
+  for (Case c :
+       {Case{rt::Format::A8R8G8B8, 4, 0.5f / 255}, Case{rt::Format::L8, 1, 0.5f / 255},
+        Case{rt::Format::R32F, 1, 0}, Case{rt::Format::G32R32F, 2, 0},
+        Case{rt::Format::A16B16G16R16F, 4, 1.0f / 2048}, Case{rt::Format::A32B32G32R32F, 4, 0}}) {
     rt::Texture t(*device_, rt::TextureType::Tex2D, c.format, 7, 5);
     rt::Image in = ramp(7, 5, c.channels);
     ASSERT_EQ(t.upload(in), "") << rt::decode_format(c.format).name;
     rt::Image out = t.download();
     ASSERT_EQ(out.channels, c.channels);
-    EXPECT_EQ(fx9_test::compare_images(out, in, c.tolerance + 1e-7f, 0, std::string("format_") + rt::decode_format(c.format).name), "");
+    EXPECT_EQ(fx9_test::compare_images(out, in, c.tolerance + 1e-7f, 0,
+                                       std::string("format_") + rt::decode_format(c.format).name),
+              "");
   }
 }
 
@@ -48,10 +51,11 @@ technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile
     std::vector<float> texel;
     std::array<float, 4> expected;
   };
-  for (const Case& c : {Case{rt::Format::L8, {0.4f}, {0.4f, 0.4f, 0.4f, 1}},
-                        Case{rt::Format::R32F, {-3.5f}, {-3.5f, 1, 1, 1}},
-                        Case{rt::Format::G32R32F, {2.0f, 0.25f}, {2.0f, 0.25f, 1, 1}},
-                        Case{rt::Format::X8R8G8B8, {0.2f, 0.4f, 0.6f, 0.0f}, {0.2f, 0.4f, 0.6f, 1}}}) {
+  for (const Case& c :
+       {Case{rt::Format::L8, {0.4f}, {0.4f, 0.4f, 0.4f, 1}},
+        Case{rt::Format::R32F, {-3.5f}, {-3.5f, 1, 1, 1}},
+        Case{rt::Format::G32R32F, {2.0f, 0.25f}, {2.0f, 0.25f, 1, 1}},
+        Case{rt::Format::X8R8G8B8, {0.2f, 0.4f, 0.6f, 0.0f}, {0.2f, 0.4f, 0.6f, 1}}}) {
     rt::Texture t(*device_, rt::TextureType::Tex2D, c.format, 1, 1);
     rt::Image img(1, 1, uint32_t(c.texel.size()));
     img.data = c.texel;
@@ -59,7 +63,8 @@ technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile
     ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "tex"), &t).ok);
     rt::Image out = render(*e, 1, 1);
     for (uint32_t k = 0; k < 4; ++k)
-      EXPECT_NEAR(out.at(0, 0, k), c.expected[k], 1.0f / 255) << rt::decode_format(c.format).name << " channel " << k;
+      EXPECT_NEAR(out.at(0, 0, k), c.expected[k], 1.0f / 255)
+          << rt::decode_format(c.format).name << " channel " << k;
   }
 }
 
@@ -84,7 +89,8 @@ Out PS(float2 uv : TEXCOORD0) { Out o; o.a = float4(1, 0, 0, 1); o.b = float4(0,
 technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
   ASSERT_TRUE(e);
   rt::Texture second(*device_, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, 2, 2);
-  textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, 2, 2));
+  textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
+                                                    rt::Format::A32B32G32R32F, 2, 2));
   ASSERT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
   ASSERT_EQ(renderer_->set_render_target(1, &second), "");
   uint32_t passes;
@@ -98,7 +104,8 @@ technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
   EXPECT_FLOAT_EQ(renderer_->read_target(1).at(1, 1, 0), 0.0f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Devices, Formats, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+INSTANTIATE_TEST_SUITE_P(Devices, Formats,
+                         ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
 
 TEST(ImageFiles, RoundTripEveryWritableFormat) {
@@ -110,14 +117,18 @@ TEST(ImageFiles, RoundTripEveryWritableFormat) {
     int bits;
     float tolerance;
   };
-  for (Case c : {Case{"a.png", 4, 8, 0.5f / 255}, Case{"b.png", 1, 16, 0.5f / 65535}, Case{"c.pgm", 1, 8, 0.5f / 255},
-                 Case{"d.ppm", 3, 16, 0.5f / 65535}, Case{"e.pfm", 3, 8, 0}, Case{"f.pfm", 1, 8, 0}}) {
+  for (Case c : {Case{"a.png", 4, 8, 0.5f / 255}, Case{"b.png", 1, 16, 0.5f / 65535},
+                 Case{"c.pgm", 1, 8, 0.5f / 255}, Case{"d.ppm", 3, 16, 0.5f / 65535},
+                 Case{"e.pfm", 3, 8, 0}, Case{"f.pfm", 1, 8, 0}}) {
     rt::Image in = ramp(9, 4, c.channels);
     std::string path = (dir / c.name).string();
     ASSERT_EQ(rt::write_image(path, in, c.bits), "");
     rt::Image out;
     ASSERT_EQ(rt::read_image(path, out), "");
-    EXPECT_EQ(fx9_test::compare_images(out, in, c.tolerance + 1e-7f, 0, std::string("file_") + c.name), "") << c.name;
+    EXPECT_EQ(
+        fx9_test::compare_images(out, in, c.tolerance + 1e-7f, 0, std::string("file_") + c.name),
+        "")
+        << c.name;
   }
   std::filesystem::remove_all(dir);
 }
@@ -145,10 +156,12 @@ TEST(ImageFiles, BadInputIsAClearErrorAndWritesNothing) {
   std::string trunc = (dir / "t.pgm").string();
   fx9_test::write_file(trunc, "P5\n4 4\n255\nab");
   EXPECT_NE(rt::read_image(trunc, img).find("truncated"), std::string::npos);
-  EXPECT_NE(rt::write_image((dir / "x.pgm").string(), rt::Image()).find("empty"), std::string::npos);
+  EXPECT_NE(rt::write_image((dir / "x.pgm").string(), rt::Image()).find("empty"),
+            std::string::npos);
   EXPECT_NE(rt::write_image((dir / "no/such/dir/x.png").string(), rt::Image(2, 2, 4)), "");
   size_t files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    files += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 2u) << "a failed write leaves no file behind";
   std::filesystem::remove_all(dir);
 }

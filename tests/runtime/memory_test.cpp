@@ -63,7 +63,8 @@ technique T { pass P { AlphaBlendEnable = TRUE; SrcBlend = ONE; DestBlend = ONE;
 #endif
 }
 
-INSTANTIATE_TEST_SUITE_P(Devices, Memory, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+INSTANTIATE_TEST_SUITE_P(Devices, Memory,
+                         ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
 
 }  // namespace

@@ -48,7 +48,8 @@ std::array<float, 16> test_matrix() {
 }
 
 // Row vector v times the rows x cols top-left part of m (D3DX convention v' = v M).
-std::array<float, 4> row_times(const std::array<float, 4>& v, const std::array<float, 16>& m, int rows, int cols) {
+std::array<float, 4> row_times(const std::array<float, 4>& v, const std::array<float, 16>& m,
+                               int rows, int cols) {
   std::array<float, 4> out{};
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r) out[size_t(c)] += v[size_t(r)] * m[size_t(r * 4 + c)];
@@ -63,7 +64,8 @@ std::array<float, 16> transpose(const std::array<float, 16>& m) {
 }
 
 void expect_rgba(const rt::Image& img, const std::array<float, 4>& want, int n = 4) {
-  for (int c = 0; c < n; ++c) EXPECT_NEAR(img.at(0, 0, uint32_t(c)), want[size_t(c)], 1e-3f) << "channel " << c;
+  for (int c = 0; c < n; ++c)
+    EXPECT_NEAR(img.at(0, 0, uint32_t(c)), want[size_t(c)], 1e-3f) << "channel " << c;
 }
 
 TEST_P(Parameters, SetMatrixLandsAsD3D9UsesItOnColumnAndRowMajorDeclarations) {
@@ -89,9 +91,11 @@ TEST_P(Parameters, SmallerMatricesTakeTheTopLeftOfTheD3DXMatrix) {
   ASSERT_TRUE(e);
   auto m = test_matrix();
   ASSERT_TRUE(e->set_matrix(e->parameter_by_name(rt::kNoHandle, "N"), m.data()).ok);
-  expect_rgba(render(*e, 1, 1, rt::Format::A32B32G32R32F, "TN"), row_times({1, 2, 3, 0}, m, 3, 3), 3);
+  expect_rgba(render(*e, 1, 1, rt::Format::A32B32G32R32F, "TN"), row_times({1, 2, 3, 0}, m, 3, 3),
+              3);
   ASSERT_TRUE(e->set_matrix(e->parameter_by_name(rt::kNoHandle, "B"), m.data()).ok);
-  expect_rgba(render(*e, 1, 1, rt::Format::A32B32G32R32F, "TB"), row_times({1, 2, 3, 4}, m, 4, 3), 3);
+  expect_rgba(render(*e, 1, 1, rt::Format::A32B32G32R32F, "TB"), row_times({1, 2, 3, 4}, m, 4, 3),
+              3);
 }
 
 TEST_P(Parameters, DefaultsArraysBoolsIntsAndStructs) {
@@ -127,11 +131,13 @@ TEST_P(Parameters, LookupsByNameSemanticAndAnnotation) {
   EXPECT_EQ(e->parameter_by_name(rt::kNoHandle, "nope"), rt::kNoHandle);
   EXPECT_EQ(e->parameter_by_name(rt::kNoHandle, "weights[3]"), rt::kNoHandle);
   rt::Handle light = e->parameter_by_name(rt::kNoHandle, "light");
-  EXPECT_EQ(e->parameter_by_name(light, "power"), e->parameter_by_name(rt::kNoHandle, "light.power"));
+  EXPECT_EQ(e->parameter_by_name(light, "power"),
+            e->parameter_by_name(rt::kNoHandle, "light.power"));
   auto d = e->describe(m);
   ASSERT_TRUE(d);
   EXPECT_EQ(d->cls, rt::ParameterClass::MatrixColumns);
-  EXPECT_EQ(e->describe(e->parameter_by_name(rt::kNoHandle, "R"))->cls, rt::ParameterClass::MatrixRows);
+  EXPECT_EQ(e->describe(e->parameter_by_name(rt::kNoHandle, "R"))->cls,
+            rt::ParameterClass::MatrixRows);
   EXPECT_EQ(e->describe(light)->members, 2u);
   EXPECT_EQ(e->describe(e->parameter_by_name(rt::kNoHandle, "weights"))->elements, 3u);
   auto a = e->annotation(m, "UIName");
@@ -200,7 +206,8 @@ TEST_P(Parameters, TechniqueValidation) {
   EXPECT_FALSE(e->validate_technique(rt::kNoHandle).ok);
 }
 
-INSTANTIATE_TEST_SUITE_P(Devices, Parameters, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+INSTANTIATE_TEST_SUITE_P(Devices, Parameters,
+                         ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
 
 }  // namespace

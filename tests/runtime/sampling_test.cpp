@@ -42,9 +42,11 @@ struct Source {
     int x0 = int(std::floor(x)), y0 = int(std::floor(y));
     float fx = x - float(x0), fy = y - float(y0);
     std::array<float, 4> out{};
-    auto a = texel(x0, y0, mode), b = texel(x0 + 1, y0, mode), c = texel(x0, y0 + 1, mode), d = texel(x0 + 1, y0 + 1, mode);
+    auto a = texel(x0, y0, mode), b = texel(x0 + 1, y0, mode), c = texel(x0, y0 + 1, mode),
+         d = texel(x0 + 1, y0 + 1, mode);
     for (int k = 0; k < 4; ++k)
-      out[size_t(k)] = (a[size_t(k)] * (1 - fx) + b[size_t(k)] * fx) * (1 - fy) + (c[size_t(k)] * (1 - fx) + d[size_t(k)] * fx) * fy;
+      out[size_t(k)] = (a[size_t(k)] * (1 - fx) + b[size_t(k)] * fx) * (1 - fy) +
+                       (c[size_t(k)] * (1 - fx) + d[size_t(k)] * fx) * fy;
     return out;
   }
 };
@@ -69,8 +71,9 @@ class Sampling : public RenderTest {};
 std::string sampling_effect(const std::string& mode, const std::string& filter) {
   return R"(
 texture tex;
-sampler s = sampler_state { Texture = <tex>; MinFilter = )" + filter + "; MagFilter = " + filter +
-         "; MipFilter = NONE; AddressU = " + mode + "; AddressV = " + mode + R"(; BorderColor = 0x80ff0000; };
+sampler s = sampler_state { Texture = <tex>; MinFilter = )" +
+         filter + "; MagFilter = " + filter + "; MipFilter = NONE; AddressU = " + mode +
+         "; AddressV = " + mode + R"(; BorderColor = 0x80ff0000; };
 struct VSOut { float4 pos : POSITION; float2 uv : TEXCOORD0; };
 VSOut VS(float4 p : POSITION, float2 uv : TEXCOORD0) { VSOut o; o.pos = p; o.uv = uv * 3 - 1; return o; }
 float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }
@@ -101,8 +104,10 @@ TEST_P(Sampling, EveryAddressModeAndFilterMatchesTheReference) {
       // to 6 or more), so a channel may be off by 1/256 of the texel step per axis; the largest
       // step here is 1.0 (across the wrap), hence 2/256 (plus float slack).
       float tolerance = std::string(filter) == "LINEAR" ? 2.05f / 256 : 1e-6f;
-      std::string name = std::string("sampling_") + mode + "_" + filter + "_" + fx9_test::device_name({GetParam(), 0});
-      EXPECT_EQ(fx9_test::compare_images(got, want, tolerance, 0.0f, name), "") << mode << " " << filter;
+      std::string name = std::string("sampling_") + mode + "_" + filter + "_" +
+                         fx9_test::device_name({GetParam(), 0});
+      EXPECT_EQ(fx9_test::compare_images(got, want, tolerance, 0.0f, name), "")
+          << mode << " " << filter;
     }
   }
 }
@@ -132,7 +137,8 @@ technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile
     EXPECT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "tex"), &tex).ok);
     return render(*e, size, size);
   };
-  // NONE at LOD 1 still reads level 0: pixel (i, j) reads texel (2i + 1, 2j + 1), (i + j) even -> 0.
+  // NONE at LOD 1 still reads level 0: pixel (i, j) reads texel (2i + 1, 2j + 1), (i + j) even ->
+  // 0.
   rt::Image none = run("NONE", 0, 4);
   EXPECT_FLOAT_EQ(none.at(0, 0, 0), 0.0f);
   EXPECT_FLOAT_EQ(none.at(1, 0, 0), 0.0f);
@@ -163,7 +169,8 @@ technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Devices, Sampling, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+INSTANTIATE_TEST_SUITE_P(Devices, Sampling,
+                         ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
 
 }  // namespace

@@ -10,7 +10,8 @@ class States : public fx9_test::RenderTest {
   // (D3DCOLOR), with a depth-stencil buffer, drawing `draw` in every pass.
   rt::Image run(rt::Effect& e, const std::string& tech, uint32_t clear,
                 const std::function<void(rt::Effect&)>& draw = nullptr) {
-    target_ = std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, 4, 4);
+    target_ = std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
+                                            rt::Format::A32B32G32R32F, 4, 4);
     EXPECT_EQ(renderer_->set_render_target(0, target_.get()), "");
     EXPECT_EQ(renderer_->set_depth_stencil(4, 4), "");
     renderer_->clear(rt::kClearTarget | rt::kClearZBuffer | rt::kClearStencil, clear, 1.0f, 0);
@@ -20,8 +21,10 @@ class States : public fx9_test::RenderTest {
     for (uint32_t p = 0; p < passes; ++p) {
       rt::Status s = e.begin_pass(p);
       EXPECT_TRUE(s.ok) << s.message;
-      if (draw) draw(e);
-      else EXPECT_TRUE(e.draw_quad().ok);
+      if (draw)
+        draw(e);
+      else
+        EXPECT_TRUE(e.draw_quad().ok);
       EXPECT_TRUE(e.end_pass().ok);
     }
     EXPECT_TRUE(e.end().ok);
@@ -75,8 +78,10 @@ technique AlphaTest { pass { AlphaTestEnable = TRUE; AlphaFunc = GREATEREQUAL; A
                              VertexShader = compile vs_3_0 VS(depth); PixelShader = compile ps_3_0 PSalpha(); } }
 )";
 
-void expect_pixel(const rt::Image& img, uint32_t x, uint32_t y, std::array<float, 4> want, float tol = 1e-6f) {
-  for (uint32_t c = 0; c < 4; ++c) EXPECT_NEAR(img.at(x, y, c), want[c], tol) << "pixel " << x << "," << y << " channel " << c;
+void expect_pixel(const rt::Image& img, uint32_t x, uint32_t y, std::array<float, 4> want,
+                  float tol = 1e-6f) {
+  for (uint32_t c = 0; c < 4; ++c)
+    EXPECT_NEAR(img.at(x, y, c), want[c], tol) << "pixel " << x << "," << y << " channel " << c;
 }
 
 TEST_P(States, DefaultCullModeKeepsClockwiseTriangles) {
@@ -94,9 +99,11 @@ TEST_P(States, CounterClockwiseTrianglesAreCulledByDefault) {
   ASSERT_TRUE(e);
   // Top-left, bottom-left, top-right: counter-clockwise on screen (y down).
   const rt::Effect::Vertex ccw[3] = {{-1, 1, 0, 1, 0, 0}, {-1, -3, 0, 1, 0, 1}, {3, 1, 0, 1, 1, 0}};
-  rt::Image img = run(*e, "CullDefault", 0xff000000, [&](rt::Effect& fx) { EXPECT_TRUE(fx.draw_vertices(ccw, 3, false).ok); });
+  rt::Image img = run(*e, "CullDefault", 0xff000000,
+                      [&](rt::Effect& fx) { EXPECT_TRUE(fx.draw_vertices(ccw, 3, false).ok); });
   expect_pixel(img, 1, 1, {0, 0, 0, 1});
-  img = run(*e, "CullCW", 0xff000000, [&](rt::Effect& fx) { EXPECT_TRUE(fx.draw_vertices(ccw, 3, false).ok); });
+  img = run(*e, "CullCW", 0xff000000,
+            [&](rt::Effect& fx) { EXPECT_TRUE(fx.draw_vertices(ccw, 3, false).ok); });
   expect_pixel(img, 1, 1, {1, 0.5f, 0.25f, 0.5f});
 }
 
@@ -106,17 +113,22 @@ TEST_P(States, VfaceIsPlusOneForClockwiseAndMinusOneForCounterClockwise) {
   rt::Image img = run(*e, "CullNone", 0xff000000);
   EXPECT_FLOAT_EQ(img.at(1, 1, 0), 1.0f);
   const rt::Effect::Vertex ccw[3] = {{-1, 1, 0, 1, 0, 0}, {-1, -3, 0, 1, 0, 1}, {3, 1, 0, 1, 1, 0}};
-  img = run(*e, "CullNone", 0xff000000, [&](rt::Effect& fx) { EXPECT_TRUE(fx.draw_vertices(ccw, 3, false).ok); });
+  img = run(*e, "CullNone", 0xff000000,
+            [&](rt::Effect& fx) { EXPECT_TRUE(fx.draw_vertices(ccw, 3, false).ok); });
   EXPECT_FLOAT_EQ(img.at(1, 1, 0), -1.0f);
 }
 
 TEST_P(States, Blending) {
   auto e = effect(kEffect);
   ASSERT_TRUE(e);
-  // dest 0xff204080 = (0.50196, 0.25098, 0.12549, 1); src (1, 0.5, 0.25, 0.5), SRCALPHA/INVSRCALPHA.
+  // dest 0xff204080 = (0.50196, 0.25098, 0.12549, 1); src (1, 0.5, 0.25, 0.5),
+  // SRCALPHA/INVSRCALPHA.
   const float dr = 0x20 / 255.0f, dg = 0x40 / 255.0f, db = 0x80 / 255.0f;
   rt::Image img = run(*e, "Blend", 0xff204080);
-  expect_pixel(img, 0, 0, {0.5f * 1 + 0.5f * dr, 0.5f * 0.5f + 0.5f * dg, 0.5f * 0.25f + 0.5f * db, 0.5f * 0.5f + 0.5f * 1}, 1e-5f);
+  expect_pixel(img, 0, 0,
+               {0.5f * 1 + 0.5f * dr, 0.5f * 0.5f + 0.5f * dg, 0.5f * 0.25f + 0.5f * db,
+                0.5f * 0.5f + 0.5f * 1},
+               1e-5f);
   // REVSUBTRACT: dest - src.
   img = run(*e, "BlendSubtract", 0xffffffff);
   expect_pixel(img, 3, 3, {0, 0.5f, 0.75f, 0.5f}, 1e-5f);
@@ -179,7 +191,8 @@ TEST_P(States, EndRestoresTheStatesBeginSaved) {
   EXPECT_EQ(renderer_->states().get(27), 1u) << "D3DXFX_DONOTSAVESTATE leaves AlphaBlendEnable set";
 }
 
-INSTANTIATE_TEST_SUITE_P(Devices, States, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+INSTANTIATE_TEST_SUITE_P(Devices, States,
+                         ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
 
 }  // namespace

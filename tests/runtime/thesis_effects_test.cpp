@@ -14,16 +14,18 @@ class Thesis : public fx9_test::RenderTest {
     std::string errors;
     fx::CompileOptions options;
     options.preprocess.include_dirs = {fx9_test::source_path("effects")};
-    auto e = rt::Effect::create_from_file(*renderer_, fx9_test::source_path("effects/" + file), options, errors);
+    auto e = rt::Effect::create_from_file(*renderer_, fx9_test::source_path("effects/" + file),
+                                          options, errors);
     EXPECT_TRUE(e) << errors;
     return e;
   }
   // Uploads `img` as inputImage and runs `technique` into a float target of the same size.
   rt::Image apply(rt::Effect& e, const std::string& technique, const rt::Image& img) {
-    textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F,
-                                                      img.width, img.height));
+    textures_.push_back(std::make_unique<rt::Texture>(
+        *device_, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, img.width, img.height));
     EXPECT_EQ(textures_.back()->upload(img.with_channels(4)), "");
-    EXPECT_TRUE(e.set_texture(e.parameter_by_name(rt::kNoHandle, "inputImage"), textures_.back().get()).ok);
+    EXPECT_TRUE(
+        e.set_texture(e.parameter_by_name(rt::kNoHandle, "inputImage"), textures_.back().get()).ok);
     float size[2] = {float(img.width), float(img.height)};
     EXPECT_TRUE(e.set_float_array(e.parameter_by_name(rt::kNoHandle, "imageSize"), size, 2).ok);
     float texel[2] = {1.0f / float(img.width), 1.0f / float(img.height)};
@@ -79,8 +81,12 @@ TEST_P(Thesis, SeparableGaussianMatchesA5TapBinomialWithClampedBorders) {
   auto e = load("gaussian.fx");
   ASSERT_TRUE(e);
   rt::Image src = grey_reference(aloe_small());
-  ASSERT_TRUE(e->set_float(e->parameter_by_name(rt::kNoHandle, "horConv_horTexelStride"), 1.0f / float(src.width)).ok);
-  ASSERT_TRUE(e->set_float(e->parameter_by_name(rt::kNoHandle, "verConv_verTexelStride"), 1.0f / float(src.height)).ok);
+  ASSERT_TRUE(e->set_float(e->parameter_by_name(rt::kNoHandle, "horConv_horTexelStride"),
+                           1.0f / float(src.width))
+                  .ok);
+  ASSERT_TRUE(e->set_float(e->parameter_by_name(rt::kNoHandle, "verConv_verTexelStride"),
+                           1.0f / float(src.height))
+                  .ok);
   rt::Image horizontal = apply(*e, "aLive_HorizontalConvolution", src);
   rt::Image both = apply(*e, "aLive_VerticalConvolution", horizontal);
   const float w[5] = {1, 4, 6, 4, 1};
@@ -136,10 +142,12 @@ TEST_P(Thesis, DistortionCorrectionMatchesTheReverseMapping) {
   ASSERT_TRUE(e);
   rt::Image src;
   ASSERT_EQ(rt::read_image(fx9_test::source_path("data/left01.jpg"), src), "");
-  // left_intrinsics.yml's calibration is the effect's default: K for 640x480 and (k1, k2, p1, p2, k3).
+  // left_intrinsics.yml's calibration is the effect's default: K for 640x480 and (k1, k2, p1, p2,
+  // k3).
   rt::Image got = apply(*e, "aLive_DistortionCorrection", src);
   const double fx = 535.91573, fy = 535.91573, cx = 342.28315, cy = 235.57083;
-  const double k1 = -0.26637261, k2 = -0.03858890, k3 = 0.23839153, p1 = 0.00178319, p2 = -0.00028122;
+  const double k1 = -0.26637261, k2 = -0.03858890, k3 = 0.23839153, p1 = 0.00178319,
+               p2 = -0.00028122;
   rt::Image g4 = src.with_channels(4);
   rt::Image want(src.width, src.height, 4);
   for (uint32_t y = 0; y < src.height; ++y)
@@ -152,11 +160,14 @@ TEST_P(Thesis, DistortionCorrectionMatchesTheReverseMapping) {
       int x0 = int(std::floor(sx)), y0 = int(std::floor(sy));
       double ax = sx - x0, ay = sy - y0;
       auto texel = [&](int tx, int ty, uint32_t c) {
-        return (tx < 0 || ty < 0 || tx >= int(src.width) || ty >= int(src.height)) ? 0.0 : double(g4.at(uint32_t(tx), uint32_t(ty), c));
+        return (tx < 0 || ty < 0 || tx >= int(src.width) || ty >= int(src.height))
+                   ? 0.0
+                   : double(g4.at(uint32_t(tx), uint32_t(ty), c));
       };
       for (uint32_t c = 0; c < 3; ++c)
-        want.at(x, y, c) = float((texel(x0, y0, c) * (1 - ax) + texel(x0 + 1, y0, c) * ax) * (1 - ay) +
-                                 (texel(x0, y0 + 1, c) * (1 - ax) + texel(x0 + 1, y0 + 1, c) * ax) * ay);
+        want.at(x, y, c) =
+            float((texel(x0, y0, c) * (1 - ax) + texel(x0 + 1, y0, c) * ax) * (1 - ay) +
+                  (texel(x0, y0 + 1, c) * (1 - ax) + texel(x0 + 1, y0 + 1, c) * ax) * ay);
       want.at(x, y, 3) = 1;
     }
   // Bilinear weights are 8-bit in llvmpipe: up to 2/256 of the local step (neighbouring pixels
@@ -170,7 +181,8 @@ TEST_P(Thesis, DistortionCorrectionMatchesTheReverseMapping) {
   EXPECT_GT(mean / (got.width * got.height), 0.2) << "the corrected image is not blank";
 }
 
-INSTANTIATE_TEST_SUITE_P(Devices, Thesis, ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
+INSTANTIATE_TEST_SUITE_P(Devices, Thesis,
+                         ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
 
 }  // namespace

@@ -9,7 +9,8 @@ namespace fx9_test {
 void RenderTest::SetUp() {
   std::string error;
   device_ = rt::create_device(GetParam(), error);
-  ASSERT_TRUE(device_) << "no " << (GetParam() == rt::DeviceKind::EGL ? "EGL" : "OSMesa") << " device: " << error;
+  ASSERT_TRUE(device_) << "no " << (GetParam() == rt::DeviceKind::EGL ? "EGL" : "OSMesa")
+                       << " device: " << error;
   renderer_ = std::make_unique<rt::Renderer>(*device_);
 }
 
@@ -21,8 +22,10 @@ std::unique_ptr<rt::Effect> RenderTest::effect(const std::string& source) {
   return e;
 }
 
-rt::Image RenderTest::render(rt::Effect& e, uint32_t w, uint32_t h, rt::Format format, const std::string& technique) {
-  textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D, format, w, h));
+rt::Image RenderTest::render(rt::Effect& e, uint32_t w, uint32_t h, rt::Format format,
+                             const std::string& technique) {
+  textures_.push_back(
+      std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D, format, w, h));
   EXPECT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
   EXPECT_EQ(renderer_->check_framebuffer(), "");
   renderer_->clear(rt::kClearTarget, 0, 1.0f, 0);
@@ -51,17 +54,20 @@ std::string device_name(const ::testing::TestParamInfo<rt::DeviceKind>& info) {
 
 std::string compare_images(const rt::Image& actual, const rt::Image& expected, float max_error,
                            float max_bad_fraction, const std::string& name) {
-  if (actual.width != expected.width || actual.height != expected.height || actual.channels != expected.channels)
-    return "size mismatch: actual " + std::to_string(actual.width) + "x" + std::to_string(actual.height) + "x" +
-           std::to_string(actual.channels) + ", expected " + std::to_string(expected.width) + "x" +
-           std::to_string(expected.height) + "x" + std::to_string(expected.channels);
+  if (actual.width != expected.width || actual.height != expected.height ||
+      actual.channels != expected.channels)
+    return "size mismatch: actual " + std::to_string(actual.width) + "x" +
+           std::to_string(actual.height) + "x" + std::to_string(actual.channels) + ", expected " +
+           std::to_string(expected.width) + "x" + std::to_string(expected.height) + "x" +
+           std::to_string(expected.channels);
   size_t bad = 0, pixels = size_t(actual.width) * actual.height;
   float worst = 0;
   rt::Image diff(actual.width, actual.height, actual.channels);
   for (size_t i = 0; i < pixels; ++i) {
     bool pixel_bad = false;
     for (uint32_t c = 0; c < actual.channels; ++c) {
-      float d = std::fabs(actual.data[i * actual.channels + c] - expected.data[i * actual.channels + c]);
+      float d =
+          std::fabs(actual.data[i * actual.channels + c] - expected.data[i * actual.channels + c]);
       if (std::isnan(d)) d = 1e9f;
       diff.data[i * actual.channels + c] = d;
       worst = std::max(worst, d);
@@ -83,8 +89,8 @@ std::string compare_images(const rt::Image& actual, const rt::Image& expected, f
   save(expected, "expected");
   save(diff, "diff");
   return std::to_string(bad) + " of " + std::to_string(pixels) + " pixels differ by more than " +
-         std::to_string(max_error) + " (worst " + std::to_string(worst) + "); wrote " + (dir / name).string() +
-         ".{actual,expected,diff}.{pfm,png}";
+         std::to_string(max_error) + " (worst " + std::to_string(worst) + "); wrote " +
+         (dir / name).string() + ".{actual,expected,diff}.{pfm,png}";
 }
 
 }  // namespace fx9_test

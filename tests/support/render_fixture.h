@@ -19,7 +19,8 @@ class RenderTest : public ::testing::TestWithParam<rt::DeviceKind> {
   // Creates an effect from source; fails the test with the diagnostics when it does not compile.
   std::unique_ptr<rt::Effect> effect(const std::string& source);
   // Renders every pass of technique 0 (or `technique`) as a D3D9 quad into a new target.
-  rt::Image render(rt::Effect& e, uint32_t w, uint32_t h, rt::Format format = rt::Format::A32B32G32R32F,
+  rt::Image render(rt::Effect& e, uint32_t w, uint32_t h,
+                   rt::Format format = rt::Format::A32B32G32R32F,
                    const std::string& technique = "");
 
   std::unique_ptr<rt::Device> device_;

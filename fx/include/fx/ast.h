@@ -23,16 +23,22 @@ struct TokenRange {
 // compile arguments.
 struct Expr {
   enum class Kind {
-    Int, Float, Bool, String,  // literals; text holds the spelling (String: unquoted)
-    Name,                      // identifier: a parameter or an enum value
-    Unary, Binary, Ternary,    // text holds the operator
-    Call,                      // text(args): a constructor such as float4(...) or an intrinsic
-    Index, Member,             // children[0][children[1]], children[0].text
-    InitList,                  // { a, b, ... }
-    Compile,                   // compile <text=profile> <name>(children...)
-    TextureRef,                // <t> (children[0]) as in Texture = <t>
-    Null,                      // NULL
-    SamplerState,              // sampler_state { ... } (states in Expr::states)
+    Int,
+    Float,
+    Bool,
+    String,  // literals; text holds the spelling (String: unquoted)
+    Name,    // identifier: a parameter or an enum value
+    Unary,
+    Binary,
+    Ternary,  // text holds the operator
+    Call,     // text(args): a constructor such as float4(...) or an intrinsic
+    Index,
+    Member,        // children[0][children[1]], children[0].text
+    InitList,      // { a, b, ... }
+    Compile,       // compile <text=profile> <name>(children...)
+    TextureRef,    // <t> (children[0]) as in Texture = <t>
+    Null,          // NULL
+    SamplerState,  // sampler_state { ... } (states in Expr::states)
   };
   Kind kind = Kind::Int;
   std::string text;
@@ -62,8 +68,22 @@ struct StateAssignment {
   StateAssignment& operator=(StateAssignment&&) noexcept;
 };
 
-enum class BaseType { Void, Bool, Int, Uint, Half, Float, Double, String, Texture, Sampler,
-                      VertexShader, PixelShader, Struct, Other };
+enum class BaseType {
+  Void,
+  Bool,
+  Int,
+  Uint,
+  Half,
+  Float,
+  Double,
+  String,
+  Texture,
+  Sampler,
+  VertexShader,
+  PixelShader,
+  Struct,
+  Other
+};
 enum class TextureDim { None, Any, Tex1D, Tex2D, Tex3D, Cube };
 
 struct Type {
@@ -144,8 +164,8 @@ struct Function {
   TokenRange return_type_tokens;
   std::string return_semantic;
   std::vector<Param> params;
-  TokenRange tokens;         // the whole definition, attributes included
-  bool is_definition = true; // false for a prototype
+  TokenRange tokens;                    // the whole definition, attributes included
+  bool is_definition = true;            // false for a prototype
   std::vector<std::string> referenced;  // identifiers used in the body (for reachability)
   SourceLoc loc;
   size_t uniform_param_count() const;
@@ -169,7 +189,7 @@ struct Technique {
 struct Item {
   enum class Kind { Struct, Function, Variable, Typedef, Pragma, Technique };
   Kind kind;
-  uint32_t index;       // into the vector of that kind (Typedef/Pragma: into raw_items)
+  uint32_t index;  // into the vector of that kind (Typedef/Pragma: into raw_items)
 };
 
 struct Effect {

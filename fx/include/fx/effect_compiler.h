@@ -22,9 +22,9 @@ namespace fx {
 struct CompileOptions {
   PreprocessOptions preprocess;
   TranslateOptions translate;
-  bool translate_passes = true;           // false: parse and validate only
-  std::optional<std::string> technique;   // translate only this technique (name)
-  std::optional<std::string> pass;        // and only this pass (name)
+  bool translate_passes = true;          // false: parse and validate only
+  std::optional<std::string> technique;  // translate only this technique (name)
+  std::optional<std::string> pass;       // and only this pass (name)
 };
 
 struct TechniqueResult {

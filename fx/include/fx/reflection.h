@@ -14,17 +14,18 @@ namespace fx {
 enum class ScalarKind { Float, Int, Uint, Bool, Struct };
 
 struct UniformField {
-  std::string name;          // effect parameter (or struct member) name
+  std::string name;  // effect parameter (or struct member) name
   ScalarKind scalar = ScalarKind::Float;
   uint32_t rows = 1, cols = 1;  // vector: rows 1; GLSL matrices: columns x rows as HLSL wrote them
   bool is_matrix = false;
-  uint32_t offset = 0;       // bytes from the block start
-  uint32_t size = 0;         // bytes the declared member occupies
-  uint32_t array_size = 0;   // 0: not an array
+  uint32_t offset = 0;      // bytes from the block start
+  uint32_t size = 0;        // bytes the declared member occupies
+  uint32_t array_size = 0;  // 0: not an array
   uint32_t array_stride = 0;
   uint32_t matrix_stride = 0;
-  bool row_major = false;    // GL block layout: true when rows are contiguous (HLSL column_major)
-  bool internal = false;     // fx9's own (fx9_RenderTargetSize, fx9_AlphaTest), not an effect parameter
+  bool row_major = false;  // GL block layout: true when rows are contiguous (HLSL column_major)
+  bool internal =
+      false;  // fx9's own (fx9_RenderTargetSize, fx9_AlphaTest), not an effect parameter
   std::vector<UniformField> members;  // structs
 };
 
@@ -42,7 +43,7 @@ struct SamplerBinding {
   uint32_t array_size = 0;
 };
 
-struct StageInput {  // vertex attributes
+struct StageInput {      // vertex attributes
   std::string semantic;  // POSITION0, TEXCOORD0, ...
   std::string glsl_name;
   uint32_t location = 0;
@@ -58,9 +59,9 @@ struct StageReflection {
   bool has_globals = false;
   UniformBlock globals;
   std::vector<SamplerBinding> samplers;
-  std::vector<StageInput> inputs;     // vertex stage: attributes
-  std::vector<Varying> varyings_in;   // pixel stage
-  std::vector<Varying> varyings_out;  // vertex stage
+  std::vector<StageInput> inputs;       // vertex stage: attributes
+  std::vector<Varying> varyings_in;     // pixel stage
+  std::vector<Varying> varyings_out;    // vertex stage
   std::vector<uint32_t> color_outputs;  // pixel stage: COLORn indices written
   bool writes_depth = false;
 };

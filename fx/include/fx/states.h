@@ -15,10 +15,35 @@
 
 namespace fx {
 
-enum class StateClass { Render, Sampler, Shader, Texture, SamplerBinding, TextureStage, Transform,
-                        Light, Material, ClipPlane, ShaderConstant, Other };
-enum class ValueKind { Bool, Dword, Float, Enum, Flags, Color, Float4, Matrix, VertexShader,
-                       PixelShader, GeometryShader, Texture, Sampler };
+enum class StateClass {
+  Render,
+  Sampler,
+  Shader,
+  Texture,
+  SamplerBinding,
+  TextureStage,
+  Transform,
+  Light,
+  Material,
+  ClipPlane,
+  ShaderConstant,
+  Other
+};
+enum class ValueKind {
+  Bool,
+  Dword,
+  Float,
+  Enum,
+  Flags,
+  Color,
+  Float4,
+  Matrix,
+  VertexShader,
+  PixelShader,
+  GeometryShader,
+  Texture,
+  Sampler
+};
 enum class Support { Implemented, Ignored, Rejected };
 
 struct EnumValue {

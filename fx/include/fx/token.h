@@ -12,21 +12,21 @@ namespace fx {
 
 enum class TokenKind {
   Identifier,
-  IntLiteral,    // 12, 0x1F, 3u
-  FloatLiteral,  // 1.0, .5f, 2e3, 1.0h
-  StringLiteral, // "text" (spelling keeps the quotes)
-  Punct,         // operators and punctuation, spelling says which
-  Hash,          // '#' at the start of a line (directives; consumed by the preprocessor)
-  Pragma,        // a whole '#pragma ...' line, passed through to HLSL (spelling is the full line)
+  IntLiteral,     // 12, 0x1F, 3u
+  FloatLiteral,   // 1.0, .5f, 2e3, 1.0h
+  StringLiteral,  // "text" (spelling keeps the quotes)
+  Punct,          // operators and punctuation, spelling says which
+  Hash,           // '#' at the start of a line (directives; consumed by the preprocessor)
+  Pragma,         // a whole '#pragma ...' line, passed through to HLSL (spelling is the full line)
   End,
 };
 
 struct Token {
   TokenKind kind = TokenKind::End;
   std::string text;
-  SourceLoc loc;             // where the user wrote it (a macro's tokens: the invocation)
-  bool line_start = false;   // first token on its source line
-  bool space_before = false; // whitespace precedes it (keeps "a -b" apart from "a-b")
+  SourceLoc loc;              // where the user wrote it (a macro's tokens: the invocation)
+  bool line_start = false;    // first token on its source line
+  bool space_before = false;  // whitespace precedes it (keeps "a -b" apart from "a-b")
 
   bool is(std::string_view s) const {
     return (kind == TokenKind::Punct || kind == TokenKind::Identifier) && text == s;

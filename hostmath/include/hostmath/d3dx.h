@@ -29,7 +29,8 @@ struct Matrix {  // D3DXMATRIX: m[row][column]
   bool operator==(const Matrix& o) const;
 };
 
-static_assert(sizeof(Matrix) == 64 && sizeof(Vector4) == 16 && sizeof(Vector3) == 12 && sizeof(Quaternion) == 16);
+static_assert(sizeof(Matrix) == 64 && sizeof(Vector4) == 16 && sizeof(Vector3) == 12 &&
+              sizeof(Quaternion) == 16);
 
 // ---- matrices (D3DXMatrix*) ----
 Matrix MatrixIdentity();
@@ -75,9 +76,9 @@ Vector3 Vec3Cross(const Vector3& a, const Vector3& b);
 float Vec3Length(const Vector3& v);
 Vector3 Vec3Normalize(const Vector3& v);  // zero stays zero, as D3DX
 Vector3 Vec3Lerp(const Vector3& a, const Vector3& b, float s);
-Vector4 Vec3Transform(const Vector3& v, const Matrix& m);       // (x, y, z, 1) M
-Vector3 Vec3TransformCoord(const Vector3& v, const Matrix& m);  // divided by w
-Vector3 Vec3TransformNormal(const Vector3& v, const Matrix& m); // (x, y, z, 0) M
+Vector4 Vec3Transform(const Vector3& v, const Matrix& m);        // (x, y, z, 1) M
+Vector3 Vec3TransformCoord(const Vector3& v, const Matrix& m);   // divided by w
+Vector3 Vec3TransformNormal(const Vector3& v, const Matrix& m);  // (x, y, z, 0) M
 Vector4 Vec4Transform(const Vector4& v, const Matrix& m);
 
 // ---- quaternions (D3DXQuaternion*) ----

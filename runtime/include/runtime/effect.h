@@ -42,7 +42,7 @@ struct [[nodiscard]] Status {
 
 enum class ParameterClass { Scalar, Vector, MatrixRows, MatrixColumns, Object, Struct };
 
-struct ParameterDesc {  // D3DXPARAMETER_DESC
+struct ParameterDesc {               // D3DXPARAMETER_DESC
   std::string name, semantic, type;  // type as written: float4x4, texture2D, MyStruct
   ParameterClass cls = ParameterClass::Scalar;
   uint32_t rows = 1, columns = 1, elements = 0, members = 0, annotations = 0;
@@ -62,10 +62,12 @@ struct PassTiming {
 class Effect {
  public:
   static std::unique_ptr<Effect> create_from_file(Renderer& renderer, const std::string& path,
-                                                  const fx::CompileOptions& options, std::string& errors);
+                                                  const fx::CompileOptions& options,
+                                                  std::string& errors);
   static std::unique_ptr<Effect> create_from_memory(Renderer& renderer, const std::string& name,
                                                     const std::string& text,
-                                                    const fx::CompileOptions& options, std::string& errors);
+                                                    const fx::CompileOptions& options,
+                                                    std::string& errors);
   ~Effect();
   Effect(const Effect&) = delete;
   Effect& operator=(const Effect&) = delete;
@@ -109,7 +111,8 @@ class Effect {
   Handle parameter(Handle parent, uint32_t index) const;
   // "name", "s.member", "a[3]", "s.arr[1].x"
   Handle parameter_by_name(Handle parent, const std::string& name) const;
-  Handle parameter_by_semantic(Handle parent, const std::string& semantic) const;  // case-insensitive
+  Handle parameter_by_semantic(Handle parent,
+                               const std::string& semantic) const;  // case-insensitive
   Handle parameter_element(Handle parameter, uint32_t index) const;
   // The first parameter carrying annotation `name` whose string value is `value`.
   Handle parameter_by_annotation(const std::string& name, const std::string& value) const;

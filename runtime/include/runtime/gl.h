@@ -12,13 +12,14 @@ typedef void(APIENTRYP PFNGLPOLYGONOFFSETPROC)(GLfloat factor, GLfloat units);
 typedef void(APIENTRYP PFNGLGENTEXTURESPROC)(GLsizei n, GLuint* textures);
 typedef void(APIENTRYP PFNGLDELETETEXTURESPROC)(GLsizei n, const GLuint* textures);
 typedef void(APIENTRYP PFNGLBINDTEXTUREPROC)(GLenum target, GLuint texture);
-typedef void(APIENTRYP PFNGLTEXSUBIMAGE2DPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset,
-                                              GLsizei width, GLsizei height, GLenum format, GLenum type,
-                                              const void* pixels);
+typedef void(APIENTRYP PFNGLTEXSUBIMAGE2DPROC)(GLenum target, GLint level, GLint xoffset,
+                                               GLint yoffset, GLsizei width, GLsizei height,
+                                               GLenum format, GLenum type, const void* pixels);
 typedef void(APIENTRYP PFNGLDRAWARRAYSPROC)(GLenum mode, GLint first, GLsizei count);
 
 namespace rt {
 
+// clang-format off
 #define FX9_GL_FUNCTIONS(X)                                                                     \
   X(PFNGLGETERRORPROC, GetError) X(PFNGLGETSTRINGPROC, GetString)                               \
   X(PFNGLGETINTEGERVPROC, GetIntegerv) X(PFNGLENABLEPROC, Enable) X(PFNGLDISABLEPROC, Disable)  \
@@ -75,6 +76,8 @@ namespace rt {
   X(PFNGLGENQUERIESPROC, GenQueries) X(PFNGLDELETEQUERIESPROC, DeleteQueries)                   \
   X(PFNGLBEGINQUERYPROC, BeginQuery) X(PFNGLENDQUERYPROC, EndQuery)                             \
   X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v) X(PFNGLHINTPROC, Hint)
+
+// clang-format on
 
 struct Gl {
 #define FX9_GL_MEMBER(type, name) type name = nullptr;

@@ -17,8 +17,12 @@ struct Image {
   Image() = default;
   Image(uint32_t w, uint32_t h, uint32_t c, float fill = 0.0f)
       : width(w), height(h), channels(c), data(size_t(w) * h * c, fill) {}
-  float& at(uint32_t x, uint32_t y, uint32_t c) { return data[(size_t(y) * width + x) * channels + c]; }
-  float at(uint32_t x, uint32_t y, uint32_t c) const { return data[(size_t(y) * width + x) * channels + c]; }
+  float& at(uint32_t x, uint32_t y, uint32_t c) {
+    return data[(size_t(y) * width + x) * channels + c];
+  }
+  float at(uint32_t x, uint32_t y, uint32_t c) const {
+    return data[(size_t(y) * width + x) * channels + c];
+  }
   // The same image with `n` channels: grey replicates, missing alpha is 1, extra channels drop.
   Image with_channels(uint32_t n) const;
 };

@@ -30,7 +30,11 @@ class RenderStates {
   std::array<uint32_t, 256> values_{};
 };
 
-enum ClearFlags : uint32_t { kClearTarget = 1, kClearZBuffer = 2, kClearStencil = 4 };  // D3DCLEAR_*
+enum ClearFlags : uint32_t {
+  kClearTarget = 1,
+  kClearZBuffer = 2,
+  kClearStencil = 4
+};  // D3DCLEAR_*
 
 class Renderer {
  public:

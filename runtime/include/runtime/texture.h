@@ -21,7 +21,8 @@ struct FormatInfo {
 };
 
 const FormatInfo& decode_format(Format f);
-bool parse_format(const std::string& name, Format& f);  // "A8R8G8B8", "R32F", ... (D3DFMT_ optional)
+bool parse_format(const std::string& name,
+                  Format& f);  // "A8R8G8B8", "R32F", ... (D3DFMT_ optional)
 
 class Texture {
  public:
