@@ -16,6 +16,8 @@ struct GoldenCase {
   std::string expected_dir;  // where its .ast/.glsl live
 };
 
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.effect; }
+
 std::vector<GoldenCase> golden_cases() {
   std::vector<GoldenCase> out;
   for (const std::string& f : fx9_test::list_files(fx9_test::source_path("tests/fx/golden"), ".fx"))

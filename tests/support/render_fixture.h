@@ -5,11 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include "runtime/device.h"
 #include "runtime/effect.h"
 #include "runtime/renderer.h"
+
+namespace rt {
+// gtest prints test parameters with this: "OSMesa" rather than "4-byte object <00-00 00-00>".
+inline void PrintTo(DeviceKind k, std::ostream* os) { *os << (k == DeviceKind::EGL ? "EGL" : "OSMesa"); }
+}  // namespace rt
 
 namespace fx9_test {
 
