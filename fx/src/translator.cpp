@@ -243,6 +243,9 @@ std::optional<GlslOutput> compile_in_child(
   }
   if (pid == 0) {
     close(fds[0]);
+    // Die of the signal itself: crash handlers inherited from the host (a sanitizer's, a
+    // fuzzer's, an application's) must not report the compiler's crash as the host's.
+    for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGALRM}) signal(sig, SIG_DFL);
     alarm(60);  // a compiler that hangs is killed like one that crashes
     Diagnostics local;
     auto out = compile_here(src, stage, validate, units, fallback, local);
