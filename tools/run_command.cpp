@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "runtime/chain.h"
+#include "fx/token.h"
 #include "runtime/effect.h"
 #include "runtime/image.h"
 
@@ -156,6 +157,29 @@ int run(const RunArgs& a) {
       s = effect->set_float_array(h, nums.data(), nums.size());
     }
     if (!s) return fail("--set " + name + ": " + s.message);
+  }
+  // Every texture a technique samples must have an image (the chained one comes from the
+  // previous technique).
+  const fx::Effect& ast = *effect->compiled().effect;
+  for (size_t i = 0; i < techniques.size(); ++i) {
+    for (const auto& pass : effect->compiled().techniques[size_t(techniques[i] - effect->technique(0))].passes) {
+      if (!pass) continue;
+      for (const fx::StageReflection* r : {&pass->vertex.reflection, &pass->pixel.reflection})
+        for (const fx::SamplerBinding& b : r->samplers) {
+          const fx::Variable* sampler = ast.find_variable(b.name);
+          if (!sampler || !sampler->initializer || sampler->initializer->kind != fx::Expr::Kind::SamplerState) continue;
+          for (const fx::StateAssignment& st : sampler->initializer->states) {
+            if (!fx::iequals(st.name, "Texture")) continue;
+            const fx::Expr* t = st.value.get();
+            if (t->kind == fx::Expr::Kind::TextureRef) t = t->children[0].get();
+            if (t->kind != fx::Expr::Kind::Name) continue;
+            bool chained = i > 0 && t->text == a.chain_texture;
+            if (!chained && !effect->get_texture(effect->parameter_by_name(rt::kNoHandle, t->text)))
+              return fail("technique '" + effect->technique_name(techniques[i]) + "' samples texture '" + t->text +
+                          "' (through " + b.name + "), which has no image: give --tex " + t->text + "=FILE");
+          }
+        }
+    }
   }
   // Ping-pong targets: each technique renders into write() and the next one reads it.
   rt::PingPong targets(*device, format, width, height);
