@@ -68,18 +68,18 @@ void map_log(const std::string& log, const StageSource& source, SourceLoc fallba
 
 }  // namespace
 
-std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& source, Stage stage,
-                                                           bool validate, SourceLoc fallback,
-                                                           Diagnostics& diags) {
+RawCompile compile_hlsl_raw(const std::string& source, const std::string& entry, Stage stage,
+                            bool validate) {
   init_glslang();
+  RawCompile r;
   EShLanguage lang = stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
   glslang::TShader shader(lang);
-  const char* text = source.text.c_str();
+  const char* text = source.c_str();
   const char* name = "fx9";
-  int length = int(source.text.size());
+  int length = int(source.size());
   shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
   shader.setEntryPoint("main");
-  shader.setSourceEntryPoint(source.entry.c_str());
+  shader.setSourceEntryPoint(entry.c_str());
   shader.setEnvInput(glslang::EShSourceHlsl, lang, glslang::EShClientVulkan, 100);
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
@@ -88,49 +88,74 @@ std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& so
   shader.setAutoMapLocations(true);
   auto messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules | EShMsgReadHlsl |
                               EShMsgHlslOffsets | EShMsgHlslLegalization | EShMsgHlslDX9Compatible);
-  bool parsed = shader.parse(GetDefaultResources(), 100, false, messages);
-  map_log(shader.getInfoLog(), source, fallback, diags, false);
-  if (!parsed) {
-    if (!diags.has_errors()) diags.error(fallback, "HLSL compilation failed");
-    return std::nullopt;
-  }
+  r.parsed = shader.parse(GetDefaultResources(), 100, false, messages);
+  r.shader_log = shader.getInfoLog();
+  if (!r.parsed) return r;
   glslang::TProgram program;
   program.addShader(&shader);
-  if (!program.link(messages) || !program.mapIO()) {
-    map_log(program.getInfoLog(), source, fallback, diags, false);
-    if (!diags.has_errors()) diags.error(fallback, "HLSL link failed");
-    return std::nullopt;
-  }
+  r.linked = program.link(messages) && program.mapIO();
+  r.program_log = program.getInfoLog();
+  if (!r.linked) return r;
   glslang::TIntermediate* ir = program.getIntermediate(lang);
   if (!ir) {
-    diags.error(fallback, "HLSL compilation produced no code");
-    return std::nullopt;
+    r.build_log = "error: no code generated";
+    return r;
   }
-  std::vector<uint32_t> spirv;
   spv::SpvBuildLogger logger;
   glslang::SpvOptions spv_options;
   spv_options.disableOptimizer = false;  // HLSL needs legalization passes
   spv_options.validate = false;
-  glslang::GlslangToSpv(*ir, spirv, &logger, &spv_options);
-  std::string build_log = logger.getAllMessages();
-  if (build_log.find("error") != std::string::npos) {
-    diags.error(fallback, "SPIR-V generation failed: " + build_log);
+  glslang::GlslangToSpv(*ir, r.spirv, &logger, &spv_options);
+  r.build_log = logger.getAllMessages();
+  if (validate && r.build_log.find("error") == std::string::npos) {
+    spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
+    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&,
+                                 const char* m) { r.validation += std::string(m) + "\n"; });
+    if (!tools.Validate(r.spirv) && r.validation.empty()) r.validation = "invalid module";
+  }
+  return r;
+}
+
+std::optional<std::vector<uint32_t>> finish_hlsl_compile(RawCompile raw, const StageSource& source,
+                                                         SourceLoc fallback, Diagnostics& diags) {
+  map_log(raw.shader_log, source, fallback, diags, false);
+  if (!raw.parsed) {
+    if (!diags.has_errors()) diags.error(fallback, "HLSL compilation failed");
     return std::nullopt;
   }
-  if (validate) {
-    spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
-    std::string problems;
-    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&,
-                                 const char* m) { problems += std::string(m) + "\n"; });
-    if (!tools.Validate(spirv)) {
-      diags.error(fallback,
-                  "glslang produced invalid SPIR-V for this shader (a glslang bug; the "
-                  "construct is not supported): " +
-                      problems);
-      return std::nullopt;
-    }
+  if (!raw.linked) {
+    map_log(raw.program_log, source, fallback, diags, false);
+    if (!diags.has_errors()) diags.error(fallback, "HLSL link failed");
+    return std::nullopt;
   }
-  return spirv;
+  if (raw.build_log.find("error") != std::string::npos) {
+    diags.error(fallback, "SPIR-V generation failed: " + raw.build_log);
+    return std::nullopt;
+  }
+  if (!raw.validation.empty()) {
+    diags.error(fallback,
+                "glslang produced invalid SPIR-V for this shader (a glslang bug; the construct is "
+                "not supported): " + raw.validation);
+    return std::nullopt;
+  }
+  return std::move(raw.spirv);
+}
+
+std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& source, Stage stage,
+                                                           bool validate, SourceLoc fallback,
+                                                           Diagnostics& diags) {
+  return finish_hlsl_compile(compile_hlsl_raw(source.text, source.entry, stage, validate), source,
+                             fallback, diags);
+}
+
+void warm_up_hlsl_compiler() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    (void)compile_hlsl_raw("float4 fx9_entry(float4 p : POSITION) : SV_Position { return p; }\n",
+                           "fx9_entry", Stage::Vertex, false);
+    (void)compile_hlsl_raw("float4 fx9_entry() : SV_Target0 { return 1; }\n", "fx9_entry",
+                           Stage::Pixel, false);
+  });
 }
 
 }  // namespace fx

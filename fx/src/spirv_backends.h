@@ -20,6 +20,23 @@ std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& so
                                                            bool validate, SourceLoc fallback,
                                                            Diagnostics& diags);
 
+// The compile itself, with nothing mapped yet: what a compiler process sends back.
+struct RawCompile {
+  bool parsed = false, linked = false;
+  std::string shader_log, program_log, build_log, validation;
+  std::vector<uint32_t> spirv;
+};
+RawCompile compile_hlsl_raw(const std::string& text, const std::string& entry, Stage stage,
+                            bool validate);
+// Maps a raw compile's messages to the user's source; the SPIR-V when it succeeded.
+std::optional<std::vector<uint32_t>> finish_hlsl_compile(RawCompile raw, const StageSource& source,
+                                                         SourceLoc fallback, Diagnostics& diags);
+
+// Builds glslang's HLSL built-in symbol tables for both stages (the expensive part of the first
+// compile in a process, ~50 ms here). Done once before forking compiler children, so each child
+// inherits them instead of rebuilding them.
+void warm_up_hlsl_compiler();
+
 struct GlslOutput {
   std::string glsl;
   StageReflection reflection;

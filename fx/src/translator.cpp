@@ -1,15 +1,12 @@
 #include "fx/translator.h"
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <map>
 #include <mutex>
 
 #include <nlohmann/json.hpp>
 
+#include "compiler_process.h"
 #include "hlsl_emitter.h"
 #include "spirv_backends.h"
 
@@ -228,76 +225,20 @@ std::optional<GlslOutput> compile_here(const StageSource& src, Stage stage, bool
   return spirv_to_glsl(std::move(*spirv), stage, units, fallback, diags);
 }
 
-// The same, in a forked child that sends its result back as JSON through a pipe.
-std::optional<GlslOutput> compile_in_child(
-    const StageSource& src, Stage stage, bool validate,
-    const std::vector<std::pair<std::string, uint32_t>>& units, SourceLoc fallback,
-    Diagnostics& diags) {
-  int fds[2];
-  if (pipe(fds) != 0) return compile_here(src, stage, validate, units, fallback, diags);
-  pid_t pid = fork();
-  if (pid < 0) {
-    close(fds[0]);
-    close(fds[1]);
-    return compile_here(src, stage, validate, units, fallback, diags);
-  }
-  if (pid == 0) {
-    close(fds[0]);
-    // Die of the signal itself: crash handlers inherited from the host (a sanitizer's, a
-    // fuzzer's, an application's) must not report the compiler's crash as the host's.
-    for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGALRM}) signal(sig, SIG_DFL);
-    alarm(60);  // a compiler that hangs is killed like one that crashes
-    Diagnostics local;
-    auto out = compile_here(src, stage, validate, units, fallback, local);
-    nlohmann::json j;
-    j["ok"] = out.has_value();
-    if (out) {
-      j["glsl"] = out->glsl;
-      j["reflection"] = out->reflection;
-    }
-    j["diagnostics"] = nlohmann::json::array();
-    for (const Diagnostic& d : local.list())
-      j["diagnostics"].push_back({int(d.severity), d.loc.file, d.loc.line, d.loc.col, d.message});
-    std::string text = j.dump();
-    const char* p = text.data();
-    size_t left = text.size();
-    while (left > 0) {
-      ssize_t n = write(fds[1], p, left);
-      if (n <= 0) break;
-      p += n;
-      left -= size_t(n);
-    }
-    _exit(0);
-  }
-  close(fds[1]);
-  std::string text;
-  char buf[65536];
-  for (;;) {
-    ssize_t n = read(fds[0], buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    text.append(buf, size_t(n));
-  }
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || j.is_discarded()) {
-    std::string how =
-        WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : "";
-    diags.error(fallback,
-                "the HLSL compiler (glslang) crashed on this shader" + how +
-                    "; look for malformed expressions in the functions this pass compiles");
+// The same, with glslang in the compiler process (see compiler_process.h).
+std::optional<GlslOutput> compile_isolated(const StageSource& src, Stage stage, bool validate,
+                                           const std::vector<std::pair<std::string, uint32_t>>& units,
+                                           SourceLoc fallback, Diagnostics& diags) {
+  std::string why;
+  auto raw = compile_in_compiler_process(src.text, src.entry, stage, validate, why);
+  if (!raw) {
+    diags.error(fallback, "the HLSL compiler (glslang) crashed on this shader (" + why +
+                              "); look for malformed expressions in the functions this pass compiles");
     return std::nullopt;
   }
-  for (const auto& d : j.at("diagnostics"))
-    diags.add({Severity(d.at(0).get<int>()), SourceLoc{d.at(1), d.at(2), d.at(3)}, d.at(4)});
-  if (!j.at("ok").get<bool>()) return std::nullopt;
-  GlslOutput out;
-  out.glsl = j.at("glsl");
-  out.reflection = j.at("reflection").get<StageReflection>();
-  return out;
+  auto spirv = finish_hlsl_compile(std::move(*raw), src, fallback, diags);
+  if (!spirv) return std::nullopt;
+  return spirv_to_glsl(std::move(*spirv), stage, units, fallback, diags);
 }
 
 std::optional<StageProgram> compile_stage(
@@ -330,7 +271,7 @@ std::optional<StageProgram> compile_stage(
   Diagnostics local;
   std::optional<GlslOutput> glsl =
       opt.isolate_compiler
-          ? compile_in_child(*src, req.stage, opt.validate_spirv, units, fallback, local)
+          ? compile_isolated(*src, req.stage, opt.validate_spirv, units, fallback, local)
           : compile_here(*src, req.stage, opt.validate_spirv, units, fallback, local);
   diags.append(local);
   if (!glsl) return std::nullopt;

@@ -266,6 +266,22 @@ TEST(Translator, HlslErrorsPointAtTheUsersLine) {
   EXPECT_NE(d.message.find("unknown variable"), std::string::npos);
 }
 
+TEST(Translator, AGlslangCrashIsAnErrorAndTheNextCompileWorks) {
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  auto crash = translate(std::string(kQuad) +
+                             "float4 PS(float2 uv : TEXCOORD0) : COLOR { return 2 * tex2D(s, uv) ++ + 1; }\n"
+                             "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }",
+                         options);
+  ASSERT_FALSE(crash.result->ok());
+  EXPECT_NE(crash.result->diagnostics.list()[0].message.find("crashed"), std::string::npos);
+  auto fine = translate(std::string(kQuad) +
+                            "float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv) * 2; }\n"
+                            "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }",
+                        options);
+  EXPECT_TRUE(fine.result->ok()) << fine.result->format_diagnostics();
+}
+
 TEST(Translator, UnreachableBrokenHelpersDoNotMatter) {
   // fxc compiles only what the entry reaches; so does fx9.
   auto t = translate(std::string(kQuad) +

@@ -30,9 +30,9 @@ struct TranslateOptions {
   bool validate_spirv = true;
   // Use the in-process cache of compiled stages.
   bool use_cache = true;
-  // Run glslang and SPIRV-Cross in a forked child process: glslang crashes on some malformed
-  // HLSL (a null dereference on `a + ++++ b`, found by the fuzzer), and a crash there must
-  // become a located error, not take the host down. Costs a fork per uncached stage.
+  // Run glslang in a separate compiler process: glslang crashes on some malformed HLSL (a
+  // null dereference on `tex2D(s, uv) ++ + 1`, found by the fuzzer), and a crash there must
+  // become a located error, not take the host down. The process is forked once and reused.
   bool isolate_compiler = true;
   // Values of parameters that select shader-array elements (VertexShader = (vs[i])); when it
   // returns nullopt, the parameter's initializer is used.
