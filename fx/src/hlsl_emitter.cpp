@@ -390,12 +390,12 @@ class Emitter {
       } else if (leaf.semantic == "VPOS0" || leaf.semantic == "POSITION0") {
         fragcoord = true;
         // D3D9's VPOS is the integer pixel; GL's fragment centre is at +0.5.
-        std::string v = leaf.semantic == "VPOS0" ? "(fx9_fragcoord.xy - 0.5)" : "fx9_fragcoord";
-        pre.push_back(leaf.path + " = " + cast +
-                      (n <= 2 && leaf.semantic == "VPOS0"
-                           ? v + "." + swizzle(n)
-                           : v + (leaf.semantic == "POSITION0" ? "." + swizzle(n) : "")) +
-                      ";");
+        // VPOS as float4 reads (x, y, 0, 1); POSITION in a pixel shader reads the fragment
+        // position as GL has it.
+        std::string v = leaf.semantic == "VPOS0"
+                            ? "float4(fx9_fragcoord.xy - 0.5, 0.0, 1.0)." + swizzle(n)
+                            : "fx9_fragcoord." + swizzle(n);
+        pre.push_back(leaf.path + " = " + cast + "(" + v + ");");
       } else if (leaf.semantic == "VFACE0") {
         front = true;
         pre.push_back(leaf.path + " = " + cast + "(fx9_front ? 1.0 : -1.0);");

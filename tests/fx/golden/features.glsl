@@ -147,14 +147,14 @@ void main()
 {
     Accumulator = _49.fx9_uniform_Accumulator;
     Accumulator += vec4(v_TEXCOORD0.xy, 0.0, 0.0);
-    vec4 _290 = texture(volumeSampler, vec3(v_TEXCOORD0.xy, 1.0));
-    int _333 = int(_49.fx9_AlphaTest.x);
-    if (!((_333 == 0) || (((_333 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _298 = texture(volumeSampler, vec3(v_TEXCOORD0.xy, 1.0));
+    int _341 = int(_49.fx9_AlphaTest.x);
+    if (!((_341 == 0) || (((_341 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_290.xyz * 1.5, 1.0);
-    fx9_Color1 = vec4((gl_FragCoord.xy - vec2(0.5)) * vec2(0.001953125), gl_FrontFacing ? 1.0 : (-1.0), Accumulator.x);
+    fx9_Color0 = vec4(_298.xyz * 1.5, 1.0);
+    fx9_Color1 = vec4(vec4(gl_FragCoord.xy - vec2(0.5), 0.0, 1.0).xy * vec2(0.001953125), gl_FrontFacing ? 1.0 : (-1.0), Accumulator.x);
     gl_FragDepth = _49.WorldViewProj[0].x * 0.5;
 }
 
