@@ -14,6 +14,13 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
+const std::vector<std::vector<std::string>>& binary_operator_levels() {
+  static const std::vector<std::vector<std::string>> kLevels = {
+      {"||"},       {"&&"},     {"|"},          {"^"}, {"&"}, {"==", "!="}, {"<", ">", "<=", ">="},
+      {"<<", ">>"}, {"+", "-"}, {"*", "/", "%"}};
+  return kLevels;
+}
+
 namespace {
 
 bool is_ident_start(char c) {

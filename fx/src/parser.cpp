@@ -630,16 +630,7 @@ class Parser {
   }
 
   std::unique_ptr<Expr> binary(int level, bool no_gt) {
-    static const std::vector<std::vector<std::string>> kLevels = {{"||"},
-                                                                  {"&&"},
-                                                                  {"|"},
-                                                                  {"^"},
-                                                                  {"&"},
-                                                                  {"==", "!="},
-                                                                  {"<", ">", "<=", ">="},
-                                                                  {"<<", ">>"},
-                                                                  {"+", "-"},
-                                                                  {"*", "/", "%"}};
+    const auto& kLevels = binary_operator_levels();
     if (level == int(kLevels.size())) return unary(no_gt);
     auto lhs = binary(level + 1, no_gt);
     for (;;) {

@@ -519,16 +519,7 @@ class Preprocessor {
                        : (cond_toks_.empty() ? SourceLoc{} : cond_toks_.back().loc);
   }
   long long cond_binary(int level) {
-    static const std::vector<std::vector<std::string>> kLevels = {{"||"},
-                                                                  {"&&"},
-                                                                  {"|"},
-                                                                  {"^"},
-                                                                  {"&"},
-                                                                  {"==", "!="},
-                                                                  {"<", ">", "<=", ">="},
-                                                                  {"<<", ">>"},
-                                                                  {"+", "-"},
-                                                                  {"*", "/", "%"}};
+    const auto& kLevels = binary_operator_levels();
     if (level == int(kLevels.size())) return cond_unary();
     long long lhs = cond_binary(level + 1);
     for (;;) {

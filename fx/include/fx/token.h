@@ -38,6 +38,10 @@ struct Token {
 // comment, a stray character) is reported and skipped, so lexing always finishes.
 std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& diags);
 
+// C's binary operators from the loosest to the tightest binding, one level per entry; shared
+// by the #if evaluator and the effect expression parser.
+const std::vector<std::vector<std::string>>& binary_operator_levels();
+
 // Case-insensitive ASCII comparison, as effect state and enum names are matched.
 bool iequals(std::string_view a, std::string_view b);
 
