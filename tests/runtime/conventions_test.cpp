@@ -119,6 +119,31 @@ technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
   }
 }
 
+TEST_P(RenderTest, VolumeTexturesSampleTheirSlices) {
+  auto e = effect(R"(
+texture3D vol;
+sampler3D s = sampler_state { Texture = <vol>; MinFilter = POINT; MagFilter = POINT; };
+float3 at;
+float4 PS() : COLOR { return tex3D(s, at); }
+technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  // 2x2x2, uploaded as its slices stacked vertically; texel (x, y, z) holds x + 2y + 4z.
+  rt::Texture vol(*device_, rt::TextureType::Tex3D, rt::Format::R32F, 2, 2, 2);
+  rt::Image slices(2, 4, 1);
+  for (uint32_t z = 0; z < 2; ++z)
+    for (uint32_t y = 0; y < 2; ++y)
+      for (uint32_t x = 0; x < 2; ++x) slices.at(x, z * 2 + y, 0) = float(x + 2 * y + 4 * z);
+  ASSERT_EQ(vol.upload(slices), "");
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "vol"), &vol).ok);
+  for (uint32_t z = 0; z < 2; ++z)
+    for (uint32_t y = 0; y < 2; ++y)
+      for (uint32_t x = 0; x < 2; ++x) {
+        std::array<float, 4> at = {0.25f + 0.5f * x, 0.25f + 0.5f * y, 0.25f + 0.5f * z, 0};
+        ASSERT_TRUE(e->set_vector(e->parameter_by_name(rt::kNoHandle, "at"), at).ok);
+        EXPECT_FLOAT_EQ(render(*e, 1, 1).at(0, 0, 0), float(x + 2 * y + 4 * z)) << x << y << z;
+      }
+}
+
 INSTANTIATE_TEST_SUITE_P(Devices, RenderTest,
                          ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
