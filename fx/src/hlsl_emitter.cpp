@@ -39,11 +39,7 @@ class HlslWriter {
         out_ += ' ';
       }
       last = t.loc;
-      uint32_t before = i;
-      if (rewrite && rewrite(i, *this)) {
-        (void)before;
-        continue;
-      }
+      if (rewrite && rewrite(i, *this)) continue;
       token_text(t.text, t.loc);
     }
     if (!at_line_start()) newline();

@@ -352,11 +352,10 @@ class Parser {
     }
     if (check("struct") && peek(1).is_ident() && !peek(2).is("{")) next();  // "struct S var;"
     size_t type_begin = pos_;
-    const Token& type_tok = peek();
     bool is_function = peek(1).is_ident() && peek(2).is("(");
     Type type = is_function ? parse_type_lenient() : parse_type();
     TokenRange type_range{uint32_t(type_begin), uint32_t(pos_)};
-    if (peek().is_ident() && peek(1).is("(")) return function(begin, type, type_range, type_tok);
+    if (peek().is_ident() && peek(1).is("(")) return function(begin, type, type_range);
     declarators(type, storage, mods, type_range, cbuffer_name, begin);
   }
 
@@ -440,14 +439,13 @@ class Parser {
     return out;
   }
 
-  void function(size_t begin, const Type& ret, TokenRange ret_range, const Token& type_tok) {
+  void function(size_t begin, const Type& ret, TokenRange ret_range) {
     Function f;
     f.return_type = ret;
     f.return_type_tokens = ret_range;
     const Token& n = next();
     f.name = n.text;
     f.loc = n.loc;
-    (void)type_tok;
     expect("(", "to open the parameter list");
     if (check("void") && peek(1).is(")")) next();
     while (!at_end() && !check(")")) {
@@ -666,10 +664,10 @@ class Parser {
       e->children.push_back(unary(no_gt));
       return e;
     }
-    return postfix(primary(no_gt), no_gt);
+    return postfix(primary());
   }
 
-  std::unique_ptr<Expr> postfix(std::unique_ptr<Expr> e, bool no_gt) {
+  std::unique_ptr<Expr> postfix(std::unique_ptr<Expr> e) {
     for (;;) {
       if (check("[")) {
         const Token& b = next();
@@ -684,13 +682,12 @@ class Parser {
         m->children.push_back(std::move(e));
         e = std::move(m);
       } else {
-        (void)no_gt;
         return e;
       }
     }
   }
 
-  std::unique_ptr<Expr> primary(bool no_gt) {
+  std::unique_ptr<Expr> primary() {
     const Token& t = peek();
     switch (t.kind) {
       case TokenKind::IntLiteral:
@@ -767,7 +764,6 @@ class Parser {
       }
       return make(Expr::Kind::Name, t, t.text);
     }
-    (void)no_gt;
     fail(t, "expected a value, found " + describe(t));
   }
 

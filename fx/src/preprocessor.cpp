@@ -424,12 +424,8 @@ class Preprocessor {
         piece.push_back({b, hs});
       }
       if (pasted_prev && !out.empty() && !piece.empty()) {
-        Token& left = out.back().tok;
-        left.text += piece.front().tok.text;
-        if (left.kind != TokenKind::Identifier &&
-            (piece.front().tok.kind == TokenKind::IntLiteral ||
-             piece.front().tok.kind == TokenKind::Identifier))
-          left.kind = left.kind;  // number ## digits stays a number
+        // The pasted token keeps the left operand's kind: tex ## 2D is an identifier.
+        out.back().tok.text += piece.front().tok.text;
         piece.erase(piece.begin());
       }
       for (PPToken& p : piece) out.push_back(std::move(p));

@@ -241,7 +241,7 @@ std::string Effect::init_impl() {
     // A scalar initializer of a vector or matrix fills every component (float4 c = 0.5;).
     if (init.size() == 1 && p.words() > 1 && p.var->initializer->kind != fx::Expr::Kind::InitList)
       init.assign(p.words(), init[0]);
-    (void)store(h, init, true);
+    (void)store(h, init);
   }
   for (const fx::Variable& v : fx.variables) {
     if (v.type.base != fx::BaseType::Sampler || v.is_static()) continue;
@@ -469,20 +469,17 @@ std::optional<AnnotationValue> Effect::annotation(Handle object, const std::stri
 }
 
 // Writes values into a parameter with D3DX's conversions (to int by truncation, to bool by
-// non-zero). `pad`: fewer values than the parameter holds leave the rest alone.
-Status Effect::store(Handle h, const std::vector<double>& v, bool pad) {
+// non-zero); fewer values than the parameter holds leave the rest alone.
+Status Effect::store(Handle h, const std::vector<double>& v) {
   Status s = check_param(h, true);
   if (!s) return s;
   const Impl::Param& p = impl_->params[size_t(h)];
   size_t n = std::min<size_t>(v.size(), p.words());
-  if (!pad && v.size() < p.words()) n = v.size();
-  std::function<void(const Impl::Param&, size_t&, uint32_t)> write = [&](const Impl::Param& q,
-                                                                         size_t& k, uint32_t base) {
+  std::function<void(const Impl::Param&, size_t&)> write = [&](const Impl::Param& q, size_t& k) {
     if (q.type.base == fx::BaseType::Struct || q.elements > 0) {
-      for (Handle c : q.children) write(impl_->params[size_t(c)], k, 0);
+      for (Handle c : q.children) write(impl_->params[size_t(c)], k);
       return;
     }
-    (void)base;
     for (uint32_t i = 0; i < q.words() && k < n; ++i, ++k) {
       double x = v[k];
       uint32_t& dst = impl_->values[q.offset + i];
@@ -495,7 +492,7 @@ Status Effect::store(Handle h, const std::vector<double>& v, bool pad) {
     }
   };
   size_t k = 0;
-  write(p, k, 0);
+  write(p, k);
   return Status::success();
 }
 
@@ -522,16 +519,16 @@ std::vector<double> Effect::load(Handle h) const {
 }
 
 Status Effect::set_bool(Handle p, bool v) {
-  return store(p, {v ? 1.0 : 0.0}, true);
+  return store(p, {v ? 1.0 : 0.0});
 }
 Status Effect::set_int(Handle p, int v) {
-  return store(p, {double(v)}, true);
+  return store(p, {double(v)});
 }
 Status Effect::set_float(Handle p, float v) {
-  return store(p, {double(v)}, true);
+  return store(p, {double(v)});
 }
 Status Effect::set_vector(Handle p, const std::array<float, 4>& v) {
-  return store(p, {v[0], v[1], v[2], v[3]}, true);
+  return store(p, {v[0], v[1], v[2], v[3]});
 }
 
 namespace {
@@ -550,7 +547,7 @@ Status Effect::set_matrix(Handle h, const float* m) {
   const Impl::Param& p = impl_->params[size_t(h)];
   if (!p.type.is_matrix || p.elements)
     return Status::fail("SetMatrix: '" + p.name + "' is not a matrix");
-  return store(h, matrix_part(m, p.type.rows, p.type.cols, false), true);
+  return store(h, matrix_part(m, p.type.rows, p.type.cols, false));
 }
 
 Status Effect::set_matrix_transpose(Handle h, const float* m) {
@@ -559,19 +556,19 @@ Status Effect::set_matrix_transpose(Handle h, const float* m) {
   const Impl::Param& p = impl_->params[size_t(h)];
   if (!p.type.is_matrix || p.elements)
     return Status::fail("SetMatrixTranspose: '" + p.name + "' is not a matrix");
-  return store(h, matrix_part(m, p.type.rows, p.type.cols, true), true);
+  return store(h, matrix_part(m, p.type.rows, p.type.cols, true));
 }
 
 Status Effect::set_float_array(Handle p, const float* v, size_t count) {
-  return store(p, std::vector<double>(v, v + count), true);
+  return store(p, std::vector<double>(v, v + count));
 }
 Status Effect::set_int_array(Handle p, const int* v, size_t count) {
-  return store(p, std::vector<double>(v, v + count), true);
+  return store(p, std::vector<double>(v, v + count));
 }
 Status Effect::set_bool_array(Handle p, const bool* v, size_t count) {
   std::vector<double> d;
   for (size_t i = 0; i < count; ++i) d.push_back(v[i] ? 1.0 : 0.0);
-  return store(p, d, true);
+  return store(p, d);
 }
 
 Status Effect::set_value(Handle h, const void* data, size_t bytes) {

@@ -104,8 +104,8 @@ std::string Texture::upload(const Image& image, uint32_t level, uint32_t face) {
     // A 3D image arrives as its slices stacked vertically: height * depth rows.
     uint32_t d = std::max(1u, depth_ >> level);
     (void)face;
-    gl_.TexImage3D(t, GLint(level), GLint(fi.internal_format), GLsizei(w), GLsizei(h / 1),
-                   GLsizei(d), 0, fi.format, GL_FLOAT, conv.data.data());
+    gl_.TexImage3D(t, GLint(level), GLint(fi.internal_format), GLsizei(w), GLsizei(h), GLsizei(d),
+                   0, fi.format, GL_FLOAT, conv.data.data());
     gl_.BindTexture(t, 0);
     std::string err = take_gl_errors(gl_);
     return err.empty() ? "" : "texture upload failed: " + err;

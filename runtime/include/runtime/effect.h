@@ -160,7 +160,7 @@ class Effect {
   Handle add_param(const std::string& name, const fx::Type& type, const std::vector<uint32_t>& dims,
                    Handle parent, uint32_t offset);
   Status check_param(Handle p, bool numeric) const;
-  Status store(Handle p, const std::vector<double>& v, bool pad);
+  Status store(Handle p, const std::vector<double>& v);
   std::vector<double> load(Handle p) const;
   std::optional<double> current_value(const std::string& name) const;
   Status link_pass(size_t index);
