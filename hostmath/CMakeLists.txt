@@ -1,4 +1,17 @@
-# hostmath: D3DX-compatible math and (planned) camera geometry on Eigen. No GL.
-add_library(hostmath src/d3dx.cpp)
+# hostmath: D3DX-compatible math and the two-view camera geometry on Eigen. No GL.
+add_library(hostmath
+  src/d3dx.cpp
+  src/camera.cpp
+  src/distortion.cpp
+  src/epipolar.cpp
+  src/rectify.cpp
+  src/grey_image.cpp
+  src/chessboard.cpp
+  src/calibration.cpp
+  src/calibration_io.cpp
+  src/matching.cpp
+  src/corner_file.cpp
+  src/atomic_file.cpp)
 target_include_directories(hostmath PUBLIC include)
-target_link_libraries(hostmath PUBLIC Eigen3::Eigen PRIVATE fx9_warnings)
+find_package(tinyxml2 CONFIG REQUIRED)
+target_link_libraries(hostmath PUBLIC Eigen3::Eigen PRIVATE fx9_warnings tinyxml2::tinyxml2)

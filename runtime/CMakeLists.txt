@@ -5,6 +5,12 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 
+# Image files need no GL: a target of their own, so hostmath's tests and tools read images
+# without a GL context.
+add_library(fx9_image src/image.cpp)
+target_include_directories(fx9_image PUBLIC include)
+target_link_libraries(fx9_image PRIVATE fx9_warnings PNG::PNG JPEG::JPEG)
+
 add_library(runtime
   src/gl.cpp
   src/device.cpp
@@ -13,9 +19,8 @@ add_library(runtime
   src/d3d9_decode.cpp
   src/texture.cpp
   src/renderer.cpp
-  src/image.cpp
   src/effect.cpp)
 target_include_directories(runtime PUBLIC include PRIVATE src)
 target_link_libraries(runtime
-  PUBLIC fx
-  PRIVATE fx9_warnings PkgConfig::OSMESA PkgConfig::EGL PNG::PNG JPEG::JPEG)
+  PUBLIC fx fx9_image
+  PRIVATE fx9_warnings PkgConfig::OSMESA PkgConfig::EGL)

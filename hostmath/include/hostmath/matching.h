@@ -1,0 +1,37 @@
+// Corner matching as in the thesis's section 5.4: a window around each corner of image 1 is
+// compared by normalized cross-correlation with the windows around candidate corners of image 2;
+// a pair is accepted only when each is the other's best match (the two-way check) and the
+// correlation is high enough.
+#pragma once
+
+#include <vector>
+
+#include "hostmath/camera.h"
+#include "hostmath/grey_image.h"
+
+namespace hostmath {
+
+struct MatchOptions {
+  int half_window = 7;         // windows of (2 h + 1)^2 pixels
+  double min_correlation = 0.8;
+  // Search region of a corner's partner, relative to its position: x2 - x1 in
+  // [min_dx, max_dx], |y2 - y1| <= max_dy (a rectified pair: max_dy of a few pixels).
+  double min_dx = -1e9, max_dx = 1e9, max_dy = 1e9;
+};
+
+struct CornerMatch {
+  int first = 0, second = 0;  // indices into the two corner lists
+  double correlation = 0;
+};
+
+// Windows that leave the image or have no contrast never match.
+std::vector<CornerMatch> match_corners_ncc(const GreyImage& image1, const std::vector<Vec2>& corners1,
+                                           const GreyImage& image2, const std::vector<Vec2>& corners2,
+                                           const MatchOptions& options = {});
+
+// NCC in [-1, 1] of the windows around p1 and p2 (bilinear samples); -2 when a window leaves
+// the image or is flat.
+double window_correlation(const GreyImage& image1, const Vec2& p1, const GreyImage& image2,
+                          const Vec2& p2, int half_window);
+
+}  // namespace hostmath
