@@ -45,6 +45,28 @@ target_link_libraries(runtime_tests PRIVATE runtime fx9_render_support fx9_test_
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime
   ENVIRONMENT "LP_NUM_THREADS=2;FX9_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
 
-add_executable(hostmath_tests hostmath/d3dx_test.cpp)
-target_link_libraries(hostmath_tests PRIVATE hostmath fx9_warnings GTest::gtest_main)
+# hostmath without GL: synthetic scenes and the real chessboard pairs (images read through the
+# GL-free fx9_image). OpenCV, where installed, is a test-only oracle.
+add_library(fx9_stereo_data STATIC support/stereo_data.cpp)
+target_include_directories(fx9_stereo_data PUBLIC support)
+target_compile_definitions(fx9_stereo_data PUBLIC FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fx9_stereo_data PUBLIC hostmath GTest::gtest PRIVATE fx9_image fx9_warnings)
+
+add_executable(hostmath_tests
+  hostmath/d3dx_test.cpp
+  hostmath/camera_test.cpp
+  hostmath/epipolar_test.cpp
+  hostmath/chessboard_test.cpp
+  hostmath/stereo_data_test.cpp
+  hostmath/calibration_io_test.cpp)
+target_link_libraries(hostmath_tests PRIVATE hostmath fx9_stereo_data fx9_warnings GTest::gtest_main)
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs calib3d)
+if(OpenCV_FOUND)
+  target_sources(hostmath_tests PRIVATE hostmath/opencv_oracle_test.cpp)
+  target_include_directories(hostmath_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(hostmath_tests PRIVATE ${OpenCV_LIBS})
+  message(STATUS "fx9: OpenCV ${OpenCV_VERSION} found: hostmath tests compare against it")
+else()
+  message(STATUS "fx9: OpenCV not found: hostmath's OpenCV comparisons are not built")
+endif()
 gtest_discover_tests(hostmath_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hostmath)

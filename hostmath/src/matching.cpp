@@ -1,5 +1,6 @@
 #include "hostmath/matching.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hostmath {
@@ -45,6 +46,53 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
 double window_correlation(const GreyImage& image1, const Vec2& p1, const GreyImage& image2,
                           const Vec2& p2, int half_window) {
   return dot(normalized_window(image1, p1, half_window), normalized_window(image2, p2, half_window));
+}
+
+std::vector<Vec2> detect_corners(const GreyImage& image, int max_corners, double min_distance,
+                                 double sigma, int border) {
+  const int w = image.width, h = image.height;
+  GreyImage xx(w, h), yy(w, h), xy(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float gx = (image.clamped(x + 1, y) - image.clamped(x - 1, y)) / 2;
+      float gy = (image.clamped(x, y + 1) - image.clamped(x, y - 1)) / 2;
+      xx.at(x, y) = gx * gx, yy.at(x, y) = gy * gy, xy.at(x, y) = gx * gy;
+    }
+  xx = gaussian_blur(xx, sigma), yy = gaussian_blur(yy, sigma), xy = gaussian_blur(xy, sigma);
+  struct Scored {
+    float score;
+    int x, y;
+  };
+  std::vector<Scored> peaks;
+  GreyImage response(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float a = xx.at(x, y), b = xy.at(x, y), c = yy.at(x, y);
+      response.at(x, y) = (a + c) / 2 - std::sqrt((a - c) * (a - c) / 4 + b * b);
+    }
+  for (int y = border; y < h - border; ++y)
+    for (int x = border; x < w - border; ++x) {
+      float v = response.at(x, y);
+      bool is_max = v > 0;
+      for (int dy = -1; dy <= 1 && is_max; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if ((dx || dy) && response.at(x + dx, y + dy) >= v) is_max = false;
+      if (is_max) peaks.push_back({v, x, y});
+    }
+  std::sort(peaks.begin(), peaks.end(), [](const Scored& a, const Scored& b) { return a.score > b.score; });
+  std::vector<Vec2> out;
+  for (const Scored& p : peaks) {
+    if (int(out.size()) >= max_corners) break;
+    Vec2 q(p.x, p.y);
+    bool far_enough = true;
+    for (const Vec2& o : out)
+      if ((o - q).norm() < min_distance) {
+        far_enough = false;
+        break;
+      }
+    if (far_enough) out.push_back(q);
+  }
+  return out;
 }
 
 std::vector<CornerMatch> match_corners_ncc(const GreyImage& image1, const std::vector<Vec2>& corners1,

@@ -24,6 +24,12 @@ struct CornerMatch {
   double correlation = 0;
 };
 
+// Corners to match (Shi and Tomasi, "Good features to track", 1994): local maxima of the
+// structure tensor's smaller eigenvalue (gradients smoothed over `sigma`), strongest first, at
+// least `min_distance` px apart, at most `max_corners`, none within `border` px of the edge.
+std::vector<Vec2> detect_corners(const GreyImage& image, int max_corners, double min_distance,
+                                 double sigma = 1.5, int border = 8);
+
 // Windows that leave the image or have no contrast never match.
 std::vector<CornerMatch> match_corners_ncc(const GreyImage& image1, const std::vector<Vec2>& corners1,
                                            const GreyImage& image2, const std::vector<Vec2>& corners2,
