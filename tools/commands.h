@@ -24,6 +24,7 @@ void add_effect_args(CLI::App& cmd, EffectArgs& args);
 void register_translate(CLI::App& app, int& exit_code);
 void register_check(CLI::App& app, int& exit_code);
 void register_run(CLI::App& app, int& exit_code);
+void register_calibrate(CLI::App& app, int& exit_code);
 
 // Writes `data` to `path` through a temporary file and a rename, so a failed run never leaves
 // a half-written file. Returns false (with errno set) on failure.

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   fx9_tools::register_translate(app, exit_code);
   fx9_tools::register_check(app, exit_code);
   fx9_tools::register_run(app, exit_code);
+  fx9_tools::register_calibrate(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

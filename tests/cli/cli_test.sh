@@ -91,5 +91,29 @@ check "run: nothing written on failure" test ! -e "$tmp/x1.png" -a ! -e "$tmp/x2
 check "run --device egl" test -s "$tmp/egl.png"
 check "osmesa and egl agree" cmp -s "$tmp/grey.png" "$tmp/egl.png"
 
+# calibrate: three real pairs (enough for a calibration), a corner file round trip, errors.
+pairs="data/left01.jpg data/right01.jpg data/left03.jpg data/right03.jpg data/left05.jpg data/right05.jpg"
+"$fx9" calibrate $pairs --check -o "$tmp/stereo.xml" --write-corners "$tmp/corners.txt" \
+  --set-args "$tmp/cam" >"$tmp/out" 2>"$tmp/err"
+check "calibrate exits 0" test $? -eq 0
+check "calibrate writes the calibration" grep -q '<M1 type_id="opencv-matrix">' "$tmp/stereo.xml"
+check "calibrate --check prints the residuals" grep -q "rectified vertical disparity: mean 0\.[0-4]" "$tmp/out"
+check "calibrate writes the effect's --set options" grep -q -- "--set rectifiedToOriginal=" "$tmp/cam1.args"
+"$fx9" calibrate --corners "$tmp/corners.txt" --check --calibration "$tmp/stereo.xml" >"$tmp/out2" 2>&1
+check "calibrate --check on a file" grep -q "epipolar distance: mean 0\.[0-4]" "$tmp/out2"
+"$fx9" run effects/rectify.fx -t aLive_UndistortRectify --tex inputImage=data/left01.jpg \
+  $(cat "$tmp/cam1.args") -o "$tmp/rectified.png" 2>"$tmp/err"
+check "run takes the calibration's --set options" test -s "$tmp/rectified.png"
+"$fx9" run effects/grey.fx --tex inputImage=data/aloeL.jpg --size 640x480 -o "$tmp/noboard.png" 2>/dev/null
+"$fx9" calibrate data/left01.jpg data/right01.jpg "$tmp/noboard.png" data/right02.jpg -o "$tmp/c1.xml" >"$tmp/out" 2>"$tmp/err"
+check "calibrate: too few views exits 1" test $? -eq 1
+check "calibrate: unusable views are reported" grep -q "view noboard.png + right02.jpg: skipped (noboard.png: no 9x6 chessboard" "$tmp/out"
+printf 'fx9-corners 1\nboard 9 6 25\nimage-size 640 480\nview a b\n1 2 3\n' >"$tmp/bad.txt"
+"$fx9" calibrate --corners "$tmp/bad.txt" -o "$tmp/c2.xml" 2>"$tmp/err"
+check "calibrate: a bad corner file is a located error" grep -q "bad.txt:5: error: expected four numbers" "$tmp/err"
+"$fx9" calibrate data/left01.jpg -o "$tmp/c3.xml" 2>"$tmp/err"
+check "calibrate: odd image count is an error" grep -q "images come in pairs" "$tmp/err"
+check "calibrate: nothing written on failure" test ! -e "$tmp/c1.xml" -a ! -e "$tmp/c2.xml" -a ! -e "$tmp/c3.xml"
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0
