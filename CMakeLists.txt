@@ -51,6 +51,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Eigen3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
+add_subdirectory(base)
 add_subdirectory(fx)
 add_subdirectory(hostmath)
 add_subdirectory(runtime)

@@ -10,8 +10,7 @@ add_library(hostmath
   src/calibration.cpp
   src/calibration_io.cpp
   src/matching.cpp
-  src/corner_file.cpp
-  src/atomic_file.cpp)
+  src/corner_file.cpp)
 target_include_directories(hostmath PUBLIC include)
 find_package(tinyxml2 CONFIG REQUIRED)
-target_link_libraries(hostmath PUBLIC Eigen3::Eigen PRIVATE fx9_warnings tinyxml2::tinyxml2)
+target_link_libraries(hostmath PUBLIC Eigen3::Eigen PRIVATE fx9_warnings fx9_base tinyxml2::tinyxml2)

@@ -1,3 +1,3 @@
 add_executable(fx9 main.cpp translate_command.cpp run_command.cpp calibrate_command.cpp)
 target_include_directories(fx9 PRIVATE .)
-target_link_libraries(fx9 PRIVATE fx runtime hostmath CLI11::CLI11 fx9_warnings)
+target_link_libraries(fx9 PRIVATE fx runtime hostmath fx9_base CLI11::CLI11 fx9_warnings)

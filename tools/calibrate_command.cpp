@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "fx9/atomic_file.h"
 #include "hostmath/calibration_io.h"
 #include "hostmath/corner_file.h"
 #include "hostmath/epipolar.h"
@@ -183,7 +184,7 @@ int run_calibrate(const CalibrateArgs& a) {
       std::string text = effect_set_args(k == 1 ? rect.rectified_to_original1() : rect.rectified_to_original2(),
                                          cam.K, cam.distortion, cam.size);
       std::string path = a.set_args + std::to_string(k) + ".args";
-      if (!write_file_atomically(path, text)) return fail(path + ": cannot write the file");
+      if (!fx9::write_file_atomically(path, text)) return fail(path + ": cannot write the file");
     }
   }
   return 0;

@@ -26,8 +26,4 @@ void register_check(CLI::App& app, int& exit_code);
 void register_run(CLI::App& app, int& exit_code);
 void register_calibrate(CLI::App& app, int& exit_code);
 
-// Writes `data` to `path` through a temporary file and a rename, so a failed run never leaves
-// a half-written file. Returns false (with errno set) on failure.
-bool write_file_atomically(const std::string& path, const std::string& data);
-
 }  // namespace fx9_tools

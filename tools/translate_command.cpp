@@ -1,10 +1,6 @@
 // fx9 translate: prints (or writes) each pass's GLSL and reflection.
 // fx9 check: validates every technique; exits 1 with located errors.
-#include <unistd.h>
-
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -12,27 +8,9 @@
 
 #include "commands.h"
 #include "fx/effect_compiler.h"
+#include "fx9/atomic_file.h"
 
 namespace fx9_tools {
-
-bool write_file_atomically(const std::string& path, const std::string& data) {
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    out.write(data.data(), std::streamsize(data.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
-}
 
 namespace {
 
@@ -120,7 +98,7 @@ int run_translate(const TranslateArgs& a) {
     files.push_back({stem + ".json", doc.dump(2) + "\n"});
     for (const auto& [name, data] : files) {
       std::string path = (std::filesystem::path(a.out_dir) / name).string();
-      if (!write_file_atomically(path, data)) {
+      if (!fx9::write_file_atomically(path, data)) {
         std::cerr << "fx9: error: cannot write '" << path << "'\n";
         return 2;
       }

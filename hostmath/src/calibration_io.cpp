@@ -1,14 +1,13 @@
 #include "hostmath/calibration_io.h"
 
 #include <tinyxml2.h>
-#include <cerrno>
+
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <iomanip>
 #include <sstream>
 
-#include "atomic_file.h"
+#include "fx9/atomic_file.h"
 #include "hostmath/epipolar.h"
 
 namespace hostmath {
@@ -103,7 +102,8 @@ std::string write_opencv_storage(const std::string& path,
     }
   }
   s << "</opencv_storage>\n";
-  return detail::write_file_atomically(path, s.str());
+  if (!fx9::write_file_atomically(path, s.str())) return path + ": error: cannot write the file";
+  return "";
 }
 
 namespace {

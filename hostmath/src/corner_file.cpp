@@ -5,7 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "atomic_file.h"
+#include "fx9/atomic_file.h"
 
 namespace hostmath {
 
@@ -107,7 +107,9 @@ std::string format_corner_file(const CornerFile& c) {
 }
 
 std::string write_corner_file(const std::string& path, const CornerFile& corners) {
-  return detail::write_file_atomically(path, format_corner_file(corners));
+  if (!fx9::write_file_atomically(path, format_corner_file(corners)))
+    return path + ": error: cannot write the file";
+  return "";
 }
 
 }  // namespace hostmath

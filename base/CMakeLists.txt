@@ -1,0 +1,4 @@
+# base: the few helpers every layer above needs and no library provides. No GL, no Eigen.
+add_library(fx9_base src/atomic_file.cpp)
+target_include_directories(fx9_base PUBLIC include)
+target_link_libraries(fx9_base PRIVATE fx9_warnings)
