@@ -10,6 +10,7 @@
 #include <unsupported/Eigen/NumericalDiff>
 
 #include "hostmath/epipolar.h"
+#include "point_normalization.h"
 
 namespace hostmath {
 
@@ -22,19 +23,8 @@ Vec2 project_point(const Mat3& K, const Distortion& d, const Pose& pose, const V
 Result<Mat3> homography_dlt(const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
   if (from.size() != to.size() || from.size() < 4)
     return Error{"a homography needs at least 4 point pairs"};
-  auto normalizer = [](const std::vector<Vec2>& p) {
-    Vec2 c = Vec2::Zero();
-    for (const Vec2& q : p) c += q;
-    c /= double(p.size());
-    double d = 0;
-    for (const Vec2& q : p) d += (q - c).norm();
-    d /= double(p.size());
-    double s = d > 0 ? std::sqrt(2.0) / d : 1.0;
-    Mat3 T;
-    T << s, 0, -s * c.x(), 0, s, -s * c.y(), 0, 0, 1;
-    return T;
-  };
-  Mat3 Ta = normalizer(from), Tb = normalizer(to);
+  Mat3 Ta = detail::normalizing_similarity(detail::point_spread(from));
+  Mat3 Tb = detail::normalizing_similarity(detail::point_spread(to));
   Eigen::MatrixXd A(2 * from.size(), 9);
   for (size_t i = 0; i < from.size(); ++i) {
     Vec3 a = Ta * from[i].homogeneous(), b = Tb * to[i].homogeneous();

@@ -9,6 +9,8 @@
 #include <random>
 #include <string>
 
+#include "point_normalization.h"
+
 namespace hostmath {
 
 Mat3 cross_matrix(const Vec3& v) {
@@ -31,27 +33,15 @@ Mat3 unit_norm(Mat3 F) {
 // Hartley's normalization: centroid to the origin, mean distance sqrt(2). Fails when the points
 // coincide or lie on one line (then no 2D similarity spreads them and F is not determined).
 Result<Mat3> normalizing_transform(const std::vector<Vec2>& x, const char* which) {
-  Vec2 centroid = Vec2::Zero();
-  for (const Vec2& p : x) centroid += p;
-  centroid /= double(x.size());
-  double mean_distance = 0;
-  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-  for (const Vec2& p : x) {
-    mean_distance += (p - centroid).norm();
-    scatter += (p - centroid) * (p - centroid).transpose();
-  }
-  mean_distance /= double(x.size());
-  if (!std::isfinite(mean_distance))
+  detail::PointSpread s = detail::point_spread(x);
+  if (!std::isfinite(s.mean_distance))
     return Error{std::string("the points in ") + which + " are not finite"};
-  if (mean_distance <= 1e-9 * std::max(1.0, centroid.norm()))
+  if (s.mean_distance <= 1e-9 * std::max(1.0, s.centroid.norm()))
     return Error{std::string("the points in ") + which + " coincide"};
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(scatter / double(x.size()));
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(s.covariance);
   if (eig.eigenvalues()(0) <= 1e-10 * eig.eigenvalues()(1))
     return Error{std::string("the points in ") + which + " are collinear"};
-  double s = std::sqrt(2.0) / mean_distance;
-  Mat3 T;
-  T << s, 0, -s * centroid.x(), 0, s, -s * centroid.y(), 0, 0, 1;
-  return T;
+  return detail::normalizing_similarity(s);
 }
 
 }  // namespace
