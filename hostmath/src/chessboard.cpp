@@ -59,7 +59,11 @@ bool looks_like_x_junction(const GreyImage& b, const Vec2& p, double radius) {
   return norm > 0 && same / norm > 0.3;
 }
 
-std::vector<Candidate> find_candidates(const GreyImage& image, double scale) {
+// The image lightly smoothed (sigma 1 px): what subpixel refinement and the square colour test
+// read, the same at every detection scale.
+GreyImage fine_smoothing(const GreyImage& image) { return gaussian_blur(image, 1.0); }
+
+std::vector<Candidate> find_candidates(const GreyImage& image, const GreyImage& fine, double scale) {
   GreyImage b = gaussian_blur(image, scale);
   GreyImage r = saddle_response(b);
   float peak = *std::max_element(r.pixels.begin(), r.pixels.end());
@@ -69,7 +73,6 @@ std::vector<Candidate> find_candidates(const GreyImage& image, double scale) {
   const double ring = std::max(4.0, 3.0 * scale);
   const int margin = int(std::ceil(ring)) + 1;
   const float threshold = 0.01f * peak;
-  GreyImage fine = gaussian_blur(image, 1.0);
   for (int y = margin; y < image.height - margin; ++y)
     for (int x = margin; x < image.width - margin; ++x) {
       float v = r.at(x, y);
@@ -196,7 +199,7 @@ double square_brightness(const GreyImage& b, const std::vector<Vec2>& g, int col
   return b.bilinear(centre.x(), centre.y());
 }
 
-GridAttempt assemble_board(const GreyImage& image, const std::vector<Candidate>& candidates,
+GridAttempt assemble_board(const GreyImage& fine, const std::vector<Candidate>& candidates,
                            BoardSize board) {
   GridAttempt attempt;
   const int wanted = board.columns * board.rows;
@@ -243,10 +246,9 @@ GridAttempt assemble_board(const GreyImage& image, const std::vector<Candidate>&
           std::swap(g[size_t(r * board.columns + col)],
                     g[size_t((board.rows - 1 - r) * board.columns + col)]);
     // Corner 0's diagonal square dark; the 180-degree turn keeps handedness.
-    GreyImage smooth = gaussian_blur(image, 1.0);
     if (board.columns > 2 &&
-        square_brightness(smooth, g, board.columns, 0, 0) >
-            square_brightness(smooth, g, board.columns, 1, 0))
+        square_brightness(fine, g, board.columns, 0, 0) >
+            square_brightness(fine, g, board.columns, 1, 0))
       std::reverse(g.begin(), g.end());
     attempt.corners = std::move(g);
     return attempt;
@@ -284,7 +286,8 @@ Vec2 refine_corner(const GreyImage& smoothed, const Vec2& start, int half_window
 
 std::vector<Vec2> chessboard_corner_candidates(const GreyImage& image, double scale) {
   std::vector<Vec2> out;
-  for (const Candidate& c : find_candidates(image, scale)) out.push_back(c.position);
+  for (const Candidate& c : find_candidates(image, fine_smoothing(image), scale))
+    out.push_back(c.position);
   return out;
 }
 
@@ -296,12 +299,13 @@ Result<std::vector<Vec2>> find_chessboard_corners(const GreyImage& image, BoardS
       image.pixels.size() != size_t(image.width) * size_t(image.height))
     return Error{"image too small (or its size does not match its pixels)"};
   const int wanted = board.columns * board.rows;
+  const GreyImage fine = fine_smoothing(image);
   int most_candidates = 0, best_grid = 0;
   for (double scale : options.scales) {
-    std::vector<Candidate> candidates = find_candidates(image, scale);
+    std::vector<Candidate> candidates = find_candidates(image, fine, scale);
     most_candidates = std::max(most_candidates, int(candidates.size()));
     if (int(candidates.size()) < wanted) continue;
-    GridAttempt attempt = assemble_board(image, candidates, board);
+    GridAttempt attempt = assemble_board(fine, candidates, board);
     best_grid = std::max(best_grid, attempt.best_found);
     if (!attempt.corners.empty()) return attempt.corners;
   }
