@@ -88,6 +88,11 @@ void pack_pose(Eigen::VectorXd& x, Eigen::Index at, const Pose& p) {
   x.segment<3>(at + 3) = p.t;
 }
 
+// The second camera's board pose from the first's and the rig: X2 = R (R1 X + t1) + T.
+Pose second_camera_pose(const Pose& rig, const Pose& first) {
+  return {rig.R * first.R, rig.R * first.t + rig.t};
+}
+
 void add_residuals(const Mat3& K, const Distortion& d, const Pose& pose,
                    const std::vector<Vec3>& object, const std::vector<Vec2>& pixels,
                    Eigen::VectorXd& r, Eigen::Index& at) {
@@ -267,9 +272,8 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<Vec3>& object,
     Eigen::Index at = 0;
     for (size_t v = 0; v < nv; ++v) {
       Pose p1 = unpack_pose(p, 6 + 6 * Eigen::Index(v));
-      Pose p2{rel.R * p1.R, rel.R * p1.t + rel.t};
       add_residuals(c1->K, c1->distortion, p1, object, views1[v], out, at);
-      add_residuals(c2->K, c2->distortion, p2, object, views2[v], out, at);
+      add_residuals(c2->K, c2->distortion, second_camera_pose(rel, p1), object, views2[v], out, at);
     }
   };
   if (!minimize(r, x)) return Error{"stereo calibration diverged"};
@@ -277,17 +281,15 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<Vec3>& object,
   out.first = *c1;
   out.second = *c2;
   out.relative = unpack_pose(x, 0);
-  double sum = 0;
   for (size_t v = 0; v < nv; ++v) {
-    Pose p1 = unpack_pose(x, 6 + 6 * Eigen::Index(v));
-    out.first.views[v] = p1;
-    out.second.views[v] = {out.relative.R * p1.R, out.relative.R * p1.t + out.relative.t};
+    out.first.views[v] = unpack_pose(x, 6 + 6 * Eigen::Index(v));
+    out.second.views[v] = second_camera_pose(out.relative, out.first.views[v]);
   }
+  // Both cameras see every corner, so the joint RMS is the quadratic mean of the two.
   double r1 = reprojection_rms(out.first, object, views1), r2 = reprojection_rms(out.second, object, views2);
-  sum = r1 * r1 + r2 * r2;
-  out.rms = std::sqrt(sum / 2);
+  out.rms = std::sqrt((r1 * r1 + r2 * r2) / 2);
   if (out.relative.t.norm() <= 0) return Error{"the two cameras have the same centre"};
-  out.E = cross_matrix(out.relative.t) * out.relative.R;
+  out.E = essential_from_pose(out.relative);
   auto F = fundamental_from_essential(out.E, c1->K, c2->K);
   if (!F) return Error{F.error()};
   out.F = *F;

@@ -202,7 +202,7 @@ Result<StereoCalibrationFile> read_stereo_calibration(const std::string& path) {
     return Error{path + ": error: needs image_width and image_height"};
   s.relative = {*R, Vec3(T->data()[0], T->data()[1], T->data()[2])};
   if (s.relative.t.norm() == 0) return Error{path + ": error: 'T' is zero (no baseline)"};
-  s.E = cross_matrix(s.relative.t) * s.relative.R;
+  s.E = essential_from_pose(s.relative);
   s.F = *fundamental_from_essential(s.E, s.first.K, s.second.K);
   if (auto* r = find_any(*e, {"rms_first"})) s.first.rms = (*r)(0, 0);
   if (auto* r = find_any(*e, {"rms_second"})) s.second.rms = (*r)(0, 0);

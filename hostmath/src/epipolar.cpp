@@ -238,6 +238,8 @@ Result<Mat3> essential_from_fundamental(const Mat3& F, const Mat3& K1, const Mat
   return unit_norm(K2.transpose() * F * K1);
 }
 
+Mat3 essential_from_pose(const Pose& pose) { return cross_matrix(pose.t) * pose.R; }
+
 Result<Mat3> fundamental_from_essential(const Mat3& E, const Mat3& K1, const Mat3& K2) {
   auto i1 = inverse_intrinsics(K1), i2 = inverse_intrinsics(K2);
   if (!i1 || !i2) return Error{!i1 ? i1.error() : i2.error()};

@@ -72,14 +72,9 @@ TEST(OpenCVOracle, CalibrateCameraGivesTheSameIntrinsics) {
 }
 
 TEST(OpenCVOracle, EightPointAndEssentialDecompositionAgree) {
-  const auto& c = detected_stereo_corners();
   const auto& s = stereo_calibration();
   std::vector<Vec2> a, b;
-  for (size_t v = 0; v < c.left.size(); ++v)
-    for (size_t i = 0; i < 54; ++i) {
-      a.push_back(*undistort_pixel(s.first.K, s.first.distortion, c.left[v][i]));
-      b.push_back(*undistort_pixel(s.second.K, s.second.distortion, c.right[v][i]));
-    }
+  fx9test::undistorted_correspondences(a, b);
   std::vector<cv::Point2d> ca, cb;
   for (size_t i = 0; i < a.size(); ++i) ca.emplace_back(a[i].x(), a[i].y()), cb.emplace_back(b[i].x(), b[i].y());
   cv::Mat Fcv = cv::findFundamentalMat(ca, cb, cv::FM_8POINT);

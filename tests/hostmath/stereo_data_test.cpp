@@ -16,16 +16,7 @@ using namespace hostmath;
 using fx9test::detected_stereo_corners;
 using fx9test::stereo_calibration;
 
-// All correspondences of all views, undistorted to ideal pixels of each camera.
-void undistorted_correspondences(std::vector<Vec2>& a, std::vector<Vec2>& b) {
-  const auto& c = detected_stereo_corners();
-  const auto& s = stereo_calibration();
-  for (size_t v = 0; v < c.left.size(); ++v)
-    for (size_t i = 0; i < c.left[v].size(); ++i) {
-      a.push_back(*undistort_pixel(s.first.K, s.first.distortion, c.left[v][i]));
-      b.push_back(*undistort_pixel(s.second.K, s.second.distortion, c.right[v][i]));
-    }
-}
+using fx9test::undistorted_correspondences;
 
 TEST(StereoData, EveryBoardIsFoundInBothCameras) {
   const auto& c = detected_stereo_corners();

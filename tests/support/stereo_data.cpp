@@ -48,4 +48,16 @@ const hostmath::StereoCalibration& stereo_calibration() {
   return calibration;
 }
 
+void undistorted_correspondences(std::vector<hostmath::Vec2>& first, std::vector<hostmath::Vec2>& second) {
+  const StereoCorners& c = detected_stereo_corners();
+  const hostmath::StereoCalibration& s = stereo_calibration();
+  for (size_t v = 0; v < c.left.size(); ++v)
+    for (size_t i = 0; i < c.left[v].size(); ++i) {
+      auto a = hostmath::undistort_pixel(s.first.K, s.first.distortion, c.left[v][i]);
+      auto b = hostmath::undistort_pixel(s.second.K, s.second.distortion, c.right[v][i]);
+      EXPECT_TRUE(a.ok() && b.ok()) << "view " << v << " corner " << i;
+      if (a && b) first.push_back(*a), second.push_back(*b);
+    }
+}
+
 }  // namespace fx9test

@@ -24,5 +24,8 @@ struct StereoCorners {
 };
 const StereoCorners& detected_stereo_corners();
 const hostmath::StereoCalibration& stereo_calibration();
+// Every corner of every view as a correspondence, undistorted to ideal pixels of each camera
+// with stereo_calibration()'s lens models.
+void undistorted_correspondences(std::vector<hostmath::Vec2>& first, std::vector<hostmath::Vec2>& second);
 
 }  // namespace fx9test

@@ -66,6 +66,8 @@ Result<FocalLengths> bougnoux_focal_lengths(const Mat3& F, const Vec2& principal
 
 // E = K2^T F K1, scaled to unit Frobenius norm. Fails on a singular K.
 Result<Mat3> essential_from_fundamental(const Mat3& F, const Mat3& K1, const Mat3& K2);
+// E = [t]x R of the motion from camera 1 to camera 2 (X2 = R X1 + t), unscaled.
+Mat3 essential_from_pose(const Pose& pose);
 // F = K2^-T E K1^-1, unit norm.
 Result<Mat3> fundamental_from_essential(const Mat3& E, const Mat3& K1, const Mat3& K2);
 // F of two projection matrices: F = [e2]x P2 P1^+.
