@@ -13,6 +13,7 @@ add_library(fx
   src/compiler_process.cpp
   src/glsl_backend.cpp
   src/translator.cpp
+  src/d3d10_objects.cpp
   src/effect_compiler.cpp)
 target_include_directories(fx PUBLIC include PRIVATE src)
 # glslang's headers declare the HLSL entry points only with ENABLE_HLSL.

@@ -1,3 +1,4 @@
+#include <cctype>
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -105,35 +106,46 @@ std::optional<Type> builtin_type(const std::string& name) {
       return t;
     }
   }
+  // HLSL's template-less spellings: matrix is float4x4, vector is float4.
+  if (name == "matrix") {
+    t.base = BaseType::Float;
+    t.is_matrix = true;
+    t.rows = t.cols = 4;
+    return t;
+  }
+  if (name == "vector") {
+    t.base = BaseType::Float;
+    t.cols = 4;
+    return t;
+  }
+  // Effect object types: fxc takes them in any case (teXture, Sampler, PIXELSHADER).
   static const std::map<std::string, std::pair<BaseType, TextureDim>> kObjects = {
       {"texture", {BaseType::Texture, TextureDim::Any}},
-      {"Texture", {BaseType::Texture, TextureDim::Any}},
-      {"texture1D", {BaseType::Texture, TextureDim::Tex1D}},
-      {"Texture1D", {BaseType::Texture, TextureDim::Tex1D}},
-      {"texture2D", {BaseType::Texture, TextureDim::Tex2D}},
-      {"Texture2D", {BaseType::Texture, TextureDim::Tex2D}},
-      {"texture3D", {BaseType::Texture, TextureDim::Tex3D}},
-      {"Texture3D", {BaseType::Texture, TextureDim::Tex3D}},
-      {"textureCUBE", {BaseType::Texture, TextureDim::Cube}},
-      {"textureCube", {BaseType::Texture, TextureDim::Cube}},
-      {"TextureCube", {BaseType::Texture, TextureDim::Cube}},
+      {"texture1d", {BaseType::Texture, TextureDim::Tex1D}},
+      {"texture2d", {BaseType::Texture, TextureDim::Tex2D}},
+      {"texture3d", {BaseType::Texture, TextureDim::Tex3D}},
+      {"texturecube", {BaseType::Texture, TextureDim::Cube}},
+      {"texture1darray", {BaseType::Texture, TextureDim::Tex2D}},
+      {"texture2darray", {BaseType::Texture, TextureDim::Tex3D}},
       {"sampler", {BaseType::Sampler, TextureDim::Any}},
-      {"sampler1D", {BaseType::Sampler, TextureDim::Tex1D}},
-      {"sampler2D", {BaseType::Sampler, TextureDim::Tex2D}},
-      {"sampler3D", {BaseType::Sampler, TextureDim::Tex3D}},
-      {"samplerCUBE", {BaseType::Sampler, TextureDim::Cube}},
-      {"samplerCube", {BaseType::Sampler, TextureDim::Cube}},
-      {"SamplerState", {BaseType::Sampler, TextureDim::Any}},
+      {"sampler1d", {BaseType::Sampler, TextureDim::Tex1D}},
+      {"sampler2d", {BaseType::Sampler, TextureDim::Tex2D}},
+      {"sampler3d", {BaseType::Sampler, TextureDim::Tex3D}},
+      {"samplercube", {BaseType::Sampler, TextureDim::Cube}},
+      {"samplerstate", {BaseType::Sampler, TextureDim::Any}},
       {"sampler_state", {BaseType::Sampler, TextureDim::Any}},
-      {"SamplerComparisonState", {BaseType::Sampler, TextureDim::Any}},
+      {"samplercomparisonstate", {BaseType::Sampler, TextureDim::Any}},
       {"string", {BaseType::String, TextureDim::None}},
-      {"void", {BaseType::Void, TextureDim::None}},
-      {"VertexShader", {BaseType::VertexShader, TextureDim::None}},
       {"vertexshader", {BaseType::VertexShader, TextureDim::None}},
-      {"PixelShader", {BaseType::PixelShader, TextureDim::None}},
       {"pixelshader", {BaseType::PixelShader, TextureDim::None}},
   };
-  auto it = kObjects.find(name);
+  if (name == "void") {
+    t.base = BaseType::Void;
+    return t;
+  }
+  std::string lower;
+  for (char c : name) lower += char(std::tolower(static_cast<unsigned char>(c)));
+  auto it = kObjects.find(lower);
   if (it == kObjects.end()) return std::nullopt;
   t.base = it->second.first;
   t.dim = it->second.second;

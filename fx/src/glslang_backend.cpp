@@ -1,3 +1,4 @@
+#include <cctype>
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
@@ -125,7 +126,12 @@ std::optional<std::vector<uint32_t>> finish_hlsl_compile(RawCompile raw, const S
   }
   if (!raw.linked) {
     map_log(raw.program_log, source, fallback, diags, false);
-    if (!diags.has_errors()) diags.error(fallback, "HLSL link failed");
+    if (!diags.has_errors()) {
+      std::string why = raw.program_log;
+      while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
+      diags.error(fallback, why.empty() ? "HLSL link failed (glslang gave no reason)"
+                                        : "HLSL link failed: " + why);
+    }
     return std::nullopt;
   }
   if (raw.build_log.find("error") != std::string::npos) {

@@ -1,5 +1,7 @@
 #include "hlsl_emitter.h"
 
+#include "d3d10_objects.h"
+
 #include <algorithm>
 #include <cctype>
 #include <map>
@@ -81,6 +83,10 @@ bool is_system_semantic(const std::string& s) {
   return s == "VPOS0" || s == "VFACE0" || s == "POSITION0" || s == "DEPTH0" || s == "PSIZE0";
 }
 
+std::string emitted_name(const std::string& function) {
+  return function == "main" ? "fx9_main" : function;
+}
+
 std::string swizzle(uint32_t n) {
   return std::string("xyzw").substr(0, n);
 }
@@ -104,6 +110,7 @@ class Emitter {
         return std::nullopt;
       }
       reachability(*fn);
+      find_object_calls();
     }
     preamble();
     body();
@@ -136,6 +143,19 @@ class Emitter {
     }
   }
 
+  // D3D10 texture-object calls in reachable code: they need the helpers and size uniforms.
+  void find_object_calls() {
+    for (const Function& f : fx_.functions) {
+      if (!reached_.count(f.name) || !f.is_definition) continue;
+      for (uint32_t i = f.tokens.begin; i < f.tokens.end; ++i)
+        if (auto call = match_object_call(fx_, i, f.tokens.end)) {
+          uses_objects_ = true;
+          if (call->method == "Load" || call->method == "GetDimensions")
+            size_uniforms_.insert(texture_size_uniform(call->texture));
+        }
+    }
+  }
+
   static void names_in(const Expr& e, std::vector<std::string>& out) {
     if (e.kind == Expr::Kind::Name || e.kind == Expr::Kind::Call) out.push_back(e.text);
     for (const auto& c : e.children) names_in(*c, out);
@@ -162,6 +182,16 @@ class Emitter {
     w_.line("float4 fx9_widen(float2 v) { return float4(v, 0, 1); }");
     w_.line("float4 fx9_widen(float3 v) { return float4(v, 1); }");
     w_.line("float4 fx9_widen(float4 v) { return v; }");
+    for (const std::string& u : size_uniforms_)
+      w_.line("float4 " + u + ";  // (width, height, depth, mip levels) of the bound texture");
+    if (uses_objects_) {
+      std::string helpers = object_call_helpers();
+      for (size_t b = 0, e; b < helpers.size(); b = e + 1) {
+        e = helpers.find('\n', b);
+        if (e == std::string::npos) e = helpers.size();
+        w_.line(helpers.substr(b, e - b));
+      }
+    }
   }
 
   std::string sampler_type(const Variable& v) {
@@ -255,9 +285,15 @@ class Emitter {
         case Item::Kind::Typedef:
           w_.tokens(fx_, fx_.raw_items[item.index]);
           break;
-        case Item::Kind::Struct:
-          w_.tokens(fx_, fx_.structs[item.index].tokens);
+        case Item::Kind::Struct: {
+          const Struct& st = fx_.structs[item.index];
+          w_.tokens(fx_, st.tokens, [&](uint32_t i, HlslWriter& w) {
+            if (!st.anonymous || i != st.tokens.begin) return false;
+            w.token_text("struct " + st.name, fx_.tokens[i].loc);
+            return true;
+          });
           break;
+        }
         case Item::Kind::Technique:
           break;
         case Item::Kind::Function: {
@@ -285,7 +321,9 @@ class Emitter {
           std::string mods;
           for (const std::string& m : v.modifiers)
             if (m == "row_major" || m == "column_major") mods += m + " ";
-          std::string type = spell_tokens(fx_, v.type_tokens);
+          // struct S { ... } v; has no type tokens of its own.
+          std::string type =
+              v.type_tokens.empty() ? v.type.name : spell_tokens(fx_, v.type_tokens);
           if (v.has_storage("const") && !v.init_tokens.empty()) {
             // Non-static const globals are compile-time values in fxc; glslang folds them.
             w_.line("static const " + mods + type + " " + v.name + dims(v.array_dims) + " = " +
@@ -330,8 +368,26 @@ class Emitter {
         skip_ = 2;
         return true;
       }
+      // A user function named main would collide with the SPIR-V entry point (glslang then
+      // writes invalid SPIR-V): it is emitted as fx9_main.
+      if (t.is_ident() && t.text == "main" && !(i > f.tokens.begin && fx_.tokens[i - 1].is("."))) {
+        w.token_text(emitted_name("main"), t.loc);
+        return true;
+      }
+      if (auto close = object_closes_.find(i); close != object_closes_.end()) {
+        w.token_text(close->second, t.loc);
+        return true;
+      }
       if (skip_ > 0) {
         --skip_;
+        return true;
+      }
+      // tex.Sample(s, uv) and the other D3D10 object calls: see d3d10_objects.h.
+      if (auto call = match_object_call(fx_, i, f.tokens.end)) {
+        ObjectCallRewrite r = rewrite_object_call(fx_, *call);
+        w.token_text(r.prefix, t.loc);
+        object_closes_[call->close] = r.close;
+        skip_ = int(call->first_kept - i) - 1;
         return true;
       }
       return false;
@@ -340,11 +396,30 @@ class Emitter {
 
   // ---- the wrapper entry point ----
 
+  // A compile argument or parameter default, converted to the parameter's type: glslang folds
+  // `{1, 2, 3, 4}` or a bare `0` passed for a float4 into wrong code.
   std::string arg_for(const Param& p, size_t& next_arg) {
     const auto& args = req_.compile->children;
-    if (next_arg < args.size()) return expr_to_hlsl(*args[next_arg++]);
-    if (p.has_default) return spell_tokens(fx_, p.default_tokens);
-    return "0";  // validate_effect has already reported the missing argument
+    std::string text;
+    bool list = false;
+    if (next_arg < args.size()) {
+      const Expr& e = *args[next_arg++];
+      list = e.kind == Expr::Kind::InitList;
+      if (list)
+        for (size_t k = 0; k < e.children.size(); ++k)
+          text += (k ? ", " : "") + expr_to_hlsl(*e.children[k]);
+      else
+        text = expr_to_hlsl(e);
+    } else if (p.has_default) {
+      TokenRange r = p.default_tokens;
+      list = r.end - r.begin >= 2 && fx_.tokens[r.begin].is("{") && fx_.tokens[r.end - 1].is("}");
+      text = spell_tokens(fx_, list ? TokenRange{r.begin + 1, r.end - 1} : r);
+    } else {
+      return "0";  // validate_effect has already reported the missing argument
+    }
+    if (!p.array_dims.empty() || !p.type.is_numeric()) return text;
+    std::string type = spell_tokens(fx_, p.type_tokens);
+    return list ? type + "(" + text + ")" : "(" + type + ")(" + text + ")";
   }
 
   void wrapper(const Function& fn) {
@@ -467,7 +542,7 @@ class Emitter {
     if (!vertex() && has_color0 && opt_.alpha_test)
       post.push_back("if (!fx9_alpha_pass(fx9_color0.a)) discard;");
 
-    std::string call = fn.name + "(";
+    std::string call = emitted_name(fn.name) + "(";
     for (size_t i = 0; i < call_args.size(); ++i) call += (i ? ", " : "") + call_args[i];
     call += ");";
     if (fn.return_type.base != BaseType::Void) {
@@ -522,6 +597,9 @@ class Emitter {
   std::set<std::string> reached_;
   std::set<std::string> samplers_;
   int skip_ = 0;
+  bool uses_objects_ = false;
+  std::set<std::string> size_uniforms_;
+  std::map<uint32_t, std::string> object_closes_;  // token index of a call's ')' -> its text
 };
 
 bool flatten(const Effect& fx, const Type& type, const std::string& path,

@@ -1,10 +1,14 @@
 // Recursive-descent parser for the effect language. HLSL bodies are not parsed here (glslang
 // does that); the parser records where they are and what they reference.
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
 
 #include "fx/ast.h"
+#include "fx/validate.h"
+#include "d3d10_objects.h"
 
 namespace fx {
 
@@ -25,9 +29,12 @@ const std::set<std::string> kParamQualifiers = {
     "precise",  "row_major", "column_major",    "point",         "line",
     "triangle", "lineadj",   "triangleadj"};
 
+// Effect keywords are case-insensitive in fxc (Technique, PASS, Sampler_State, null).
 bool is_technique_keyword(const std::string& s) {
-  return s == "technique" || s == "technique9" || s == "technique10" || s == "technique11" ||
-         s == "Technique";
+  return iequals(s, "technique") || iequals(s, "technique9") || iequals(s, "technique10");
+}
+bool is_keyword(const Token& t, const char* keyword) {
+  return t.is_ident() && iequals(t.text, keyword);
 }
 
 class Parser {
@@ -134,27 +141,50 @@ class Parser {
     }
     if (accept(";")) return;
     if (t.is_ident() && is_technique_keyword(t.text)) return technique();
-    if (t.is("struct") && peek(1).is_ident() && peek(2).is("{")) return struct_decl();
+    if (is_keyword(t, "technique11") || is_keyword(t, "fxgroup"))
+      fail(t, "'" + t.text +
+                  "' belongs to Direct3D 11 effects (fx_5_0); a Direct3D 9 effect uses 'technique'");
+    if (t.is("struct") && ((peek(1).is_ident() && peek(2).is("{")) || peek(1).is("{")))
+      return struct_decl();
     if (t.is("typedef")) return typedef_decl();
     if ((t.is("cbuffer") || t.is("tbuffer")) && peek(1).is_ident()) return cbuffer();
     if (t.is("}")) fail(t, "unexpected '}' at file scope (unbalanced braces?)");
-    if (t.is("pass")) fail(t, "'pass' outside a technique");
+    if (is_keyword(t, "pass")) fail(t, "'" + t.text + "' outside a technique");
     declaration(pos_, "");
   }
 
+  // typedef [const] type name[, name]; an alias keeps its target's kind (typedef float4 color).
   void typedef_decl() {
     size_t begin = pos_;
     next();
-    std::string last;
-    while (!at_end() && !check(";")) {
-      if (peek().is_ident()) last = peek().text;
-      if (check("{"))
-        skip_group();
-      else
-        next();
+    while (peek().is_ident() && (kStorage.count(peek().text) || kTypeModifiers.count(peek().text)))
+      next();
+    if (check("struct")) {
+      // typedef struct { ... } Name;  or  typedef struct S Name;
+      next();
+      if (peek().is_ident()) next();
+      if (check("{")) skip_group();
+      for (;;) {
+        const Token& n = expect_ident("a type name");
+        types_.insert(n.text);
+        if (!accept(",")) break;
+      }
+    } else {
+      Type target = parse_type();
+      for (;;) {
+        const Token& n = expect_ident("a type name");
+        if (!check("[")) {
+          Type alias = target;
+          alias.name = n.text;
+          aliases_[n.text] = alias;
+        } else {
+          array_dims();
+          types_.insert(n.text);
+        }
+        if (!accept(",")) break;
+      }
     }
     expect(";", "after typedef");
-    if (!last.empty()) types_.insert(last);
     fx_.raw_items.push_back({uint32_t(begin), uint32_t(pos_)});
     fx_.items.push_back({Item::Kind::Typedef, uint32_t(fx_.raw_items.size() - 1)});
   }
@@ -184,7 +214,13 @@ class Parser {
     Struct s;
     size_t begin = pos_;
     s.loc = next().loc;  // struct
-    s.name = next().text;
+    if (check("{")) {
+      // struct { ... } var;  an anonymous struct gets a name fx9 re-emits it under.
+      s.name = "fx9_anonymous_struct" + std::to_string(fx_.structs.size());
+      s.anonymous = true;
+    } else {
+      s.name = next().text;
+    }
     types_.insert(s.name);
     expect("{", "to open the struct");
     while (!at_end() && !check("}")) {
@@ -234,40 +270,18 @@ class Parser {
         continue;
       }
       auto e = expression(false);
-      long long v = 0;
-      if (!const_int(*e, v) || v <= 0 || v > 65536)
-        fail(open, "array size must be a positive integer constant");
-      dims.push_back(uint32_t(v));
+      // Literals, #defines (already expanded) and static const ints declared above.
+      // HLSL divides ints as integers: 13 / 2 is 6.
+      auto v = eval_number(fx_, *e, nullptr);
+      if (!v || !std::isfinite(*v))
+        fail(open, "array size '" + expr_to_hlsl(*e) + "' is not an integer constant");
+      *v = std::trunc(*v);
+      if (*v <= 0 || *v > 65536)
+        fail(open, "array size " + expr_to_hlsl(*e) + " is out of range (1..65536)");
+      dims.push_back(uint32_t(*v));
       expect("]", "after the array size");
     }
     return dims;
-  }
-
-  static bool const_int(const Expr& e, long long& v) {
-    if (e.kind == Expr::Kind::Int) {
-      try {
-        v = std::stoll(e.text, nullptr, 0);
-        return true;
-      } catch (...) {
-        return false;
-      }
-    }
-    if (e.kind == Expr::Kind::Binary) {
-      long long a, b;
-      if (!const_int(*e.children[0], a) || !const_int(*e.children[1], b)) return false;
-      if (e.text == "+")
-        v = a + b;
-      else if (e.text == "-")
-        v = a - b;
-      else if (e.text == "*")
-        v = a * b;
-      else if (e.text == "/" && b != 0)
-        v = a / b;
-      else
-        return false;
-      return true;
-    }
-    return false;
   }
 
   Type parse_type() {
@@ -310,6 +324,10 @@ class Parser {
       }
       return *b;
     }
+    if (auto alias = aliases_.find(t.text); alias != aliases_.end()) {
+      next();
+      return alias->second;
+    }
     if (types_.count(t.text)) {
       next();
       Type s;
@@ -324,7 +342,8 @@ class Parser {
   // struct does not hide the next (listing 2.2 of the thesis names two).
   Type parse_type_lenient() {
     const Token& t = peek();
-    if (t.is_ident() && !builtin_type(t.text) && !types_.count(t.text) && t.text != "vector" &&
+    if (t.is_ident() && !builtin_type(t.text) && !types_.count(t.text) && !aliases_.count(t.text) &&
+        t.text != "vector" &&
         t.text != "matrix" && peek(1).is_ident()) {
       diags_.error(t.loc, "unknown type '" + t.text + "'");
       next();
@@ -391,6 +410,10 @@ class Parser {
         size_t ib = pos_;
         v.initializer = initializer(v);
         v.init_tokens = {uint32_t(ib), uint32_t(pos_)};
+        // float w[] = {...}: the size is the initializer's element count (flattened for vectors).
+        if (!v.array_dims.empty() && v.array_dims[0] == 0 &&
+            v.initializer->kind == Expr::Kind::InitList)
+          v.array_dims[0] = unsized_count(v, *v.initializer);
       } else if (check("{") && (type.base == BaseType::Sampler)) {
         // D3D10: SamplerState s { Filter = ...; };
         auto e = std::make_unique<Expr>();
@@ -409,7 +432,7 @@ class Parser {
   }
 
   std::unique_ptr<Expr> initializer(const Variable& v) {
-    if (check("sampler_state")) {
+    if (is_keyword(peek(), "sampler_state")) {
       auto e = std::make_unique<Expr>();
       e->kind = Expr::Kind::SamplerState;
       e->loc = next().loc;
@@ -420,20 +443,39 @@ class Parser {
     return expression(false);
   }
 
+  // < [const|static|uniform] type name[dims] = value [, name = value]; ... >
+  static uint32_t unsized_count(const Variable& v, const Expr& list) {
+    uint32_t per_element = v.type.rows * v.type.cols;
+    for (size_t d = 1; d < v.array_dims.size(); ++d) per_element *= std::max(1u, v.array_dims[d]);
+    bool nested = !list.children.empty() && list.children[0]->kind == Expr::Kind::InitList;
+    if (nested || per_element <= 1) return uint32_t(list.children.size());
+    return uint32_t((list.children.size() + per_element - 1) / per_element);
+  }
+
   std::vector<Annotation> annotations() {
     expect("<", "to open annotations");
     std::vector<Annotation> out;
     while (!at_end() && !check(">")) {
-      Annotation a;
-      a.type = parse_type();
-      const Token& n = expect_ident("an annotation name");
-      a.name = n.text;
-      a.loc = n.loc;
-      array_dims();
-      expect("=", "after the annotation name");
-      a.value = expression(true);
+      if (accept(";")) continue;
+      while (peek().is_ident() && (kStorage.count(peek().text) || kTypeModifiers.count(peek().text)))
+        next();
+      Type type = parse_type();
+      for (;;) {
+        Annotation a;
+        a.type = type;
+        const Token& n = expect_ident("an annotation name");
+        a.name = n.text;
+        a.loc = n.loc;
+        array_dims();
+        expect("=", "after the annotation name");
+        a.value = expression(true);
+        for (const Annotation& prev : out)
+          if (prev.name == a.name)
+            fail(n, "annotation '" + a.name + "' is given twice");
+        out.push_back(std::move(a));
+        if (!accept(",")) break;
+      }
       expect(";", "after the annotation value");
-      out.push_back(std::move(a));
     }
     expect(">", "to close annotations");
     return out;
@@ -503,7 +545,7 @@ class Parser {
     if (check("<")) tech.annotations = annotations();
     expect("{", "to open the technique");
     while (!at_end() && !check("}")) {
-      if (!check("pass"))
+      if (!is_keyword(peek(), "pass"))
         fail(peek(), "expected 'pass' inside technique, found " + describe(peek()));
       Pass p;
       p.loc = next().loc;
@@ -540,9 +582,13 @@ class Parser {
       }
       expect("=", ("after state '" + s.name + "'").c_str());
       s.value_loc = peek().loc;
-      if (check("asm"))
+      if (is_keyword(peek(), "asm"))
         fail(peek(), "asm shader blocks are not supported; write the shader in HLSL");
       s.value = expression(false);
+      // PixelShader = 0; is fxc's spelling of NULL.
+      if ((iequals(s.name, "VertexShader") || iequals(s.name, "PixelShader")) &&
+          s.value->kind == Expr::Kind::Int && s.value->text == "0")
+        s.value->kind = Expr::Kind::Null;
       expect(";", ("after the value of state '" + s.name + "'").c_str());
       out.push_back(std::move(s));
     }
@@ -559,7 +605,8 @@ class Parser {
     if (n.text == "SetVertexShader" || n.text == "SetPixelShader" ||
         n.text == "SetGeometryShader") {
       s.name = n.text.substr(3);
-      if (accept("NULL")) {
+      if (is_keyword(peek(), "NULL")) {
+        next();
         s.value = std::make_unique<Expr>();
         s.value->kind = Expr::Kind::Null;
         s.value->loc = s.value_loc;
@@ -655,7 +702,9 @@ class Parser {
       return e;
     }
     // C-style cast: (float)x, (float4)0
-    if (t.is("(") && peek(1).is_ident() && peek(2).is(")") && builtin_type(peek(1).text)) {
+    // C-style cast: (float)x, (float4)0. Not (Texture) alone, which names a parameter.
+    if (t.is("(") && peek(1).is_ident() && peek(2).is(")") && is_numeric_type(peek(1).text) &&
+        starts_operand(peek(3))) {
       next();
       const Token& ty = next();
       next();
@@ -665,6 +714,17 @@ class Parser {
       return e;
     }
     return postfix(primary());
+  }
+
+  static bool is_numeric_type(const std::string& name) {
+    auto b = builtin_type(name);
+    return b && b->is_numeric();
+  }
+  static bool starts_operand(const Token& t) {
+    if (t.kind == TokenKind::Identifier || t.kind == TokenKind::IntLiteral ||
+        t.kind == TokenKind::FloatLiteral)
+      return true;
+    return t.is("(") || t.is("-") || t.is("+") || t.is("!") || t.is("~") || t.is("{");
   }
 
   std::unique_ptr<Expr> postfix(std::unique_ptr<Expr> e) {
@@ -730,7 +790,7 @@ class Parser {
       return e;
     }
     if (t.is_ident()) {
-      if (t.text == "compile") {
+      if (iequals(t.text, "compile")) {
         next();
         auto e =
             make(Expr::Kind::Compile, t, expect_ident("a shader profile after 'compile'").text);
@@ -742,7 +802,7 @@ class Parser {
         call_args(*e);
         return e;
       }
-      if (t.text == "NULL") {
+      if (iequals(t.text, "NULL")) {
         next();
         return make(Expr::Kind::Null, t, "NULL");
       }
@@ -750,7 +810,7 @@ class Parser {
         next();
         return make(Expr::Kind::Bool, t, t.text);
       }
-      if (t.text == "sampler_state") {
+      if (iequals(t.text, "sampler_state")) {
         next();
         auto e = make(Expr::Kind::SamplerState, t, "sampler_state");
         e->states = state_block("sampler_state");
@@ -785,6 +845,7 @@ class Parser {
   Diagnostics& diags_;
   size_t pos_ = 0;
   std::set<std::string> types_;
+  std::map<std::string, Type> aliases_;  // typedefs of built-in types
 };
 
 }  // namespace
@@ -799,6 +860,7 @@ std::unique_ptr<Effect> parse(std::vector<Token> tokens, Diagnostics& diags) {
     fx->tokens.push_back(end);
   }
   Parser(*fx, diags).run();
+  lower_d3d10_objects(*fx);
   return fx;
 }
 

@@ -29,6 +29,32 @@ std::pair<std::string, std::string> parse_define(const std::string& text) {
 
 namespace {
 
+// Windows resolves include paths without regard to case: finds `path` component by component,
+// matching each name case-insensitively where the exact name does not exist.
+std::optional<std::string> find_ignoring_case(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path found = path.root_path();
+  for (const fs::path& part : path.relative_path()) {
+    if (part == "." || part == ".." || fs::exists(found / part, ec)) {
+      found /= part;
+      continue;
+    }
+    bool matched = false;
+    fs::directory_iterator it(found.empty() ? fs::path(".") : found, ec);
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      std::string name = it->path().filename().string();
+      if (iequals(name, part.string())) {
+        found /= name;
+        matched = true;
+        break;
+      }
+    }
+    if (!matched) return std::nullopt;
+  }
+  return found.string();
+}
+
 using HideSet = std::shared_ptr<const std::set<std::string>>;
 
 struct PPToken {
@@ -283,6 +309,8 @@ class Preprocessor {
       return;
     }
     namespace fs = std::filesystem;
+    // fxc on Windows: backslash separators ("inc\\common.fxh", ".\\x.fxh").
+    std::replace(target.begin(), target.end(), '\\', '/');
     std::vector<std::string> candidates;
     std::string here = fs::path(sources_.file(file_id).path).parent_path().string();
     if (fs::path(target).is_absolute())
@@ -303,6 +331,27 @@ class Preprocessor {
       uint32_t id = sources_.add(path, std::move(*text));
       process_file(id, loc);
       return;
+    }
+    if (!options_.read_file) {
+      for (const std::string& path : candidates) {
+        auto real = find_ignoring_case(path);
+        if (!real) continue;
+        auto text = read_text_file(*real);
+        if (!text) continue;
+        if (std::find(include_stack_.begin(), include_stack_.end(), *real) !=
+            include_stack_.end()) {
+          diags_.error(loc, "recursive #include of '" + target + "'");
+          return;
+        }
+        diags_.warning(loc, "'" + target + "' is '" +
+                                fs::path(*real).lexically_relative(here.empty() ? "." : here)
+                                    .generic_string() +
+                                "' on disk (names differ in case; Windows ignores that, other "
+                                "systems do not)");
+        uint32_t id = sources_.add(*real, std::move(*text));
+        process_file(id, loc);
+        return;
+      }
     }
     diags_.error(loc, "cannot open include file '" + target + "'");
   }

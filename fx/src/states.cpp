@@ -31,6 +31,9 @@ constexpr E kBlend[] = {{"ZERO", 1},          {"ONE", 2},          {"SRCCOLOR", 
 constexpr E kCull[] = {{"NONE", 1}, {"CW", 2}, {"CCW", 3}};
 constexpr E kCmp[] = {{"NEVER", 1},   {"LESS", 2},     {"EQUAL", 3},        {"LESSEQUAL", 4},
                       {"GREATER", 5}, {"NOTEQUAL", 6}, {"GREATEREQUAL", 7}, {"ALWAYS", 8}};
+constexpr E kCmp10[] = {{"NEVER", 1},   {"LESS", 2},      {"EQUAL", 3},         {"LESS_EQUAL", 4},
+                        {"GREATER", 5}, {"NOT_EQUAL", 6}, {"GREATER_EQUAL", 7}, {"ALWAYS", 8},
+                        {"LESSEQUAL", 4}, {"NOTEQUAL", 6}, {"GREATEREQUAL", 7}};
 constexpr E kStencilOp[] = {{"KEEP", 1},   {"ZERO", 2}, {"REPLACE", 3}, {"INCRSAT", 4},
                             {"DECRSAT", 5}, {"INVERT", 6}, {"INCR", 7},   {"DECR", 8}};
 constexpr E kBlendOp[] = {{"ADD", 1}, {"SUBTRACT", 2}, {"REVSUBTRACT", 3}, {"MIN", 4}, {"MAX", 5}};
@@ -46,7 +49,22 @@ constexpr E kWrap[] = {{"U", 1},      {"V", 2},      {"W", 4},      {"COORD0", 1
                        {"COORD1", 2}, {"COORD2", 4}, {"COORD3", 8}};
 constexpr E kClipPlanes[] = {{"CLIPPLANE0", 1},  {"CLIPPLANE1", 2},  {"CLIPPLANE2", 4},
                              {"CLIPPLANE3", 8},  {"CLIPPLANE4", 16}, {"CLIPPLANE5", 32}};
-constexpr E kAddress[] = {{"WRAP", 1}, {"MIRROR", 2}, {"CLAMP", 3}, {"BORDER", 4}, {"MIRRORONCE", 5}};
+constexpr E kAddress[] = {{"WRAP", 1}, {"MIRROR", 2}, {"CLAMP", 3}, {"BORDER", 4}, {"MIRRORONCE", 5},
+                          {"MIRROR_ONCE", 5}};
+// D3D10_FILTER, as D3D10-style sampler blocks in D3D9 effects write it (MonoGame, FX Composer).
+// Bits: 0x1 mip linear, 0x4 mag linear, 0x10 min linear, 0x40 anisotropic, 0x80 comparison.
+constexpr E kD3D10Filter[] = {
+    {"MIN_MAG_MIP_POINT", 0x00}, {"MIN_MAG_POINT_MIP_LINEAR", 0x01},
+    {"MIN_POINT_MAG_LINEAR_MIP_POINT", 0x04}, {"MIN_POINT_MAG_MIP_LINEAR", 0x05},
+    {"MIN_LINEAR_MAG_MIP_POINT", 0x10}, {"MIN_LINEAR_MAG_POINT_MIP_LINEAR", 0x11},
+    {"MIN_MAG_LINEAR_MIP_POINT", 0x14}, {"MIN_MAG_MIP_LINEAR", 0x15}, {"ANISOTROPIC", 0x55},
+    {"COMPARISON_MIN_MAG_MIP_POINT", 0x80}, {"COMPARISON_MIN_MAG_POINT_MIP_LINEAR", 0x81},
+    {"COMPARISON_MIN_POINT_MAG_LINEAR_MIP_POINT", 0x84},
+    {"COMPARISON_MIN_POINT_MAG_MIP_LINEAR", 0x85},
+    {"COMPARISON_MIN_LINEAR_MAG_MIP_POINT", 0x90},
+    {"COMPARISON_MIN_LINEAR_MAG_POINT_MIP_LINEAR", 0x91},
+    {"COMPARISON_MIN_MAG_LINEAR_MIP_POINT", 0x94}, {"COMPARISON_MIN_MAG_MIP_LINEAR", 0x95},
+    {"COMPARISON_ANISOTROPIC", 0xd5}};
 constexpr E kFilter[] = {{"NONE", 0},       {"POINT", 1},         {"LINEAR", 2},
                          {"ANISOTROPIC", 3}, {"PYRAMIDALQUAD", 6}, {"GAUSSIANQUAD", 7},
                          {"CONVOLUTIONMONO", 8}};
@@ -207,6 +225,13 @@ constexpr StateInfo kSampler[] = {
      "multi-element textures do not exist in GL", 16, 0},
     {"DMapOffset", C::Sampler, V::Dword, 13, {}, "", S::Rejected,
      "displacement maps need the N-patch tessellator", 16, 256},
+    // D3D10 spellings fxc also takes in D3D9 effects. Filter sets Min/Mag/MipFilter at once
+    // (kD3D10FilterState is not a D3DSAMPLERSTATETYPE; the runtime splits it).
+    {"Filter", C::Sampler, V::Enum, kD3D10FilterState, kD3D10Filter, "D3D10_FILTER_", S::Implemented, "", 16, 0},
+    {"MipLODBias", C::Sampler, V::Float, 8, {}, "", S::Implemented, "", 16, 0},
+    {"MinLOD", C::Sampler, V::Float, 0, {}, "", S::Ignored, "D3D9 samplers clamp the LOD by MaxMipLevel only", 16, 0},
+    {"MaxLOD", C::Sampler, V::Float, 0, {}, "", S::Ignored, "D3D9 samplers clamp the LOD by MaxMipLevel only", 16, 0},
+    {"ComparisonFunc", C::Sampler, V::Enum, kComparisonFuncState, kCmp10, "D3D10_COMPARISON_", S::Implemented, "", 16, 1},
 };
 
 constexpr StateInfo kSamplerBlockTexture{"Texture", C::Texture, V::Texture, 0, {}, "",

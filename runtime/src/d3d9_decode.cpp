@@ -145,4 +145,11 @@ std::array<float, 4> DecodeColor(uint32_t c) {
           float(c & 0xff) / 255.0f, float((c >> 24) & 0xff) / 255.0f};
 }
 
+D3D9Filters DecodeD3D10Filter(uint32_t f) {
+  constexpr uint32_t kPoint = 1, kLinear = 2, kAnisotropic = 3;
+  if ((f & 0x40) != 0) return {kAnisotropic, kLinear, kLinear};
+  return {(f & 0x10) ? kLinear : kPoint, (f & 0x04) ? kLinear : kPoint,
+          (f & 0x01) ? kLinear : kPoint};
+}
+
 }  // namespace rt

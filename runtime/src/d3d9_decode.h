@@ -18,6 +18,11 @@ GLenum DecodeAddress(uint32_t d3dtaddress);     // D3DTEXTUREADDRESS
 GLenum DecodeMagFilter(uint32_t d3dtexf);       // D3DTEXTUREFILTERTYPE
 // GL's min filter combines D3D9's MinFilter and MipFilter; MipFilter NONE samples level 0 only.
 GLenum DecodeMinFilter(uint32_t min_filter, uint32_t mip_filter);
+// A D3D10_FILTER (the `Filter = MIN_MAG_MIP_LINEAR` spelling) as D3D9's three filter states.
+struct D3D9Filters {
+  uint32_t min, mag, mip;  // D3DTEXTUREFILTERTYPE
+};
+D3D9Filters DecodeD3D10Filter(uint32_t d3d10_filter);
 // D3DCOLOR (0xAARRGGBB) -> RGBA floats.
 std::array<float, 4> DecodeColor(uint32_t d3dcolor);
 

@@ -981,6 +981,12 @@ void Effect::bind_samplers() {
       Texture* tex = nullptr;
       auto apply = [&](uint32_t id, uint32_t value) {
         if (id < SAMP_COUNT) sv.v[id] = value;
+        if (id == fx::kD3D10FilterState) {
+          D3D9Filters f = DecodeD3D10Filter(value);
+          sv.v[SAMP_MINFILTER] = f.min;
+          sv.v[SAMP_MAGFILTER] = f.mag;
+          sv.v[SAMP_MIPFILTER] = f.mip;
+        }
       };
       if (var->initializer && var->initializer->kind == fx::Expr::Kind::SamplerState) {
         for (const fx::StateAssignment& s : var->initializer->states) {

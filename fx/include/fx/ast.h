@@ -138,6 +138,7 @@ struct StructMember {
 
 struct Struct {
   std::string name;
+  bool anonymous = false;  // struct { ... } var; (name is generated)
   std::vector<StructMember> members;
   TokenRange tokens;  // "struct ... };" as written
   SourceLoc loc;

@@ -13,7 +13,12 @@
 
 namespace fx {
 
-// One file as read from disk (or memory). Immutable once loaded.
+// Source bytes as fxc reads them, as UTF-8 with LF or CRLF line ends: a UTF-8 byte-order mark is
+// dropped, UTF-16 LE/BE (with a byte-order mark, or ASCII text without one) is converted, and a
+// lone CR ends a line.
+std::string decode_source_text(std::string text);
+
+// One file as read from disk (or memory), decoded by decode_source_text. Immutable once loaded.
 struct SourceFile {
   std::string path;  // as the user named it, or as resolved through #include
   std::string text;

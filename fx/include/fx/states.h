@@ -64,6 +64,10 @@ struct StateInfo {
   uint32_t default_value;   // D3D9's default (dword or float bits)
 };
 
+// Sampler-state ids of the D3D10 spellings that have no D3DSAMPLERSTATETYPE.
+constexpr uint32_t kD3D10FilterState = 100;     // D3D10_FILTER: Min, Mag and MipFilter at once
+constexpr uint32_t kComparisonFuncState = 101;  // SamplerComparisonState's D3DCMPFUNC
+
 std::span<const StateInfo> render_states();
 std::span<const StateInfo> sampler_states();
 // States valid in a pass: render states, sampler states (indexed by sampler stage), shaders,

@@ -1,0 +1,206 @@
+#include "d3d10_objects.h"
+
+#include <algorithm>
+#include <set>
+
+#include "fx/states.h"
+#include "fx/validate.h"
+
+namespace fx {
+
+namespace {
+
+const char* dim_suffix(TextureDim d) {
+  switch (d) {
+    case TextureDim::Tex1D:
+      return "1D";
+    case TextureDim::Tex3D:
+      return "3D";
+    case TextureDim::Cube:
+      return "CUBE";
+    default:
+      return "2D";
+  }
+}
+
+bool is_sampling_method(const std::string& m) {
+  return m == "Sample" || m == "SampleLevel" || m == "SampleBias" || m == "SampleGrad" ||
+         m == "SampleCmp" || m == "SampleCmpLevelZero";
+}
+
+// D3DCMPFUNC of a comparison sampler's ComparisonFunc; D3D10's default is NEVER.
+uint32_t comparison_func(const Effect& fx, const std::string& sampler) {
+  const Variable* v = fx.find_variable(sampler);
+  if (!v || !v->initializer || v->initializer->kind != Expr::Kind::SamplerState) return 1;
+  for (const StateAssignment& s : v->initializer->states) {
+    const StateInfo* info = find_sampler_state(s.name);
+    if (!info || info->d3d_id != kComparisonFuncState || !s.value) continue;
+    if (auto value = eval_number(fx, *s.value, info)) return uint32_t(*value);
+  }
+  return 1;
+}
+
+std::unique_ptr<Expr> name_expr(const std::string& name, SourceLoc loc) {
+  auto e = std::make_unique<Expr>();
+  e->kind = Expr::Kind::Name;
+  e->text = name;
+  e->loc = loc;
+  return e;
+}
+
+StateAssignment state(const std::string& name, std::unique_ptr<Expr> value, SourceLoc loc) {
+  StateAssignment s;
+  s.name = name;
+  s.value = std::move(value);
+  s.loc = s.value_loc = loc;
+  return s;
+}
+
+}  // namespace
+
+std::string combined_sampler_name(const std::string& texture, const std::string& sampler) {
+  return "fx9_" + texture + "_" + (sampler.empty() ? std::string("load") : sampler);
+}
+
+std::string texture_size_uniform(const std::string& texture) {
+  return kTextureSizePrefix + texture;
+}
+
+std::optional<ObjectCall> match_object_call(const Effect& fx, uint32_t i, uint32_t end) {
+  const auto& t = fx.tokens;
+  if (i + 3 >= end || !t[i].is_ident() || !t[i + 1].is(".") || !t[i + 2].is_ident() ||
+      !t[i + 3].is("("))
+    return std::nullopt;
+  if (i > 0 && t[i - 1].is(".")) return std::nullopt;
+  const Variable* tex = fx.find_variable(t[i].text);
+  if (!tex || tex->type.base != BaseType::Texture || !tex->array_dims.empty()) return std::nullopt;
+  ObjectCall call;
+  call.texture = tex->name;
+  call.method = t[i + 2].text;
+  call.dim = tex->type.dim == TextureDim::Any ? TextureDim::Tex2D : tex->type.dim;
+  uint32_t args = i + 4;
+  if (is_sampling_method(call.method)) {
+    const Variable* s = args < end ? fx.find_variable(t[args].text) : nullptr;
+    if (!s || s->type.base != BaseType::Sampler || !s->array_dims.empty() ||
+        args + 1 >= end || !t[args + 1].is(","))
+      return std::nullopt;
+    call.sampler = s->name;
+    call.first_kept = args + 2;
+  } else if (call.method == "Load" || call.method == "GetDimensions") {
+    call.first_kept = args;
+  } else {
+    return std::nullopt;
+  }
+  int depth = 0;
+  for (uint32_t j = i + 3; j < end; ++j) {
+    if (t[j].is("(")) ++depth;
+    if (t[j].is(")") && --depth == 0) {
+      call.close = j;
+      return call;
+    }
+  }
+  return std::nullopt;
+}
+
+ObjectCallRewrite rewrite_object_call(const Effect& fx, const ObjectCall& c) {
+  std::string tex = std::string("tex") + dim_suffix(c.dim);
+  std::string combined = combined_sampler_name(c.texture, c.sampler);
+  const std::string& m = c.method;
+  if (m == "Sample") return {tex + "(" + combined + ", ", ")"};
+  if (m == "SampleLevel") return {tex + "lod(" + combined + ", fx9_lod(", "))"};
+  if (m == "SampleBias") return {tex + "bias(" + combined + ", fx9_lod(", "))"};
+  if (m == "SampleGrad") return {tex + "grad(" + combined + ", ", ")"};
+  if (m == "SampleCmp" || m == "SampleCmpLevelZero") {
+    std::string func = std::to_string(comparison_func(fx, c.sampler));
+    return {std::string(m == "SampleCmp" ? "fx9_sample_cmp(" : "fx9_sample_cmp0(") + combined +
+                ", ",
+            ", " + func + ")"};
+  }
+  if (m == "Load") return {"fx9_load(" + combined + ", ", ", " + texture_size_uniform(c.texture) + ")"};
+  return {"fx9_dims(" + texture_size_uniform(c.texture) + ", ", ")"};  // GetDimensions
+}
+
+void lower_d3d10_objects(Effect& fx) {
+  std::set<std::string> added;
+  std::vector<Variable> samplers;
+  for (const Function& f : fx.functions) {
+    if (!f.is_definition) continue;
+    for (uint32_t i = f.tokens.begin; i < f.tokens.end; ++i) {
+      auto call = match_object_call(fx, i, f.tokens.end);
+      if (!call || call->method == "GetDimensions") continue;
+      std::string name = combined_sampler_name(call->texture, call->sampler);
+      if (fx.find_variable(name) || !added.insert(name).second) continue;
+      const Variable* tex = fx.find_variable(call->texture);
+      Variable v;
+      v.name = name;
+      v.type.base = BaseType::Sampler;
+      v.type.dim = tex->type.dim;
+      v.type.name = "sampler";
+      v.loc = tex->loc;
+      auto block = std::make_unique<Expr>();
+      block->kind = Expr::Kind::SamplerState;
+      block->loc = tex->loc;
+      if (!call->sampler.empty()) {
+        const Variable* s = fx.find_variable(call->sampler);
+        v.loc = s->loc;
+        if (s->initializer && s->initializer->kind == Expr::Kind::SamplerState)
+          for (const StateAssignment& st : s->initializer->states)
+            if (!iequals(st.name, "Texture"))
+              block->states.push_back(state(st.name, st.value->clone(), st.loc));
+      } else {
+        // Load reads exact texels of a level and zero outside the texture.
+        block->states.push_back(state("MipFilter", name_expr("POINT", tex->loc), tex->loc));
+        block->states.push_back(state("AddressU", name_expr("BORDER", tex->loc), tex->loc));
+        block->states.push_back(state("AddressV", name_expr("BORDER", tex->loc), tex->loc));
+        block->states.push_back(state("AddressW", name_expr("BORDER", tex->loc), tex->loc));
+      }
+      auto ref = std::make_unique<Expr>();
+      ref->kind = Expr::Kind::TextureRef;
+      ref->loc = tex->loc;
+      ref->children.push_back(name_expr(tex->name, tex->loc));
+      block->states.push_back(state("Texture", std::move(ref), tex->loc));
+      v.initializer = std::move(block);
+      samplers.push_back(std::move(v));
+    }
+  }
+  if (samplers.empty()) return;
+  // Declared before the first function, so every use sees them.
+  auto first_function = std::find_if(fx.items.begin(), fx.items.end(),
+                                     [](const Item& it) { return it.kind == Item::Kind::Function; });
+  std::vector<Item> items;
+  for (Variable& v : samplers) {
+    fx.variables.push_back(std::move(v));
+    items.push_back({Item::Kind::Variable, uint32_t(fx.variables.size() - 1)});
+  }
+  fx.items.insert(first_function, items.begin(), items.end());
+}
+
+const char* object_call_helpers() {
+  return R"(float4 fx9_lod(float u, float l) { return float4(u, 0, 0, l); }
+float4 fx9_lod(float2 uv, float l) { return float4(uv, 0, l); }
+float4 fx9_lod(float3 uvw, float l) { return float4(uvw, l); }
+float fx9_compare(float ref, float texel, int func) {
+  int outcome = ref < texel ? 1 : (ref == texel ? 2 : 4);
+  return ((func - 1) & outcome) != 0 ? 1.0 : 0.0;
+}
+float fx9_sample_cmp(sampler2D s, float2 uv, float ref, int func) { return fx9_compare(ref, tex2D(s, uv).r, func); }
+float fx9_sample_cmp(samplerCUBE s, float3 uv, float ref, int func) { return fx9_compare(ref, texCUBE(s, uv).r, func); }
+float fx9_sample_cmp0(sampler2D s, float2 uv, float ref, int func) { return fx9_compare(ref, tex2Dlod(s, float4(uv, 0, 0)).r, func); }
+float fx9_sample_cmp0(samplerCUBE s, float3 uv, float ref, int func) { return fx9_compare(ref, texCUBElod(s, float4(uv, 0)).r, func); }
+float4 fx9_load(sampler1D s, int2 p, float4 size) { return tex1Dlod(s, float4((p.x + 0.5) / max(floor(size.x / exp2(p.y)), 1.0), 0, 0, p.y)); }
+float4 fx9_load(sampler2D s, int3 p, float4 size) { return tex2Dlod(s, float4((float2(p.xy) + 0.5) / max(floor(size.xy / exp2(p.z)), 1.0), 0, p.z)); }
+float4 fx9_load(sampler3D s, int4 p, float4 size) { return tex3Dlod(s, float4((float3(p.xyz) + 0.5) / max(floor(size.xyz / exp2(p.w)), 1.0), p.w)); }
+void fx9_dims(float4 size, out float w) { w = size.x; }
+void fx9_dims(float4 size, out uint w) { w = uint(size.x); }
+void fx9_dims(float4 size, out int w) { w = int(size.x); }
+void fx9_dims(float4 size, out float w, out float h) { w = size.x; h = size.y; }
+void fx9_dims(float4 size, out uint w, out uint h) { w = uint(size.x); h = uint(size.y); }
+void fx9_dims(float4 size, out int w, out int h) { w = int(size.x); h = int(size.y); }
+void fx9_dims(float4 size, out float w, out float h, out float d) { w = size.x; h = size.y; d = size.z; }
+void fx9_dims(float4 size, out uint w, out uint h, out uint d) { w = uint(size.x); h = uint(size.y); d = uint(size.z); }
+void fx9_dims(float4 size, uint mip, out float w, out float h, out float levels) { w = max(floor(size.x / exp2(mip)), 1.0); h = max(floor(size.y / exp2(mip)), 1.0); levels = size.w; }
+void fx9_dims(float4 size, uint mip, out uint w, out uint h, out uint levels) { w = uint(max(floor(size.x / exp2(mip)), 1.0)); h = uint(max(floor(size.y / exp2(mip)), 1.0)); levels = uint(size.w); }
+)";
+}
+
+}  // namespace fx
