@@ -82,6 +82,7 @@ int run_translate(const TranslateArgs& a) {
       tj["passes"].push_back({{"name", pass_name},
                               {"index", p},
                               {"generated_vertex_shader", prog.generated_vertex},
+                              {"generated_pixel_shader", prog.generated_pixel},
                               {"vertex", stage_json(prog.vertex)},
                               {"pixel", stage_json(prog.pixel)}});
       std::string base = stem + "." + sanitize(t.name) + "." +

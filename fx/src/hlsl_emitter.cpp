@@ -116,8 +116,10 @@ class Emitter {
     body();
     if (fn)
       wrapper(*fn);
-    else
+    else if (vertex())
       generated_vertex_stage();
+    else
+      generated_pixel_stage();
     if (diags_.error_count() != errors) return std::nullopt;
     StageSource s = w_.finish();
     s.samplers = samplers_;
@@ -141,6 +143,74 @@ class Emitter {
       for (const Function* f : fx_.find_functions(name))
         for (const std::string& r : f->referenced) work.push_back(r);
     }
+  }
+
+  // fxc converts arguments of user functions implicitly, truncating vectors (float4 to float,
+  // with a warning); glslang finds no overload. With a single signature, each by-value numeric
+  // argument is cast to its parameter's type.
+  void convert_call_arguments(uint32_t name, uint32_t end) {
+    std::vector<const Function*> fns = fx_.find_functions(fx_.tokens[name].text);
+    if (fns.empty()) return;
+    for (const Function* g : fns)
+      if (g->params.size() != fns[0]->params.size()) return;
+    const Function& fn = *fns[0];
+    for (const Function* g : fns)
+      for (size_t k = 0; k < fn.params.size(); ++k)
+        if (spell_tokens(fx_, g->params[k].type_tokens) !=
+            spell_tokens(fx_, fn.params[k].type_tokens))
+          return;
+    std::vector<uint32_t> starts = {name + 2};
+    int depth = 0;
+    uint32_t close = 0;
+    for (uint32_t j = name + 1; j < end && !close; ++j) {
+      const Token& t = fx_.tokens[j];
+      if (t.is("(") || t.is("[") || t.is("{")) ++depth;
+      if (t.is(")") || t.is("]") || t.is("}")) {
+        if (--depth == 0) close = j;
+      } else if (t.is(",") && depth == 1) {
+        starts.push_back(j + 1);
+      }
+    }
+    if (!close || close == name + 2 || starts.size() != fn.params.size()) return;
+    for (size_t k = 0; k < starts.size(); ++k) {
+      const Param& p = fn.params[k];
+      if (p.is_out() || !p.array_dims.empty() || !p.type.is_numeric()) continue;
+      uint32_t arg_end = k + 1 < starts.size() ? starts[k + 1] - 1 : close;
+      inserts_[starts[k]] += "(" + spell_tokens(fx_, p.type_tokens) + ")(";
+      inserts_[arg_end] = ")" + inserts_[arg_end];
+    }
+  }
+
+  // ( type [ N ] ) operand, where operand is a name with member and index suffixes or a
+  // parenthesized group: the index one past the operand, or 0 when i does not start one.
+  uint32_t array_cast_end(uint32_t i, uint32_t end) const {
+    const auto& t = fx_.tokens;
+    if (i + 6 >= end || !t[i].is("(") || !t[i + 1].is_ident() || !t[i + 2].is("[") ||
+        t[i + 3].kind != TokenKind::IntLiteral || !t[i + 4].is("]") || !t[i + 5].is(")"))
+      return 0;
+    auto type = builtin_type(t[i + 1].text);
+    if (!type || !type->is_numeric()) return 0;
+    uint32_t j = i + 6;
+    auto skip_group = [&](const char* open, const char* close) {
+      int depth = 0;
+      for (; j < end; ++j) {
+        if (t[j].is(open)) ++depth;
+        if (t[j].is(close) && --depth == 0) return ++j, true;
+      }
+      return false;
+    };
+    if (t[j].is("(")) return skip_group("(", ")") ? j : 0;
+    if (!t[j].is_ident()) return 0;
+    ++j;
+    while (j < end) {
+      if (t[j].is(".") && j + 1 < end && t[j + 1].is_ident())
+        j += 2;
+      else if (t[j].is("[")) {
+        if (!skip_group("[", "]")) return 0;
+      } else
+        break;
+    }
+    return j;
   }
 
   // D3D10 texture-object calls in reachable code: they need the helpers and size uniforms.
@@ -345,8 +415,17 @@ class Emitter {
 
   void function_body(const Function& f) {
     static const std::regex kMatrixSwizzle("^((_m[0-3][0-3]){2,4}|(_[1-4][1-4]){2,4})$");
+    uint32_t body = f.tokens.begin;  // the '{' that opens the body
+    while (body < f.tokens.end && !fx_.tokens[body].is("{")) ++body;
     w_.tokens(fx_, f.tokens, [&](uint32_t i, HlslWriter& w) {
       const Token& t = fx_.tokens[i];
+      if (auto insert = inserts_.find(i); insert != inserts_.end()) {
+        w.token_text(insert->second, t.loc);
+        inserts_.erase(insert);
+      }
+      if (i > body && t.is_ident() && i + 1 < f.tokens.end && fx_.tokens[i + 1].is("(") &&
+          !fx_.tokens[i - 1].is("."))
+        convert_call_arguments(i, f.tokens.end);
       if (t.is_ident() && t.text == "noise" && i + 1 < f.tokens.end && fx_.tokens[i + 1].is("(")) {
         diags_.error(t.loc,
                      "noise() is not supported (it has no GLSL equivalent and crashes glslang)");
@@ -372,6 +451,20 @@ class Emitter {
       // writes invalid SPIR-V): it is emitted as fx9_main.
       if (t.is_ident() && t.text == "main" && !(i > f.tokens.begin && fx_.tokens[i - 1].is("."))) {
         w.token_text(emitted_name("main"), t.loc);
+        return true;
+      }
+      if (uint32_t end = array_cast_end(i, f.tokens.end)) {
+        // (float[4])v -> { (v)[0], (v)[1], (v)[2], (v)[3] }: glslang has no array casts.
+        uint32_t n = uint32_t(std::stoul(fx_.tokens[i + 3].text, nullptr, 0));
+        std::string operand = spell_tokens(fx_, {i + 6, end});
+        std::string text = "{";
+        for (uint32_t k = 0; k < n; ++k) {
+          std::string index = n > 4 ? "[" + std::to_string(k / 4) + "][" + std::to_string(k % 4) + "]"
+                                    : "[" + std::to_string(k) + "]";
+          text += (k ? ", (" : " (") + operand + ")" + index;
+        }
+        w.token_text(text + " }", t.loc);
+        skip_ = int(end - i) - 1;
         return true;
       }
       if (auto close = object_closes_.find(i); close != object_closes_.end()) {
@@ -422,6 +515,21 @@ class Emitter {
     return list ? type + "(" + text + ")" : "(" + type + ")(" + text + ")";
   }
 
+  // Statements that store a vector value into an interface leaf, and the leaf's value.
+  static std::string assign(const InterfaceLeaf& leaf, const std::string& value) {
+    if (leaf.elements.empty()) return leaf.path + " = " + value + ";";
+    std::string s;
+    for (size_t c = 0; c < leaf.elements.size(); ++c)
+      s += (c ? " " : "") + leaf.elements[c] + " = (" + value + ")." + "xyzw"[c] + ";";
+    return s;
+  }
+  static std::string read(const InterfaceLeaf& leaf) {
+    if (leaf.elements.empty()) return leaf.path;
+    std::string s = float_type(uint32_t(leaf.elements.size())) + "(";
+    for (size_t c = 0; c < leaf.elements.size(); ++c) s += (c ? ", " : "") + leaf.elements[c];
+    return s + ")";
+  }
+
   void wrapper(const Function& fn) {
     std::vector<InterfaceLeaf> ins, outs;
     if (!entry_interface(fx_, fn, false, ins, diags_) ||
@@ -448,16 +556,10 @@ class Emitter {
       const InterfaceLeaf& leaf = ins[k];
       std::string in = "fx9_in" + std::to_string(k);
       uint32_t n = leaf.type.cols;
-      if (leaf.type.is_matrix) {
-        diags_.error(
-            leaf.loc,
-            "matrix-typed shader inputs are not supported; pass its rows as float4 inputs");
-        continue;
-      }
       std::string cast = "(" + leaf.type.name + ")";
       if (vertex()) {
         params.push_back("in " + leaf.type.name + " " + in + " : " + leaf.semantic);
-        pre.push_back(leaf.path + " = " + in + ";");
+        pre.push_back(assign(leaf, in));
       } else if (leaf.semantic == "VPOS0" || leaf.semantic == "POSITION0") {
         fragcoord = true;
         // D3D9's VPOS is the integer pixel; GL's fragment centre is at +0.5.
@@ -466,14 +568,14 @@ class Emitter {
         std::string v = leaf.semantic == "VPOS0"
                             ? "float4(fx9_fragcoord.xy - 0.5, 0.0, 1.0)." + swizzle(n)
                             : "fx9_fragcoord." + swizzle(n);
-        pre.push_back(leaf.path + " = " + cast + "(" + v + ");");
+        pre.push_back(assign(leaf, cast + "(" + v + ")"));
       } else if (leaf.semantic == "VFACE0") {
         front = true;
-        pre.push_back(leaf.path + " = " + cast + "(fx9_front ? 1.0 : -1.0);");
+        pre.push_back(assign(leaf, cast + "(fx9_front ? 1.0 : -1.0)"));
       } else if (req_.available_varyings && !req_.available_varyings->count(leaf.semantic)) {
         diags_.warning(leaf.loc, "the pixel shader reads " + leaf.semantic +
                                      ", which the vertex shader does not write; it reads 0");
-        pre.push_back(leaf.path + " = " + cast + "0;");
+        pre.push_back(assign(leaf, cast + "0"));
       } else {
         std::string interp;
         for (const std::string& m : leaf.modifiers)
@@ -484,7 +586,7 @@ class Emitter {
         if (leaf.semantic.rfind("COLOR", 0) == 0 && interp.find("centroid") == std::string::npos)
           interp += "centroid ";
         params.push_back(interp + "in float4 " + in + " : " + leaf.semantic);
-        pre.push_back(leaf.path + " = " + cast + in + "." + swizzle(n) + ";");
+        pre.push_back(assign(leaf, cast + in + "." + swizzle(n)));
       }
     }
     if (fragcoord) params.push_back("in float4 fx9_fragcoord : SV_Position");
@@ -495,11 +597,7 @@ class Emitter {
       const InterfaceLeaf& leaf = outs[k];
       std::string out = "fx9_out" + std::to_string(k);
       uint32_t n = leaf.type.cols;
-      std::string value = "fx9_widen((" + float_type(n) + ")" + leaf.path + ")";
-      if (leaf.type.is_matrix) {
-        diags_.error(leaf.loc, "matrix-typed shader outputs are not supported");
-        continue;
-      }
+      std::string value = "fx9_widen((" + float_type(n) + ")" + read(leaf) + ")";
       if (vertex()) {
         if (leaf.semantic == "POSITION0") {
           has_position = true;
@@ -559,6 +657,20 @@ class Emitter {
     w_.line("}", at);
   }
 
+  // PixelShader = NULL: D3D9's fixed-function pixel stage. With no texture bound to stage 0 its
+  // default texture stages (MODULATE texture by diffuse) reduce to the diffuse colour, COLOR0,
+  // or opaque white when the vertex stage writes none. Texture stages are not emulated.
+  void generated_pixel_stage() {
+    SourceLoc at = req_.pass_loc;
+    bool diffuse = req_.available_varyings && req_.available_varyings->count("COLOR0");
+    w_.line("void fx9_entry(", at);
+    if (diffuse) w_.line("    in float4 fx9_diffuse : COLOR0,", at);
+    w_.line("    out float4 fx9_color0 : SV_Target0) {", at);
+    w_.line(diffuse ? "  fx9_color0 = fx9_diffuse;" : "  fx9_color0 = float4(1, 1, 1, 1);", at);
+    if (opt_.alpha_test) w_.line("  if (!fx9_alpha_pass(fx9_color0.a)) discard;", at);
+    w_.line("}", at);
+  }
+
   // D3D9 feeds a pass without a vertex shader pre-transformed vertices (D3DFVF_XYZRHW): screen
   // pixels with integer pixel centres, z in 0..1, and 1/w.
   void generated_vertex_stage() {
@@ -599,7 +711,8 @@ class Emitter {
   int skip_ = 0;
   bool uses_objects_ = false;
   std::set<std::string> size_uniforms_;
-  std::map<uint32_t, std::string> object_closes_;  // token index of a call's ')' -> its text
+  std::map<uint32_t, std::string> object_closes_;
+  std::map<uint32_t, std::string> inserts_;  // token index -> text written before it  // token index of a call's ')' -> its text
 };
 
 bool flatten(const Effect& fx, const Type& type, const std::string& path,
@@ -628,16 +741,60 @@ bool flatten(const Effect& fx, const Type& type, const std::string& path,
     diags.error(loc, display + " in the interface of " + what + " has no semantic");
     return false;
   }
-  if (!array_dims.empty()) {
-    diags.error(loc,
-                "array-typed shader inputs and outputs are not supported ('" + semantic + "')");
-    return false;
-  }
   if (!type.is_numeric()) {
     diags.error(loc, "a shader input or output must be numeric, not '" + type.name + "'");
     return false;
   }
-  out.push_back({path, type, normalize_semantic(semantic), modifiers, loc});
+  // Arrays and matrices span consecutive registers: float2 t[4] : TEXCOORD0 is TEXCOORD0..3,
+  // float3x3 m : TEXCOORD3 is TEXCOORD3..5 (a column each, or a row each when row_major).
+  std::string base = normalize_semantic(semantic);
+  size_t digits = base.size();
+  while (digits > 0 && std::isdigit(static_cast<unsigned char>(base[digits - 1]))) --digits;
+  uint32_t first = uint32_t(std::stoul(base.substr(digits)));
+  base.resize(digits);
+  if (base == "POSITION" || base == "VPOS" || base == "VFACE" || base == "DEPTH" ||
+      base == "PSIZE") {
+    if (!array_dims.empty() || type.is_matrix) {
+      diags.error(loc, "'" + semantic + "' cannot hold an array or a matrix");
+      return false;
+    }
+  }
+  uint32_t elements = 1;
+  for (uint32_t d : array_dims) elements *= d;
+  bool row_major = std::find(modifiers.begin(), modifiers.end(), "row_major") != modifiers.end();
+  uint32_t registers = !type.is_matrix ? 1 : row_major ? type.rows : type.cols;
+  if (first + elements * registers > 32) {
+    diags.error(loc, "'" + semantic + "' spans " + std::to_string(elements * registers) +
+                         " registers, past " + base + "31");
+    return false;
+  }
+  uint32_t index = first;
+  for (uint32_t e = 0; e < elements; ++e) {
+    std::string element = path;
+    for (size_t d = 0, rest = e; d < array_dims.size(); ++d) {
+      size_t stride = 1;
+      for (size_t k = d + 1; k < array_dims.size(); ++k) stride *= array_dims[k];
+      element += "[" + std::to_string(rest / stride) + "]";
+      rest %= stride;
+    }
+    for (uint32_t r = 0; r < registers; ++r) {
+      InterfaceLeaf leaf{element, type, base + std::to_string(index++), modifiers, loc, {}};
+      if (type.is_matrix) {
+        leaf.type.is_matrix = false;
+        leaf.type.rows = 1;
+        leaf.type.cols = row_major ? type.cols : type.rows;
+        leaf.type.name = float_type(leaf.type.cols);
+        if (row_major) {
+          leaf.path += "[" + std::to_string(r) + "]";
+        } else {
+          for (uint32_t c = 0; c < type.rows; ++c)
+            leaf.elements.push_back(element + "[" + std::to_string(c) + "][" + std::to_string(r) +
+                                    "]");
+        }
+      }
+      out.push_back(std::move(leaf));
+    }
+  }
   return true;
 }
 

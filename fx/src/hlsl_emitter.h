@@ -40,6 +40,9 @@ struct InterfaceLeaf {
   std::string semantic;  // normalized: TEXCOORD0, COLOR1, POSITION0, VPOS0, DEPTH0, ...
   std::vector<std::string> modifiers;
   SourceLoc loc;
+  // A column of a column-major matrix: the elements it reads and writes (path is then the
+  // matrix, type the column's vector type).
+  std::vector<std::string> elements;
 };
 
 std::string normalize_semantic(const std::string& semantic);

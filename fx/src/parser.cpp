@@ -236,6 +236,9 @@ class Parser {
         const Token& n = expect_ident("a member name");
         m.name = n.text;
         m.loc = n.loc;
+        if (type.base == BaseType::Texture)
+          diags_.error(n.loc, "a struct member cannot be a texture ('" + m.name + "' in '" +
+                                  s.name + "')");
         m.array_dims = array_dims();
         if (accept(":")) m.semantic = expect_ident("a semantic").text;
         s.members.push_back(std::move(m));
@@ -469,10 +472,12 @@ class Parser {
         array_dims();
         expect("=", "after the annotation name");
         a.value = expression(true);
-        for (const Annotation& prev : out)
-          if (prev.name == a.name)
-            fail(n, "annotation '" + a.name + "' is given twice");
-        out.push_back(std::move(a));
+        bool twice = std::any_of(out.begin(), out.end(),
+                                 [&](const Annotation& prev) { return prev.name == a.name; });
+        if (twice)
+          diags_.error(n.loc, "annotation '" + a.name + "' is given twice");
+        else
+          out.push_back(std::move(a));
         if (!accept(",")) break;
       }
       expect(";", "after the annotation value");
@@ -585,10 +590,12 @@ class Parser {
       if (is_keyword(peek(), "asm"))
         fail(peek(), "asm shader blocks are not supported; write the shader in HLSL");
       s.value = expression(false);
-      // PixelShader = 0; is fxc's spelling of NULL.
-      if ((iequals(s.name, "VertexShader") || iequals(s.name, "PixelShader")) &&
-          s.value->kind == Expr::Kind::Int && s.value->text == "0")
-        s.value->kind = Expr::Kind::Null;
+      // PixelShader = 0; is fxc's spelling of NULL, and <VS> a reference like (VS).
+      if (iequals(s.name, "VertexShader") || iequals(s.name, "PixelShader")) {
+        if (s.value->kind == Expr::Kind::Int && s.value->text == "0")
+          s.value->kind = Expr::Kind::Null;
+        if (s.value->kind == Expr::Kind::TextureRef) s.value = std::move(s.value->children[0]);
+      }
       expect(";", ("after the value of state '" + s.name + "'").c_str());
       out.push_back(std::move(s));
     }

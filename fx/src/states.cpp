@@ -225,8 +225,12 @@ constexpr StateInfo kSampler[] = {
      "multi-element textures do not exist in GL", 16, 0},
     {"DMapOffset", C::Sampler, V::Dword, 13, {}, "", S::Rejected,
      "displacement maps need the N-patch tessellator", 16, 256},
-    // D3D10 spellings fxc also takes in D3D9 effects. Filter sets Min/Mag/MipFilter at once
-    // (kD3D10FilterState is not a D3DSAMPLERSTATETYPE; the runtime splits it).
+};
+
+// D3D10 spellings fxc also takes in D3D9 effects (found after kSampler, never iterated as
+// D3D9 sampler states). Filter sets Min/Mag/MipFilter at once: kD3D10FilterState is not a
+// D3DSAMPLERSTATETYPE, the runtime splits it.
+constexpr StateInfo kSamplerD3D10[] = {
     {"Filter", C::Sampler, V::Enum, kD3D10FilterState, kD3D10Filter, "D3D10_FILTER_", S::Implemented, "", 16, 0},
     {"MipLODBias", C::Sampler, V::Float, 8, {}, "", S::Implemented, "", 16, 0},
     {"MinLOD", C::Sampler, V::Float, 0, {}, "", S::Ignored, "D3D9 samplers clamp the LOD by MaxMipLevel only", 16, 0},
@@ -353,12 +357,14 @@ std::span<const StateInfo> sampler_states() {
 const StateInfo* find_pass_state(std::string_view name) {
   if (const StateInfo* s = find_in(kRender, name)) return s;
   if (const StateInfo* s = find_in(kSampler, name)) return s;
+  if (const StateInfo* s = find_in(kSamplerD3D10, name)) return s;
   return find_in(kPassOther, name);
 }
 
 const StateInfo* find_sampler_state(std::string_view name) {
   if (iequals(name, "Texture")) return &kSamplerBlockTexture;
-  return find_in(kSampler, name);
+  if (const StateInfo* s = find_in(kSampler, name)) return s;
+  return find_in(kSamplerD3D10, name);
 }
 
 std::optional<uint32_t> find_state_value(const StateInfo& state, std::string_view name) {

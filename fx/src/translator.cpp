@@ -327,12 +327,6 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
   auto vs = choose_shader(fx, pass, "VertexShader", opt, diags);
   auto ps = choose_shader(fx, pass, "PixelShader", opt, diags);
   if (!vs || !ps) return std::nullopt;
-  if (!ps->compile) {
-    diags.error(ps->assigned ? ps->loc : pass.loc,
-                "pass '" + pass.name +
-                    "' has no pixel shader; fixed-function pixel processing is not emulated");
-    return std::nullopt;
-  }
   // Texture units: the effect's samplers in declaration order; arrays take consecutive units.
   std::vector<std::pair<std::string, uint32_t>> units;
   uint32_t next_unit = 0;
@@ -349,10 +343,21 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
   preq.stage = Stage::Pixel;
   preq.compile = ps->compile;
   preq.pass_loc = pass.loc;
-  const Function* ps_fn = nullptr;
-  if (!resolve_compile(fx, *ps->compile, preq.profile, ps_fn, diags)) return std::nullopt;
   std::vector<InterfaceLeaf> ps_inputs;
-  if (!entry_interface(fx, *ps_fn, false, ps_inputs, diags)) return std::nullopt;
+  if (ps->compile) {
+    const Function* ps_fn = nullptr;
+    if (!resolve_compile(fx, *ps->compile, preq.profile, ps_fn, diags)) return std::nullopt;
+    if (!entry_interface(fx, *ps_fn, false, ps_inputs, diags)) return std::nullopt;
+  } else {
+    // PixelShader = NULL (or none): the fixed-function stage outputs the diffuse colour.
+    out.generated_pixel = true;
+    preq.profile = Profile{Stage::Pixel, 3, 0, "ps_3_0"};
+    InterfaceLeaf diffuse;
+    diffuse.semantic = "COLOR0";
+    diffuse.type.base = BaseType::Float;
+    diffuse.type.cols = 4;
+    ps_inputs.push_back(diffuse);
+  }
 
   StageRequest vreq;
   vreq.stage = Stage::Vertex;

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
+#include <map>
 #include <set>
+#include <vector>
 
 namespace fx {
 
@@ -24,6 +27,174 @@ std::optional<Profile> parse_profile(const std::string& name) {
   p.minor = std::isdigit(static_cast<unsigned char>(name[5])) ? name[5] - '0' : 0;
   return p;
 }
+
+// The scalar operations D3D9's preshaders evaluate on the CPU for state values.
+std::optional<double> eval_intrinsic(const std::string& name, const std::vector<double>& a) {
+  auto one = [&](double (*f)(double)) -> std::optional<double> {
+    if (a.size() != 1) return std::nullopt;
+    double v = f(a[0]);
+    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+  };
+  auto two = [&](double (*f)(double, double)) -> std::optional<double> {
+    if (a.size() != 2) return std::nullopt;
+    double v = f(a[0], a[1]);
+    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+  };
+  using D = double;
+  static const std::map<std::string, D (*)(D)> kOne = {
+      {"abs", [](D x) { return std::fabs(x); }},
+      {"exp", [](D x) { return std::exp(x); }},
+      {"exp2", [](D x) { return std::exp2(x); }},
+      {"log", [](D x) { return std::log(x); }},
+      {"log2", [](D x) { return std::log2(x); }},
+      {"log10", [](D x) { return std::log10(x); }},
+      {"sqrt", [](D x) { return std::sqrt(x); }},
+      {"rsqrt", [](D x) { return 1.0 / std::sqrt(x); }},
+      {"rsq", [](D x) { return 1.0 / std::sqrt(x); }},
+      {"rcp", [](D x) { return 1.0 / x; }},
+      {"sin", [](D x) { return std::sin(x); }},
+      {"cos", [](D x) { return std::cos(x); }},
+      {"tan", [](D x) { return std::tan(x); }},
+      {"asin", [](D x) { return std::asin(x); }},
+      {"acos", [](D x) { return std::acos(x); }},
+      {"atan", [](D x) { return std::atan(x); }},
+      {"sinh", [](D x) { return std::sinh(x); }},
+      {"cosh", [](D x) { return std::cosh(x); }},
+      {"tanh", [](D x) { return std::tanh(x); }},
+      {"floor", [](D x) { return std::floor(x); }},
+      {"ceil", [](D x) { return std::ceil(x); }},
+      {"round", [](D x) { return std::round(x); }},
+      {"trunc", [](D x) { return std::trunc(x); }},
+      {"frac", [](D x) { return x - std::floor(x); }},
+      {"saturate", [](D x) { return std::clamp(x, 0.0, 1.0); }},
+      {"sign", [](D x) { return D((x > 0) - (x < 0)); }},
+      {"degrees", [](D x) { return x * 180.0 / 3.14159265358979323846; }},
+      {"radians", [](D x) { return x * 3.14159265358979323846 / 180.0; }},
+  };
+  static const std::map<std::string, D (*)(D, D)> kTwo = {
+      {"min", [](D x, D y) { return std::min(x, y); }},
+      {"max", [](D x, D y) { return std::max(x, y); }},
+      {"pow", [](D x, D y) { return std::pow(x, y); }},
+      {"atan2", [](D y, D x) { return std::atan2(y, x); }},
+      {"fmod", [](D x, D y) { return std::fmod(x, y); }},
+      {"step", [](D edge, D x) { return x >= edge ? 1.0 : 0.0; }},
+      {"dot", [](D x, D y) { return x * y; }},  // scalars only here
+  };
+  if (auto f = kOne.find(name); f != kOne.end()) return one(f->second);
+  if (auto f = kTwo.find(name); f != kTwo.end()) return two(f->second);
+  if (a.size() == 3 && name == "lerp") return a[0] + (a[1] - a[0]) * a[2];
+  if (a.size() == 3 && name == "clamp") return std::clamp(a[0], std::min(a[1], a[2]), a[2]);
+  if (a.size() == 3 && name == "mad") return a[0] * a[1] + a[2];
+  if (a.size() == 3 && name == "smoothstep") {
+    double t = std::clamp((a[2] - a[0]) / (a[1] - a[0]), 0.0, 1.0);
+    return std::isfinite(t) ? std::optional<double>(t * t * (3 - 2 * t)) : std::nullopt;
+  }
+  return std::nullopt;
+}
+
+bool is_state_intrinsic(const std::string& name) {
+  static const std::set<std::string> kNames = {
+      "abs",   "exp",   "exp2",  "log",   "log2",     "log10",   "sqrt",  "rsqrt", "rsq",
+      "rcp",   "sin",   "cos",   "tan",   "asin",     "acos",    "atan",  "sinh",  "cosh",
+      "tanh",  "floor", "ceil",  "round", "trunc",    "frac",    "saturate", "sign", "degrees",
+      "radians", "min", "max",   "pow",   "atan2",    "fmod",    "step",  "dot",   "lerp",
+      "clamp", "mad",   "smoothstep"};
+  return kNames.count(name) != 0;
+}
+
+namespace {
+
+// Scalars an initializer holds, in declaration order: {{1, 2, 3}, 4} and float3(1, 2, 3) alike.
+bool flatten_initializer(const Effect& fx, const Expr& e, std::vector<double>& out) {
+  if (e.kind == Expr::Kind::InitList ||
+      (e.kind == Expr::Kind::Call && builtin_type(e.text) && e.name != "cast")) {
+    for (const auto& c : e.children)
+      if (!flatten_initializer(fx, *c, out)) return false;
+    return true;
+  }
+  auto v = eval_number(fx, e, nullptr);
+  if (!v) return false;
+  out.push_back(*v);
+  return true;
+}
+
+uint32_t scalar_count(const Effect& fx, const Type& type, const std::vector<uint32_t>& dims,
+                      int depth = 0) {
+  uint32_t n = 1;
+  for (uint32_t d : dims) n *= std::max(1u, d);
+  if (type.is_numeric()) return n * type.rows * type.cols;
+  const Struct* s = type.base == BaseType::Struct ? fx.find_struct(type.name) : nullptr;
+  if (!s || depth > 8) return 0;
+  uint32_t members = 0;
+  for (const StructMember& m : s->members)
+    members += scalar_count(fx, m.type, m.array_dims, depth + 1);
+  return n * members;
+}
+
+// s.member, a[i] and v.y of a variable with an initializer: its scalar value.
+std::optional<double> eval_element(const Effect& fx, const Expr& e) {
+  std::vector<const Expr*> chain;
+  const Expr* base = &e;
+  while (base->kind == Expr::Kind::Member || base->kind == Expr::Kind::Index) {
+    chain.push_back(base);
+    base = base->children[0].get();
+  }
+  if (base->kind != Expr::Kind::Name) return std::nullopt;
+  const Variable* v = fx.find_variable(base->text);
+  if (!v || !v->initializer) return std::nullopt;
+  Type type = v->type;
+  std::vector<uint32_t> dims = v->array_dims;
+  uint32_t offset = 0;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const Expr& step = **it;
+    if (step.kind == Expr::Kind::Index) {
+      auto k = eval_number(fx, *step.children[1], nullptr);
+      if (!k || *k < 0) return std::nullopt;
+      if (!dims.empty()) {
+        dims.erase(dims.begin());
+        offset += uint32_t(*k) * scalar_count(fx, type, dims);
+      } else if (type.is_numeric() && type.is_matrix) {
+        offset += uint32_t(*k) * type.cols;  // a matrix row
+        type.is_matrix = false;
+        type.rows = 1;
+      } else if (type.is_numeric() && type.cols > 1) {
+        offset += uint32_t(*k);
+        type.cols = 1;
+      } else {
+        return std::nullopt;
+      }
+    } else if (type.base == BaseType::Struct && dims.empty()) {
+      const Struct* s = fx.find_struct(type.name);
+      if (!s) return std::nullopt;
+      bool found = false;
+      for (const StructMember& m : s->members) {
+        if (m.name == step.text) {
+          type = m.type;
+          dims = m.array_dims;
+          found = true;
+          break;
+        }
+        offset += scalar_count(fx, m.type, m.array_dims);
+      }
+      if (!found) return std::nullopt;
+    } else if (type.is_numeric() && !type.is_matrix && dims.empty() && step.text.size() == 1) {
+      size_t c = std::string("xyzw").find(step.text[0]);
+      if (c == std::string::npos) c = std::string("rgba").find(step.text[0]);
+      if (c == std::string::npos || c >= type.cols) return std::nullopt;
+      offset += uint32_t(c);
+      type.cols = 1;
+    } else {
+      return std::nullopt;
+    }
+  }
+  if (!dims.empty() || !type.is_numeric() || type.rows * type.cols != 1) return std::nullopt;
+  std::vector<double> flat;
+  if (!flatten_initializer(fx, *v->initializer, flat) || offset >= flat.size())
+    return std::nullopt;
+  return flat[offset];
+}
+
+}  // namespace
 
 std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateInfo* state,
                                   const ValueLookup* values) {
@@ -87,14 +258,24 @@ std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateIn
       if (op == "||") return double(*a != 0 || *b != 0);
       return std::nullopt;
     }
+    case Expr::Kind::Member:
+    case Expr::Kind::Index:
+      return eval_element(fx, e);
     case Expr::Kind::Ternary: {
       auto c = sub(0);
       if (!c) return std::nullopt;
       return *c != 0 ? sub(1) : sub(2);
     }
-    case Expr::Kind::Call:
+    case Expr::Kind::Call: {
       if (e.name == "cast" || (e.children.size() == 1 && builtin_type(e.text))) return sub(0);
-      return std::nullopt;
+      std::vector<double> args;
+      for (size_t i = 0; i < e.children.size(); ++i) {
+        auto a = sub(i);
+        if (!a) return std::nullopt;
+        args.push_back(*a);
+      }
+      return eval_intrinsic(e.text, args);
+    }
     default:
       return std::nullopt;
   }
@@ -218,8 +399,10 @@ class Validator {
       auto v = eval_number(fx_, e, &info);
       bool is_default = v && uint32_t(int64_t(*v)) == info.default_value;
       if (info.kind == ValueKind::Float && v) is_default = *v == 0 && info.default_value == 0;
+      // fxc takes the state: fx9 compiles the effect and says what it will not emulate.
       if (!is_default)
-        diags_.error(s.loc, "state '" + name + "' is not supported: " + std::string(info.reason));
+        diags_.warning(s.loc, "state '" + name + "' is not emulated and is ignored: " +
+                                  std::string(info.reason));
     }
     if (info.kind == ValueKind::GeometryShader && e.kind != Expr::Kind::Null)
       diags_.error(s.loc, "state 'GeometryShader' is not supported: " + std::string(info.reason));
@@ -227,6 +410,9 @@ class Validator {
 
   // Names used in a value expression must be enum values of the state or parameters.
   void check_names(const StateInfo& info, const Expr& e) {
+    // Struct members, array elements and vector components of parameters: s.a, t[0].b, v.y.
+    if ((e.kind == Expr::Kind::Member || e.kind == Expr::Kind::Index) && eval_element(fx_, e))
+      return;
     if (e.kind == Expr::Kind::Name) {
       if (find_state_value(info, e.text) || iequals(e.text, "TRUE") || iequals(e.text, "FALSE"))
         return;
@@ -248,7 +434,7 @@ class Validator {
                               expr_to_hlsl(e) + "'");
       return;
     }
-    if (e.kind == Expr::Kind::Call && !builtin_type(e.text)) {
+    if (e.kind == Expr::Kind::Call && !builtin_type(e.text) && !is_state_intrinsic(e.text)) {
       diags_.error(e.loc, "'" + e.text + "' cannot be evaluated in a state value");
       return;
     }
@@ -290,7 +476,7 @@ class Validator {
       return;
     }
     if (e.kind == Expr::Kind::InitList || e.kind == Expr::Kind::Call) {
-      if (e.kind == Expr::Kind::Call && !builtin_type(e.text)) {
+      if (e.kind == Expr::Kind::Call && !builtin_type(e.text) && !is_state_intrinsic(e.text)) {
         diags_.error(e.loc, "'" + e.text + "' cannot be evaluated in a state value");
         return;
       }

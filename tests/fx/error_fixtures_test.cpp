@@ -1,3 +1,4 @@
+#include <algorithm>
 // Malformed-input fixtures: each tests/fx/errors/*.fx carries its expected diagnostics on the
 // offending lines, as `// expected-error {{text}}` (this line) or `// expected-error@+N {{text}}`
 // / `@-N` (N lines below / above); `expected-warning` likewise; and in included files too.
@@ -47,7 +48,6 @@ TEST_P(ErrorFixture, ReportsExactlyTheExpectedDiagnostics) {
   fx::CompileOptions options;
   options.translate.use_cache = false;
   auto result = fx::compile_effect_file(GetParam(), options);
-  ASSERT_FALSE(result->ok()) << "a malformed fixture compiled cleanly";
   std::vector<Expectation> expected;
   for (size_t i = 0; i < result->sources.size(); ++i) {
     const fx::SourceFile& f = result->sources.file(uint32_t(i));
@@ -55,6 +55,14 @@ TEST_P(ErrorFixture, ReportsExactlyTheExpectedDiagnostics) {
     expected.insert(expected.end(), e.begin(), e.end());
   }
   ASSERT_FALSE(expected.empty()) << "fixture has no expected-error comments";
+  // A fixture that expects only warnings is one fxc accepts: it must compile.
+  bool expects_error = std::any_of(expected.begin(), expected.end(), [](const Expectation& e) {
+    return e.severity == fx::Severity::Error;
+  });
+  if (expects_error)
+    ASSERT_FALSE(result->ok()) << "a malformed fixture compiled cleanly";
+  else
+    ASSERT_TRUE(result->ok()) << result->format_diagnostics();
   std::string all = result->format_diagnostics();
   for (const fx::Diagnostic& d : result->diagnostics.list()) {
     if (d.severity == fx::Severity::Note) continue;

@@ -52,6 +52,41 @@ TEST(Validate, EvaluatesConstantStateExpressions) {
             7.0);
 }
 
+TEST(Validate, UnemulatedStatesWarnAndCompileAsFxcDoes) {
+  for (const char* states :
+       {"PointSpriteEnable = TRUE;", "VertexShaderConstantF[0] = float4(1, 2, 3, 4);"}) {
+    auto c = check(with_pass(states));
+    EXPECT_FALSE(c->diags.has_errors()) << states;
+    ASSERT_FALSE(c->diags.list().empty()) << states;
+    const fx::Diagnostic& d = c->diags.list()[0];
+    EXPECT_EQ(d.severity, fx::Severity::Warning);
+    EXPECT_NE(d.message.find("is not emulated and is ignored"), std::string::npos) << d.message;
+    EXPECT_EQ(d.loc.line, 6u);
+  }
+}
+
+TEST(Validate, StateValuesUsePreshaderIntrinsicsAndStructMembers) {
+  auto c = check(R"(
+struct S { float3 a; float b; };
+S table[2] = {{{1, 2, 3}, 4}, {{5, 6, 7}, 8}};
+float4 v = {0.5, 1.5, 2.5, 3.5};
+technique T { pass P {
+  PointSize = exp(0.0) + max(2, 3) + atan2(0, 1);
+  PointScale_A = table[1].b;
+  PointScale_B = table[0].a.z;
+  FogStart = v.y;
+  FogEnd = frac(2.25) + log(1.0) + rsq(4.0) + (cos(0.0) > 0.5 ? 10 : 20);
+} })");
+  ASSERT_FALSE(c->diags.has_errors()) << c->diags.format(nullptr, false);
+  const auto& states = c->fx->techniques[0].passes[0].states;
+  auto value = [&](size_t i) { return fx::eval_number(*c->fx, *states[i].value, nullptr); };
+  EXPECT_EQ(value(0), 4.0);
+  EXPECT_EQ(value(1), 8.0);
+  EXPECT_EQ(value(2), 3.0);
+  EXPECT_EQ(value(3), 1.5);
+  EXPECT_EQ(value(4), 0.25 + 0.0 + 0.5 + 10);
+}
+
 struct Bad {
   const char* states;
   const char* message;
@@ -79,8 +114,6 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"ZEnable[0] = TRUE;", "takes no index"},
         Bad{"Texture[0] = <amount>;", "'amount' is a float, not a texture"},
         Bad{"Texture[0] = <nothing>;", "unknown texture 'nothing'"},
-        Bad{"PointSpriteEnable = TRUE;", "is not supported: point sprites"},
-        Bad{"VertexShaderConstantF[0] = float4(1, 2, 3, 4);", "set effect parameters instead"},
         Bad{"PixelShader = compile ps_9_9 PS(1);", "unknown shader profile 'ps_9_9'"},
         Bad{"VertexShader = compile ps_3_0 PS(1);",
             "compiles a pixel shader, but this state takes a vertex shader"},

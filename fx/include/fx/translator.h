@@ -53,6 +53,7 @@ struct PassProgram {
   std::string technique, pass;
   StageProgram vertex, pixel;
   bool generated_vertex = false;  // the pass had no vertex shader (pre-transformed quads)
+  bool generated_pixel = false;   // the pass had no pixel shader (fixed function: diffuse)
 };
 
 // Translates pass `pass_index` of technique `technique_index`. The effect must have passed

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fx/ast.h"
 #include "fx/diagnostics.h"
@@ -33,6 +34,10 @@ bool validate_effect(const Effect& effect, Diagnostics& diags);
 // the expression depends on something without a known value.
 // `values`, when given, supplies parameters' current values (the runtime's); nullopt from it
 // falls back to the initializer.
+// The scalar intrinsics D3D9 preshaders evaluate (exp, sin, atan2, min, lerp, ...); nullopt for
+// an unknown name, a wrong argument count or a non-finite result.
+std::optional<double> eval_intrinsic(const std::string& name, const std::vector<double>& args);
+bool is_state_intrinsic(const std::string& name);
 using ValueLookup = std::function<std::optional<double>(const std::string& name)>;
 std::optional<double> eval_number(const Effect& effect, const Expr& e, const StateInfo* state,
                                   const ValueLookup* values = nullptr);

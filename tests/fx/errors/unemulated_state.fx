@@ -4,7 +4,7 @@ technique T
 {
     pass P
     {
-        PointSpriteEnable = TRUE; // expected-error {{state 'PointSpriteEnable' is not supported: point sprites are not emulated}}
+        PointSpriteEnable = TRUE; // expected-warning {{state 'PointSpriteEnable' is not emulated and is ignored: point sprites are not emulated}}
         Wrap0 = 0;
         PixelShader = compile ps_3_0 PS();
     }
