@@ -106,18 +106,17 @@ ObjectCallRewrite rewrite_object_call(const Effect& fx, const ObjectCall& c) {
   std::string tex = std::string("tex") + dim_suffix(c.dim);
   std::string combined = combined_sampler_name(c.texture, c.sampler);
   const std::string& m = c.method;
-  if (m == "Sample") return {tex + "(" + combined + ", ", ")"};
+  if (m == "Sample") return {tex + "(" + combined + ",", ")"};
   if (m == "SampleLevel") return {tex + "lod(" + combined + ", fx9_lod(", "))"};
   if (m == "SampleBias") return {tex + "bias(" + combined + ", fx9_lod(", "))"};
-  if (m == "SampleGrad") return {tex + "grad(" + combined + ", ", ")"};
+  if (m == "SampleGrad") return {tex + "grad(" + combined + ",", ")"};
   if (m == "SampleCmp" || m == "SampleCmpLevelZero") {
     std::string func = std::to_string(comparison_func(fx, c.sampler));
-    return {std::string(m == "SampleCmp" ? "fx9_sample_cmp(" : "fx9_sample_cmp0(") + combined +
-                ", ",
+    return {std::string(m == "SampleCmp" ? "fx9_sample_cmp(" : "fx9_sample_cmp0(") + combined + ",",
             ", " + func + ")"};
   }
-  if (m == "Load") return {"fx9_load(" + combined + ", ", ", " + texture_size_uniform(c.texture) + ")"};
-  return {"fx9_dims(" + texture_size_uniform(c.texture) + ", ", ")"};  // GetDimensions
+  if (m == "Load") return {"fx9_load(" + combined + ",", ", " + texture_size_uniform(c.texture) + ")"};
+  return {"fx9_dims(" + texture_size_uniform(c.texture) + ",", ")"};  // GetDimensions
 }
 
 void lower_d3d10_objects(Effect& fx) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fx/ast.h"
+#include "fx/reflection.h"
 
 namespace fx {
 
@@ -47,6 +48,5 @@ const char* object_call_helpers();
 std::string combined_sampler_name(const std::string& texture, const std::string& sampler);
 // The uniform that carries a texture's size, "fx9_size_<texture>".
 std::string texture_size_uniform(const std::string& texture);
-constexpr const char* kTextureSizePrefix = "fx9_size_";
 
 }  // namespace fx

@@ -1108,6 +1108,20 @@ Status Effect::draw_vertices(const Vertex* vertices, size_t count, bool strip) {
   };
   patch(prog.source->vertex.reflection, prog.vs_block, "fx9_RenderTargetSize",
         {W, H, 1.0f / W, 1.0f / H});
+  // D3D10 texture objects' GetDimensions and Load read the bound texture's size.
+  for (int stage = 0; stage < 2; ++stage) {
+    const fx::StageReflection& r =
+        stage == 0 ? prog.source->vertex.reflection : prog.source->pixel.reflection;
+    std::vector<uint8_t>& block = stage == 0 ? prog.vs_block : prog.ps_block;
+    for (const fx::UniformField& f : r.globals.fields) {
+      if (!f.internal || f.name.rfind(fx::kTextureSizePrefix, 0) != 0) continue;
+      Handle h = parameter_by_name(kNoHandle, f.name.substr(std::strlen(fx::kTextureSizePrefix)));
+      const Texture* t = h == kNoHandle ? nullptr : impl_->params[size_t(h)].texture;
+      std::array<float, 4> size = {0, 0, 0, 0};
+      if (t) size = {float(t->width()), float(t->height()), float(t->depth()), float(t->levels())};
+      patch(r, block, f.name.c_str(), size);
+    }
+  }
   const RenderStates& rs = renderer_.states();
   patch(prog.source->pixel.reflection, prog.ps_block, "fx9_AlphaTest",
         {rs.get(15) ? float(rs.get(25)) : 0.0f, float(rs.get(24) & 0xff) / 255.0f, 0, 0});

@@ -11,6 +11,10 @@
 
 namespace fx {
 
+// Uniforms "fx9_size_<texture>" carry (width, height, depth, mip levels) of the texture bound to
+// the parameter <texture>; D3D10-style GetDimensions and Load read them. The runtime fills them.
+constexpr const char* kTextureSizePrefix = "fx9_size_";
+
 enum class ScalarKind { Float, Int, Uint, Bool, Struct };
 
 struct UniformField {

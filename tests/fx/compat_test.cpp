@@ -1,0 +1,195 @@
+// Real-world effect syntax: tests/fx/compat/*.fx are fx9's own fixtures written from the
+// patterns public D3D9 effects use (MonoGame and XNA templates, SpriteBatch shaders, DirectX SDK
+// post-processing, FX Composer and RenderMonkey exports, Wine's d3dx9 test effects). Each must
+// compile without errors, every technique must be valid, and every pass's GLSL must link.
+// The tests below the sweep check what each construct was translated into.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "fixtures.h"
+#include "fx/effect_compiler.h"
+#include "glsl_check.h"
+
+namespace {
+
+std::string compat(const std::string& name) {
+  return fx9_test::source_path("tests/fx/compat/" + name);
+}
+
+std::unique_ptr<fx::CompiledEffect> compile(const std::string& path) {
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  return fx::compile_effect_file(path, options);
+}
+
+class CompatEffect : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CompatEffect, CompilesEveryTechniqueAndTheGlslLinks) {
+  auto r = compile(GetParam());
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  ASSERT_FALSE(r->techniques.empty());
+  for (const fx::TechniqueResult& t : r->techniques) {
+    EXPECT_TRUE(t.valid) << t.name;
+    for (const auto& pass : t.passes) {
+      ASSERT_TRUE(pass) << t.name;
+      EXPECT_EQ(fx9_test::check_glsl_program(pass->vertex.glsl, pass->pixel.glsl), "")
+          << t.name << " / " << pass->pass << "\n"
+          << pass->pixel.hlsl;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, CompatEffect,
+                         ::testing::ValuesIn(fx9_test::list_files(
+                             fx9_test::source_path("tests/fx/compat"), ".fx")),
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           std::string name = param_info.param.substr(param_info.param.rfind('/') + 1);
+                           name = name.substr(0, name.size() - 3);
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+TEST(Compat, ThereAreAtLeastTwentyFixtures) {
+  EXPECT_GE(fx9_test::list_files(fx9_test::source_path("tests/fx/compat"), ".fx").size(), 20u);
+}
+
+const fx::Variable& variable(const fx::CompiledEffect& r, const std::string& name) {
+  const fx::Variable* v = r.effect->find_variable(name);
+  EXPECT_TRUE(v) << name;
+  static const fx::Variable none;
+  return v ? *v : none;
+}
+
+const fx::PassProgram& pass(const fx::CompiledEffect& r, size_t technique, size_t p = 0) {
+  return *r.techniques.at(technique).passes.at(p);
+}
+
+bool has(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
+
+TEST(Compat, EncodingsReadAsTheSameEffect) {
+  auto utf8 = compile(compat("bom.fx"));
+  for (const char* other : {"utf16le.fx", "utf16be.fx"}) {
+    auto r = compile(compat(other));
+    ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+    EXPECT_EQ(fx::dump_ast(*r->effect), fx::dump_ast(*utf8->effect)) << other;
+    // Lines and columns are the decoded text's: the technique is on line 18, as in bom.fx.
+    EXPECT_EQ(r->effect->techniques[0].loc.line, 18u) << other;
+  }
+  EXPECT_EQ(utf8->effect->variables[0].loc.col, 10u);  // float4x4 WorldViewProjection after a BOM
+  auto crlf = compile(compat("crlf_noeol.fx"));
+  ASSERT_TRUE(crlf->ok());
+  EXPECT_EQ(crlf->effect->techniques[0].loc.line, 7u);
+}
+
+TEST(Compat, HlslTypeNames) {
+  auto r = compile(compat("types_matrix_vector.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  const fx::Type& world = variable(*r, "World").type;
+  EXPECT_TRUE(world.is_matrix);
+  EXPECT_EQ(world.rows * world.cols, 16u);
+  const fx::Variable& bones = variable(*r, "Bones");
+  EXPECT_EQ(bones.type.rows, 4u);
+  EXPECT_EQ(bones.type.cols, 3u);
+  EXPECT_EQ(bones.array_dims, std::vector<uint32_t>{4});
+  EXPECT_EQ(variable(*r, "LightDir").type.cols, 4u);
+  EXPECT_EQ(variable(*r, "Tint").type.cols, 3u);
+  EXPECT_EQ(variable(*r, "Flags").type.base, fx::BaseType::Uint);
+  EXPECT_EQ(variable(*r, "Ambient").type.cols, 4u);  // typedef float4 color4
+  EXPECT_EQ(variable(*r, "Vol").type.dim, fx::TextureDim::Tex3D);
+  EXPECT_EQ(variable(*r, "Cube").type.dim, fx::TextureDim::Cube);
+}
+
+TEST(Compat, EffectKeywordsInAnyCase) {
+  auto r = compile(compat("case_keywords.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  ASSERT_EQ(r->techniques.size(), 2u);
+  EXPECT_EQ(variable(*r, "DiffuseMap").type.base, fx::BaseType::Texture);
+  EXPECT_EQ(variable(*r, "DiffuseSampler").type.base, fx::BaseType::Sampler);
+  EXPECT_TRUE(pass(*r, 1, 0).generated_vertex);  // VertexShader = null
+  EXPECT_TRUE(pass(*r, 1, 1).generated_pixel);   // PixelShader = 0
+  auto xna = compile(compat("xna_texture_named_texture.fx"));
+  ASSERT_TRUE(xna->ok()) << xna->format_diagnostics();
+  EXPECT_EQ(variable(*xna, "Texture").type.base, fx::BaseType::Texture);
+}
+
+TEST(Compat, ConstantArraySizes) {
+  auto r = compile(compat("array_constants.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  EXPECT_EQ(variable(*r, "taps").array_dims, std::vector<uint32_t>{13});
+  EXPECT_EQ(variable(*r, "weights").array_dims, std::vector<uint32_t>{8});
+  EXPECT_EQ(variable(*r, "more").array_dims, std::vector<uint32_t>{9});
+  EXPECT_EQ(variable(*r, "w2").array_dims, std::vector<uint32_t>{3});
+  EXPECT_EQ(variable(*r, "colors").array_dims, std::vector<uint32_t>{2});
+  EXPECT_EQ(variable(*r, "extra").array_dims, std::vector<uint32_t>{10});
+}
+
+TEST(Compat, IncludesResolveAsWindowsDoes) {
+  auto r = compile(compat("include_case.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  std::string d = r->format_diagnostics(false);
+  EXPECT_TRUE(has(d, "warning: 'inc/common.fxh' is 'inc/Common.fxh' on disk")) << d;
+}
+
+TEST(Compat, D3D10ObjectsBecomeCombinedSamplers) {
+  auto r = compile(compat("hidef_d3d10.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  const fx::Variable& combined = variable(*r, "fx9_DiffuseTexture_DiffuseSampler");
+  EXPECT_EQ(combined.type.base, fx::BaseType::Sampler);
+  const std::string& hlsl = pass(*r, 0).pixel.hlsl;
+  EXPECT_TRUE(has(hlsl, "tex2D(fx9_DiffuseTexture_DiffuseSampler, input.UV)")) << hlsl;
+  EXPECT_TRUE(has(hlsl, "texCUBElod(fx9_EnvMap_EnvSampler, fx9_lod(")) << hlsl;
+  EXPECT_TRUE(has(hlsl, "fx9_dims(fx9_size_DiffuseTexture,")) << hlsl;
+  bool reflected = false;
+  for (const auto& s : pass(*r, 0).pixel.reflection.samplers)
+    reflected = reflected || s.name == "fx9_DiffuseTexture_DiffuseSampler";
+  EXPECT_TRUE(reflected);
+  // The D3D10 filter spelling maps to the D3D9 filters.
+  const fx::StateInfo* filter = fx::find_sampler_state("Filter");
+  ASSERT_TRUE(filter);
+  EXPECT_EQ(fx::find_state_value(*filter, "MIN_MAG_MIP_LINEAR"), 0x15u);
+}
+
+TEST(Compat, MatrixAndArrayInterfacesSpanRegisters) {
+  auto r = compile(compat("instancing.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  const fx::PassProgram& p = pass(*r, 0);
+  std::vector<std::string> inputs, varyings;
+  for (const auto& in : p.vertex.reflection.inputs) inputs.push_back(in.semantic);
+  for (const auto& v : p.pixel.reflection.varyings_in) varyings.push_back(v.semantic);
+  for (const char* s : {"TEXCOORD1", "TEXCOORD2", "TEXCOORD3", "TEXCOORD4", "COLOR1"})
+    EXPECT_NE(std::find(inputs.begin(), inputs.end(), s), inputs.end()) << s;
+  for (const char* s : {"TEXCOORD0", "TEXCOORD3", "TEXCOORD5", "COLOR0"})
+    EXPECT_NE(std::find(varyings.begin(), varyings.end(), s), varyings.end()) << s;
+}
+
+TEST(Compat, EntryPointNamedMainAndRegisterSamplers) {
+  auto r = compile(compat("spritebatch_register.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  EXPECT_EQ(variable(*r, "TextureSampler").register_binding, "s0");
+  EXPECT_TRUE(has(pass(*r, 0).pixel.hlsl, "fx9_main(")) << pass(*r, 0).pixel.hlsl;
+}
+
+TEST(Compat, CompileArgumentsAndDefaultsTakeTheParameterType) {
+  auto r = compile(compat("uniform_defaults.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  EXPECT_TRUE(has(pass(*r, 0).pixel.hlsl, "float4(1, 2, 3, 4)")) << pass(*r, 0).pixel.hlsl;
+  EXPECT_TRUE(has(pass(*r, 1).pixel.hlsl, "float4(float4(0, 0, 0, 0))") ||
+              has(pass(*r, 1).pixel.hlsl, "(float4)(float4(0, 0, 0, 0))"))
+      << pass(*r, 1).pixel.hlsl;
+  EXPECT_TRUE(has(pass(*r, 2).pixel.hlsl, "(float)(2.0)")) << pass(*r, 2).pixel.hlsl;
+}
+
+TEST(Compat, AnnotationsWithSeveralDeclaratorsAndModifiers) {
+  auto r = compile(compat("annotations.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  const fx::Variable& color = variable(*r, "Color");
+  ASSERT_EQ(color.annotations.size(), 3u);
+  EXPECT_EQ(color.annotations[1].name, "b");
+  EXPECT_EQ(variable(*r, "Amount").annotations.size(), 3u);
+}
+
+}  // namespace
