@@ -4,6 +4,7 @@
 //       --tex inputImage=in.png --format R32F -o blurred.pfm --time
 // With several -t, each technique reads the previous one's output through --chain-texture.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -129,14 +130,58 @@ int run(const RunArgs& a) {
     rt::Status s = effect->validate_technique(t);
     if (!s) return fail(s.message);
   }
+  const fx::Effect& ast = *effect->compiled().effect;
+  // The device sampler stage a sampler without a texture of its own reads: its register(sN),
+  // else the texture unit fx9 gave it.
+  auto sampler_stage = [&](const fx::Variable& sampler) -> std::optional<uint32_t> {
+    const std::string& reg = sampler.register_binding;
+    size_t at = reg.find_last_of("sS");
+    if (at != std::string::npos && at + 1 < reg.size() && std::isdigit(static_cast<unsigned char>(reg[at + 1])))
+      return uint32_t(std::stoul(reg.substr(at + 1)));
+    for (const auto& t : effect->compiled().techniques)
+      for (const auto& pass : t.passes)
+        if (pass)
+          for (const fx::StageReflection* r : {&pass->vertex.reflection, &pass->pixel.reflection})
+            for (const fx::SamplerBinding& b : r->samplers)
+              if (b.name == sampler.name) return b.unit;
+    return std::nullopt;
+  };
+  auto texture_of = [&](const fx::Variable& sampler) -> const fx::Expr* {
+    if (!sampler.initializer || sampler.initializer->kind != fx::Expr::Kind::SamplerState) return nullptr;
+    for (const fx::StateAssignment& st : sampler.initializer->states) {
+      if (!fx::iequals(st.name, "Texture")) continue;
+      const fx::Expr* t = st.value.get();
+      if (t->kind == fx::Expr::Kind::TextureRef) t = t->children[0].get();
+      return t->kind == fx::Expr::Kind::Name ? t : nullptr;
+    }
+    return nullptr;
+  };
   std::vector<std::unique_ptr<rt::Texture>> owned;
   for (auto& [name, img] : images) {
-    rt::Handle h = effect->parameter_by_name(rt::kNoHandle, name);
-    if (h == rt::kNoHandle) return fail("no parameter named '" + name + "' (from --tex)");
     owned.push_back(std::make_unique<rt::Texture>(
         *device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, img.width, img.height));
     std::string err = owned.back()->upload(img.with_channels(4));
     if (!err.empty()) return fail(name + ": " + err);
+    // NAME is a texture parameter, a sampler (its texture, or its device stage), or s0..s15.
+    std::string target = name;
+    std::optional<uint32_t> stage;
+    if (name.size() >= 2 && (name[0] == 's' || name[0] == 'S') &&
+        name.find_first_not_of("0123456789", 1) == std::string::npos && !ast.find_variable(name))
+      stage = uint32_t(std::stoul(name.substr(1)));
+    else if (const fx::Variable* v = ast.find_variable(name); v && v->type.base == fx::BaseType::Sampler) {
+      if (const fx::Expr* t = texture_of(*v))
+        target = t->text;
+      else
+        stage = sampler_stage(*v);
+    }
+    if (stage) {
+      std::string e = renderer.set_texture(*stage, owned.back().get());
+      if (!e.empty()) return fail("--tex " + name + ": " + e);
+      continue;
+    }
+    rt::Handle h = effect->parameter_by_name(rt::kNoHandle, target);
+    if (h == rt::kNoHandle)
+      return fail("no texture parameter, sampler or sampler stage (s0..s15) named '" + name + "' (from --tex)");
     rt::Status s = effect->set_texture(h, owned.back().get());
     if (!s) return fail("--tex " + name + ": " + s.message);
   }
@@ -160,24 +205,26 @@ int run(const RunArgs& a) {
   }
   // Every texture a technique samples must have an image (the chained one comes from the
   // previous technique).
-  const fx::Effect& ast = *effect->compiled().effect;
   for (size_t i = 0; i < techniques.size(); ++i) {
     for (const auto& pass : effect->compiled().techniques[size_t(techniques[i] - effect->technique(0))].passes) {
       if (!pass) continue;
       for (const fx::StageReflection* r : {&pass->vertex.reflection, &pass->pixel.reflection})
         for (const fx::SamplerBinding& b : r->samplers) {
           const fx::Variable* sampler = ast.find_variable(b.name);
-          if (!sampler || !sampler->initializer || sampler->initializer->kind != fx::Expr::Kind::SamplerState) continue;
-          for (const fx::StateAssignment& st : sampler->initializer->states) {
-            if (!fx::iequals(st.name, "Texture")) continue;
-            const fx::Expr* t = st.value.get();
-            if (t->kind == fx::Expr::Kind::TextureRef) t = t->children[0].get();
-            if (t->kind != fx::Expr::Kind::Name) continue;
-            bool chained = i > 0 && t->text == a.chain_texture;
-            if (!chained && !effect->get_texture(effect->parameter_by_name(rt::kNoHandle, t->text)))
-              return fail("technique '" + effect->technique_name(techniques[i]) + "' samples texture '" + t->text +
-                          "' (through " + b.name + "), which has no image: give --tex " + t->text + "=FILE");
+          if (!sampler) continue;
+          const fx::Expr* t = texture_of(*sampler);
+          if (!t) {
+            auto stage = sampler_stage(*sampler);
+            if (stage && !renderer.texture(*stage))
+              return fail("technique '" + effect->technique_name(techniques[i]) + "' samples '" + b.name +
+                          "', which reads sampler stage s" + std::to_string(*stage) + " and has no image: give --tex " +
+                          b.name + "=FILE (or s" + std::to_string(*stage) + "=FILE)");
+            continue;
           }
+          bool chained = i > 0 && t->text == a.chain_texture;
+          if (!chained && !effect->get_texture(effect->parameter_by_name(rt::kNoHandle, t->text)))
+            return fail("technique '" + effect->technique_name(techniques[i]) + "' samples texture '" + t->text +
+                        "' (through " + b.name + "), which has no image: give --tex " + t->text + "=FILE");
         }
     }
   }
@@ -284,7 +331,7 @@ void register_run(CLI::App& app, int& exit_code) {
       ->take_all();
   cmd->add_option("-t,--technique", args->techniques, "technique to run; repeat to chain")
       ->take_all();
-  cmd->add_option("--tex", args->textures, "bind an image to a texture parameter: NAME=image.png")
+  cmd->add_option("--tex", args->textures, "bind an image: NAME=image.png, NAME a texture parameter, a sampler or a sampler stage s0..s15")
       ->take_all();
   cmd->add_option("--set", args->sets, "set a parameter: NAME=VALUE or NAME=v1,v2,...")->take_all();
   cmd->add_option("-o,--output", args->output, "output image (.png, .pgm, .ppm, .pfm)")->required();

@@ -57,6 +57,21 @@ struct SamplerValues {
 
 }  // namespace
 
+// register(c4), register(vs, c4), register(ps_3_0, s1): the register class letter and number,
+// or nullopt when the binding names another stage or no register.
+std::optional<std::pair<char, uint32_t>> parse_register(const std::string& binding,
+                                                        ShaderStage stage) {
+  size_t comma = binding.rfind(',');
+  std::string reg = comma == std::string::npos ? binding : binding.substr(comma + 1);
+  if (comma != std::string::npos) {
+    char profile = binding[0];
+    if ((profile == 'v') != (stage == ShaderStage::Vertex)) return std::nullopt;
+  }
+  if (reg.size() < 2 || !std::isdigit(static_cast<unsigned char>(reg[1]))) return std::nullopt;
+  return std::make_pair(char(std::tolower(static_cast<unsigned char>(reg[0]))),
+                        uint32_t(std::strtoul(reg.c_str() + 1, nullptr, 10)));
+}
+
 struct Effect::Impl {
   struct Param {
     std::string name, semantic;
@@ -103,6 +118,7 @@ struct Effect::Impl {
   GLuint ubo[2] = {0, 0};
   std::optional<RenderStates> saved;
   std::array<std::map<uint32_t, uint32_t>, 16> pass_sampler_overrides;
+  uint64_t commit_stamp = 0;  // the renderer stamp of the last commit (device constants after it win)
   std::vector<std::pair<GLuint, PassTiming>> queries;
 };
 
@@ -832,6 +848,7 @@ Status Effect::commit_changes() {
   Impl::Program& prog = *gp.current;
   fill_block(prog.source->vertex.reflection, prog.vs_block);
   fill_block(prog.source->pixel.reflection, prog.ps_block);
+  impl_->commit_stamp = renderer_.next_stamp();
   Status s = apply_pass_states();
   if (!s) return s;
   std::string err = take_gl_errors(renderer_.gl());
@@ -962,6 +979,64 @@ void Effect::fill_block(const fx::StageReflection& r, std::vector<uint8_t>& bloc
   }
 }
 
+void Effect::overlay_device_constants(const fx::StageReflection& r, std::vector<uint8_t>& block,
+                                      ShaderStage stage) const {
+  const ShaderConstants& dc = renderer_.constants(stage);
+  auto put = [&](uint32_t byte, uint32_t w) {
+    if (byte + 4 <= block.size()) std::memcpy(&block[byte], &w, 4);
+  };
+  for (const fx::UniformField& f : r.globals.fields) {
+    if (f.internal || f.scalar == fx::ScalarKind::Struct) continue;
+    Handle h = kNoHandle;
+    for (Handle t : top_level_)
+      if (impl_->params[size_t(t)].name == f.name) h = t;
+    if (h == kNoHandle || !impl_->params[size_t(h)].var) continue;
+    const Impl::Param& p = impl_->params[size_t(h)];
+    auto reg = parse_register(p.var->register_binding, stage);
+    if (!reg || reg->first == 's' || reg->first == 't') continue;
+    bool is_int = f.scalar != fx::ScalarKind::Float;
+    // A register's value as the field's scalar type.
+    auto word = [&](uint32_t index, uint32_t component) -> std::optional<uint32_t> {
+      if (reg->first == 'c') {
+        if (index >= dc.f.size() || dc.f_stamp[index] <= impl_->commit_stamp) return std::nullopt;
+        float v = dc.f[index][component];
+        return is_int ? uint32_t(int32_t(v)) : float_bits(v);
+      }
+      if (reg->first == 'i') {
+        if (index >= dc.i.size() || dc.i_stamp[index] <= impl_->commit_stamp) return std::nullopt;
+        int32_t v = dc.i[index][component];
+        return is_int ? uint32_t(v) : float_bits(float(v));
+      }
+      if (reg->first == 'b') {
+        if (index >= dc.b.size() || dc.b_stamp[index] <= impl_->commit_stamp) return std::nullopt;
+        return is_int ? uint32_t(dc.b[index]) : float_bits(dc.b[index] ? 1.0f : 0.0f);
+      }
+      return std::nullopt;
+    };
+    uint32_t R = p.type.rows, C = p.type.cols;
+    // D3D9 registers: HLSL column_major (the default) holds column j in register j, row_major
+    // row j. The block's f.row_major is GL's flag, the opposite of HLSL's.
+    bool hlsl_row_major = !f.row_major;
+    uint32_t per_element = !f.is_matrix ? 1 : hlsl_row_major ? R : C;
+    uint32_t count = f.array_size ? f.array_size : 1;
+    for (uint32_t e = 0; e < count; ++e) {
+      uint32_t base = reg->second + e * per_element, at = f.offset + e * f.array_stride;
+      if (!f.is_matrix) {
+        for (uint32_t c = 0; c < R * C && c < 4; ++c)
+          if (auto w = word(base, c)) put(at + c * 4, *w);
+        continue;
+      }
+      for (uint32_t r2 = 0; r2 < R; ++r2)
+        for (uint32_t c = 0; c < C; ++c) {
+          auto w = hlsl_row_major ? word(base + r2, c) : word(base + c, r2);
+          if (!w) continue;
+          put(f.row_major ? at + c * f.matrix_stride + r2 * 4 : at + r2 * f.matrix_stride + c * 4,
+              *w);
+        }
+    }
+  }
+}
+
 void Effect::bind_samplers() {
   const Gl& g = renderer_.gl();
   const fx::Effect& fx = *compiled_->effect;
@@ -1014,6 +1089,11 @@ void Effect::bind_samplers() {
           apply(info->d3d_id,
                 info->kind == fx::ValueKind::Float ? float_bits(float(*v)) : uint32_t(int64_t(*v)));
         }
+      }
+      if (!tex) {
+        // No texture of its own (sampler s : register(s0)): the device's SetTexture(stage).
+        auto reg = parse_register(var->register_binding, ShaderStage::Pixel);
+        tex = renderer_.texture(reg && reg->first == 's' ? reg->second : b.unit);
       }
       if (b.unit < impl_->pass_sampler_overrides.size())
         for (const auto& [id, value] : impl_->pass_sampler_overrides[b.unit]) apply(id, value);
@@ -1125,6 +1205,8 @@ Status Effect::draw_vertices(const Vertex* vertices, size_t count, bool strip) {
   const RenderStates& rs = renderer_.states();
   patch(prog.source->pixel.reflection, prog.ps_block, "fx9_AlphaTest",
         {rs.get(15) ? float(rs.get(25)) : 0.0f, float(rs.get(24) & 0xff) / 255.0f, 0, 0});
+  overlay_device_constants(prog.source->vertex.reflection, prog.vs_block, ShaderStage::Vertex);
+  overlay_device_constants(prog.source->pixel.reflection, prog.ps_block, ShaderStage::Pixel);
   for (int stage = 0; stage < 2; ++stage) {
     const auto& block = stage == 0 ? prog.vs_block : prog.ps_block;
     if (block.empty()) continue;
@@ -1143,6 +1225,11 @@ Status Effect::draw_vertices(const Vertex* vertices, size_t count, bool strip) {
       bool pos = in.semantic == "POSITION0";
       g.VertexAttribPointer(loc, pos ? 4 : 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                             reinterpret_cast<const void*>(pos ? 0 : 4 * sizeof(float)));
+    } else if (in.semantic == "COLOR0" && prog.source->generated_vertex) {
+      // A pre-transformed quad without a diffuse colour is opaque white in D3D9 (the FVF
+      // default), as SpriteBatch-style pixel shaders multiplying by COLOR0 expect.
+      g.DisableVertexAttribArray(loc);
+      g.VertexAttrib4f(loc, 1, 1, 1, 1);
     } else {
       // Streams the quad does not carry read D3D9's default (0, 0, 0, 1).
       g.DisableVertexAttribArray(loc);

@@ -319,4 +319,55 @@ Image Renderer::read_target(uint32_t index) {
   return out;
 }
 
+std::string Renderer::set_texture(uint32_t stage, Texture* texture) {
+  if (stage >= textures_.size())
+    return "SetTexture: stage " + std::to_string(stage) + " is out of range 0..15";
+  textures_[stage] = texture;
+  return "";
+}
+
+namespace {
+
+template <typename Reg, typename Value, size_t N>
+std::string set_registers(const char* call, std::array<Reg, N>& regs,
+                          std::array<uint64_t, N>& stamps, uint32_t start, uint32_t count,
+                          uint64_t stamp, const Value& write) {
+  if (uint64_t(start) + count > N)
+    return std::string(call) + ": registers " + std::to_string(start) + ".." +
+           std::to_string(uint64_t(start) + count - 1) + " are out of range 0.." +
+           std::to_string(N - 1);
+  for (uint32_t r = 0; r < count; ++r) {
+    write(regs[start + r], r);
+    stamps[start + r] = stamp;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string Renderer::set_shader_constant_f(ShaderStage stage, uint32_t start, const float* data,
+                                            uint32_t count) {
+  ShaderConstants& c = stage == ShaderStage::Vertex ? vs_constants_ : ps_constants_;
+  return set_registers("SetShaderConstantF", c.f, c.f_stamp, start, count, next_stamp(),
+                       [&](std::array<float, 4>& reg, uint32_t r) {
+                         for (int k = 0; k < 4; ++k) reg[size_t(k)] = data[r * 4 + uint32_t(k)];
+                       });
+}
+
+std::string Renderer::set_shader_constant_i(ShaderStage stage, uint32_t start,
+                                            const int32_t* data, uint32_t count) {
+  ShaderConstants& c = stage == ShaderStage::Vertex ? vs_constants_ : ps_constants_;
+  return set_registers("SetShaderConstantI", c.i, c.i_stamp, start, count, next_stamp(),
+                       [&](std::array<int32_t, 4>& reg, uint32_t r) {
+                         for (int k = 0; k < 4; ++k) reg[size_t(k)] = data[r * 4 + uint32_t(k)];
+                       });
+}
+
+std::string Renderer::set_shader_constant_b(ShaderStage stage, uint32_t start, const bool* data,
+                                            uint32_t count) {
+  ShaderConstants& c = stage == ShaderStage::Vertex ? vs_constants_ : ps_constants_;
+  return set_registers("SetShaderConstantB", c.b, c.b_stamp, start, count, next_stamp(),
+                       [&](bool& reg, uint32_t r) { reg = data[r]; });
+}
+
 }  // namespace rt

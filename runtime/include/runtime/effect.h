@@ -167,6 +167,10 @@ class Effect {
   Status apply_pass_states();
   void fill_block(const fx::StageReflection& r, std::vector<uint8_t>& block) const;
   void bind_samplers();
+  // Device constants (Renderer::set_shader_constant_*) set after the last commit, written over
+  // the parameters declared with register(cN), (iN) or (bN).
+  void overlay_device_constants(const fx::StageReflection& r, std::vector<uint8_t>& block,
+                                ShaderStage stage) const;
   Status draw(bool clip_space);
   bool pass_has_generated_vertex_stage() const;
   Renderer& renderer_;

@@ -30,6 +30,21 @@ class RenderStates {
   std::array<uint32_t, 256> values_{};
 };
 
+enum class ShaderStage { Vertex, Pixel };
+
+// IDirect3DDevice9's shader constant registers of one stage: c (float4), i (int4), b (bool).
+// Each register remembers when it was last set, so an effect's own commit (which in D3D9
+// overwrites the registers) and a later device call are ordered as D3D9 orders them.
+struct ShaderConstants {
+  static constexpr uint32_t kFloatRegisters = 256, kIntRegisters = 16, kBoolRegisters = 16;
+  std::array<std::array<float, 4>, kFloatRegisters> f{};
+  std::array<std::array<int32_t, 4>, kIntRegisters> i{};
+  std::array<bool, kBoolRegisters> b{};
+  std::array<uint64_t, kFloatRegisters> f_stamp{};  // 0: never set
+  std::array<uint64_t, kIntRegisters> i_stamp{};
+  std::array<uint64_t, kBoolRegisters> b_stamp{};
+};
+
 enum ClearFlags : uint32_t {
   kClearTarget = 1,
   kClearZBuffer = 2,
@@ -59,6 +74,24 @@ class Renderer {
   void clear_float(uint32_t flags, const std::array<float, 4>& color, float z, uint32_t stencil);
 
   RenderStates& states() { return states_; }
+
+  // SetTexture(stage, t): what samplers bound by register (sampler s : register(s0)) and
+  // without a texture of their own read. Stages 0..15.
+  std::string set_texture(uint32_t stage, Texture* texture);
+  Texture* texture(uint32_t stage) const { return stage < textures_.size() ? textures_[stage] : nullptr; }
+  // Set{Vertex,Pixel}ShaderConstant{F,I,B}: `count` registers from `start` (float4 / int4 /
+  // bool each). They reach parameters declared with register(cN) / (iN) / (bN).
+  std::string set_shader_constant_f(ShaderStage stage, uint32_t start, const float* data,
+                                    uint32_t count);
+  std::string set_shader_constant_i(ShaderStage stage, uint32_t start, const int32_t* data,
+                                    uint32_t count);
+  std::string set_shader_constant_b(ShaderStage stage, uint32_t start, const bool* data,
+                                    uint32_t count);
+  const ShaderConstants& constants(ShaderStage stage) const {
+    return stage == ShaderStage::Vertex ? vs_constants_ : ps_constants_;
+  }
+  // Increases with every constant set and every effect commit.
+  uint64_t next_stamp() { return ++stamp_; }
   // Pushes the render-state block to GL (done by the effect before each draw); skipped when
   // the block is what was last pushed. Code that changes GL state behind the renderer's back
   // calls invalidate_gl_state() afterwards.
@@ -81,6 +114,9 @@ class Renderer {
   uint32_t depth_w_ = 0, depth_h_ = 0;
   Viewport viewport_;
   RenderStates states_;
+  std::array<Texture*, 16> textures_{};
+  ShaderConstants vs_constants_, ps_constants_;
+  uint64_t stamp_ = 0;
   RenderStates applied_;  // what GL holds, when applied_valid_
   bool applied_valid_ = false;
   struct {
