@@ -20,7 +20,7 @@ target_include_directories(fx PUBLIC include PRIVATE src)
 target_compile_definitions(fx PRIVATE ENABLE_HLSL ENABLE_OPT=1)
 target_link_libraries(fx
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE fx9_warnings
+  PRIVATE fx9_warnings fx9_base
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-static
           spirv-cross-glsl spirv-cross-core)

@@ -1,8 +1,13 @@
 // fx9 translate: prints (or writes) each pass's GLSL and reflection.
 // fx9 check: validates every technique; exits 1 with located errors.
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -125,24 +130,148 @@ void register_translate(CLI::App& app, int& exit_code) {
   cmd->callback([args, &exit_code] { exit_code = run_translate(*args); });
 }
 
-void register_check(CLI::App& app, int& exit_code) {
-  auto args = std::make_shared<EffectArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("check", "validate every technique; exit 1 with located errors");
-  add_effect_args(*cmd, *args);
-  cmd->callback([args, &exit_code] {
-    auto result = fx::compile_effect_file(args->file, options_from(*args));
-    std::cerr << result->format_diagnostics();
-    if (!result->effect) {
-      exit_code = 2;
-      return;
+namespace {
+
+struct CheckArgs {
+  EffectArgs effect;  // effect.file unused: the files come from `paths`
+  std::vector<std::string> paths;
+  bool json = false;
+  unsigned jobs = 1;
+  std::string cache_dir;
+  bool no_cache = false;
+};
+
+// Effects named on the command line, and the .fx files under named folders (sorted).
+std::vector<std::string> effect_files(const std::vector<std::string>& paths, std::string& error) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    if (!fs::is_directory(p, ec)) {
+      out.push_back(p);
+      continue;
     }
+    std::vector<std::string> found;
+    for (fs::recursive_directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec)) {
+      std::string ext = it->path().extension().string();
+      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+      if (it->is_regular_file(ec) && ext == ".fx") found.push_back(it->path().string());
+    }
+    if (ec) error = "cannot read folder '" + p + "': " + ec.message();
+    std::sort(found.begin(), found.end());
+    out.insert(out.end(), found.begin(), found.end());
+  }
+  return out;
+}
+
+// $XDG_CACHE_HOME/fx9, else ~/.cache/fx9; empty when neither is known.
+std::string default_cache_dir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    return (std::filesystem::path(x) / "fx9").string();
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return (std::filesystem::path(h) / ".cache" / "fx9").string();
+  return "";
+}
+
+nlohmann::json check_json(const std::string& file, const fx::CompiledEffect& r) {
+  nlohmann::json techniques = nlohmann::json::array();
+  for (const fx::TechniqueResult& t : r.techniques) {
+    nlohmann::json passes = nlohmann::json::array();
+    const fx::Technique* tech = r.effect ? r.effect->find_technique(t.name) : nullptr;
+    for (size_t p = 0; p < t.passes.size(); ++p) {
+      nlohmann::json pj = {{"index", p},
+                           {"name", tech && p < tech->passes.size() ? tech->passes[p].name : ""},
+                           {"translated", t.passes[p].has_value()}};
+      if (t.passes[p]) {
+        pj["vertex"] = {{"profile", t.passes[p]->vertex.profile},
+                        {"function", t.passes[p]->vertex.function}};
+        pj["pixel"] = {{"profile", t.passes[p]->pixel.profile},
+                       {"function", t.passes[p]->pixel.function}};
+      }
+      passes.push_back(pj);
+    }
+    techniques.push_back({{"name", t.name}, {"valid", t.valid}, {"passes", passes}});
+  }
+  return {{"file", file},
+          {"readable", r.effect != nullptr},
+          {"clean", r.ok()},
+          {"errors", r.diagnostics.error_count()},
+          {"techniques", techniques},
+          {"diagnostics", diagnostics_json(r)}};
+}
+
+int run_check(const CheckArgs& a) {
+  std::string error;
+  std::vector<std::string> files = effect_files(a.paths, error);
+  if (!error.empty()) {
+    std::cerr << "fx9: error: " << error << "\n";
+    return 2;
+  }
+  if (files.empty()) {
+    std::cerr << "fx9: error: no .fx files in " << a.paths.front() << "\n";
+    return 2;
+  }
+  fx::CompileOptions options = options_from(a.effect);
+  if (!a.no_cache) options.translate.disk_cache_dir = a.cache_dir.empty() ? default_cache_dir() : a.cache_dir;
+  std::vector<std::unique_ptr<fx::CompiledEffect>> results(files.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next++) < files.size();) results[i] = fx::compile_effect_file(files[i], options);
+  };
+  unsigned jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  jobs = unsigned(std::min<size_t>(jobs, files.size()));
+  std::vector<std::thread> workers;
+  for (unsigned j = 1; j < jobs; ++j) workers.emplace_back(work);
+  work();
+  for (std::thread& t : workers) t.join();
+
+  size_t clean = 0;
+  bool unreadable = false;
+  nlohmann::json doc = nlohmann::json::array();
+  for (size_t i = 0; i < files.size(); ++i) {
+    const fx::CompiledEffect& r = *results[i];
+    clean += r.ok() ? 1 : 0;
+    unreadable = unreadable || !r.effect;
+    if (a.json) {
+      doc.push_back(check_json(files[i], r));
+      continue;
+    }
+    std::cerr << r.format_diagnostics();
     size_t valid = 0;
-    for (const auto& t : result->techniques) valid += t.valid ? 1 : 0;
-    std::cout << args->file << ": " << valid << " of " << result->techniques.size()
-              << " techniques valid, " << result->diagnostics.error_count() << " errors\n";
-    exit_code = result->ok() ? 0 : 1;
-  });
+    for (const auto& t : r.techniques) valid += t.valid ? 1 : 0;
+    std::cout << files[i] << ": " << valid << " of " << r.techniques.size()
+              << " techniques valid, " << r.diagnostics.error_count() << " errors\n";
+  }
+  if (a.json)
+    std::cout << nlohmann::json{{"files", doc}, {"clean", clean}, {"total", files.size()}}.dump(2)
+              << "\n";
+  else if (files.size() > 1)
+    std::cout << clean << " of " << files.size() << " effects clean\n";
+  if (unreadable) return 2;
+  return clean == files.size() ? 0 : 1;
+}
+
+}  // namespace
+
+void register_check(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<CheckArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "check", "validate every technique of effects (files or folders); exit 1 with located errors");
+  cmd->add_option("effects", args->paths, "effect files (.fx) or folders (searched for .fx)")
+      ->required();
+  cmd->add_option("-D,--define", args->effect.defines, "define a macro: NAME or NAME=VALUE")
+      ->take_all();
+  cmd->add_option("-I,--include", args->effect.include_dirs, "add a directory for #include")
+      ->take_all();
+  cmd->add_option("-t,--technique", args->effect.technique, "only this technique");
+  cmd->add_option("-p,--pass", args->effect.pass, "only this pass (with or without -t)");
+  cmd->add_flag("--json", args->json, "print per-file results as JSON");
+  cmd->add_option("-j,--jobs", args->jobs, "check this many files at once (0: one per core)")
+      ->default_val(1);
+  cmd->add_option("--cache-dir", args->cache_dir,
+                  "keep compiled shaders here (default $XDG_CACHE_HOME/fx9 or ~/.cache/fx9)");
+  cmd->add_flag("--no-cache", args->no_cache, "compile everything, keep nothing on disk");
+  cmd->callback([args, &exit_code] { exit_code = run_check(*args); });
 }
 
 }  // namespace fx9_tools

@@ -7,7 +7,11 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
+#include <atomic>
 #include <mutex>
+#include <thread>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 namespace fx {
@@ -121,8 +125,15 @@ class CompilerProcess {
       return false;
     }
     if (pid == 0) {
-      close(fds[0]);
-      serve(fds[1]);
+      // Keep only this process's socket: an inherited end of another compiler process's
+      // socket would keep that one from seeing end of file when the host closes it.
+      int fd = fds[1];
+      if (fd != 3) {
+        dup2(fd, 3);
+        fd = 3;
+      }
+      close_range(4, ~0u, 0);
+      serve(fd);
     }
     close(fds[1]);
     pid_ = pid;
@@ -148,8 +159,12 @@ class CompilerProcess {
 
 std::optional<RawCompile> compile_in_compiler_process(const std::string& text, const std::string& entry,
                                                       Stage stage, bool validate, std::string& why) {
-  static CompilerProcess process;
-  return process.compile(text, entry, stage, validate, why);
+  // One compiler process per core, so threads compiling different effects (fx9 check -j) run
+  // in parallel; each process serves one request at a time. A process starts on first use.
+  static const size_t kProcesses = std::max(1u, std::thread::hardware_concurrency());
+  static std::vector<CompilerProcess> pool(kProcesses);
+  static std::atomic<size_t> next{0};
+  return pool[next++ % kProcesses].compile(text, entry, stage, validate, why);
 }
 
 }  // namespace fx

@@ -1,12 +1,16 @@
 #include "fx/translator.h"
 
 
+#include <cstdio>
+#include <filesystem>
 #include <map>
 #include <mutex>
 
 #include <nlohmann/json.hpp>
 
 #include "compiler_process.h"
+#include "fx/preprocessor.h"
+#include "fx9/atomic_file.h"
 #include "hlsl_emitter.h"
 #include "spirv_backends.h"
 
@@ -131,7 +135,7 @@ struct CacheEntry {
 struct StageCache {
   std::mutex mutex;
   std::map<std::string, CacheEntry> entries;
-  size_t hits = 0, misses = 0;
+  size_t hits = 0, misses = 0, disk_hits = 0, disk_writes = 0;
 };
 
 StageCache& cache() {
@@ -144,11 +148,53 @@ StageCache& cache() {
 // options that change code generation, and the sampler units.
 std::string cache_key(const StageSource& src, Stage stage, const TranslateOptions& o,
                       const std::vector<std::pair<std::string, uint32_t>>& units) {
-  std::string key = stage == Stage::Vertex ? "vs|" : "ps|";
+  // Bump the version when fx9's GLSL or reflection for the same HLSL changes.
+  std::string key = std::string("fx9-stage-cache-1|") + (stage == Stage::Vertex ? "vs|" : "ps|");
   key += o.validate_spirv ? "v" : "-";
   for (const auto& [name, unit] : units) key += "|" + name + "=" + std::to_string(unit);
   key += "\n" + src.text;
   return key;
+}
+
+// ---- the on-disk cache: one JSON file per stage, named by a hash of the key, holding the
+// whole key so a hash collision is a miss. Files are written atomically (a temporary name,
+// then a rename), so concurrent writers of the same entry leave one complete file. Stages
+// with diagnostics are not stored: their locations belong to one compile's sources.
+
+std::string fnv1a_hex(const std::string& s) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+std::string disk_entry_path(const std::string& dir, const std::string& key) {
+  return (std::filesystem::path(dir) / ("stage-" + fnv1a_hex(key) + ".json")).string();
+}
+
+std::optional<CacheEntry> read_disk_entry(const std::string& dir, const std::string& key) {
+  auto text = read_text_file(disk_entry_path(dir, key));
+  if (!text) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.value("format", 0) != 1 ||
+      j.value("key", std::string()) != key)
+    return std::nullopt;
+  try {
+    CacheEntry e;
+    e.glsl = j.at("glsl");
+    e.reflection = j.at("reflection").get<StageReflection>();
+    return e;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;  // a damaged entry is a miss
+  }
+}
+
+bool write_disk_entry(const std::string& dir, const std::string& key, const CacheEntry& e) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  nlohmann::json j = {{"format", 1}, {"key", key}, {"glsl", e.glsl}, {"reflection", e.reflection}};
+  return fx9::write_file_atomically(disk_entry_path(dir, key), j.dump());
 }
 
 // Copies HLSL-level facts the SPIR-V no longer has: matrix rows and columns as declared, bools.
@@ -266,6 +312,22 @@ std::optional<StageProgram> compile_stage(
       for (const Diagnostic& d : it->second.warnings) diags.add(d);
       return p;
     }
+  }
+  if (opt.use_cache && !opt.disk_cache_dir.empty()) {
+    if (auto e = read_disk_entry(opt.disk_cache_dir, key)) {
+      p.glsl = e->glsl;
+      p.reflection = e->reflection;
+      p.from_cache = true;
+      StageCache& c = cache();
+      std::lock_guard<std::mutex> lock(c.mutex);
+      ++c.disk_hits;
+      c.entries[key] = std::move(*e);
+      return p;
+    }
+  }
+  if (opt.use_cache) {
+    StageCache& c = cache();
+    std::lock_guard<std::mutex> lock(c.mutex);
     ++c.misses;
   }
   Diagnostics local;
@@ -279,9 +341,13 @@ std::optional<StageProgram> compile_stage(
   p.reflection = std::move(glsl->reflection);
   annotate_fields(fx, p.reflection);
   if (opt.use_cache) {
+    CacheEntry entry{p.glsl, p.reflection, local.list()};
+    bool stored = !opt.disk_cache_dir.empty() && local.list().empty() &&
+                  write_disk_entry(opt.disk_cache_dir, key, entry);
     StageCache& c = cache();
     std::lock_guard<std::mutex> lock(c.mutex);
-    c.entries[key] = {p.glsl, p.reflection, local.list()};
+    if (stored) ++c.disk_writes;
+    c.entries[key] = std::move(entry);
   }
   return p;
 }
@@ -309,14 +375,14 @@ bool resolve_compile(const Effect& fx, const Expr& compile, Profile& profile, co
 CacheStats translation_cache_stats() {
   StageCache& c = cache();
   std::lock_guard<std::mutex> lock(c.mutex);
-  return {c.hits, c.misses, c.entries.size()};
+  return {c.hits, c.misses, c.entries.size(), c.disk_hits, c.disk_writes};
 }
 
 void clear_translation_cache() {
   StageCache& c = cache();
   std::lock_guard<std::mutex> lock(c.mutex);
   c.entries.clear();
-  c.hits = c.misses = 0;
+  c.hits = c.misses = c.disk_hits = c.disk_writes = 0;
 }
 
 std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_index,

@@ -5,6 +5,7 @@ set -u
 fx9=${FX9:?FX9 must name the fx9 binary}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+export XDG_CACHE_HOME="$tmp/cache"  # fx9 check's on-disk cache stays inside the test
 passed=0
 failed=0
 
@@ -59,6 +60,35 @@ check "an unknown technique is named" grep -q "no technique named 'NoSuchTechniq
 "$fx9" check tests/fx/errors/error_directive.fx -D QUALITY=2 >/dev/null 2>&1
 check "-D defines reach #if" test $? -eq 0
 
+# Many effects at once: files and folders, a closing count, JSON, parallel jobs, the cache.
+"$fx9" check effects tests/fx/compat/bom.fx -j 2 >"$tmp/out" 2>"$tmp/err"
+check "check of a folder and a file exits 0" test $? -eq 0
+check "check closes with N of M effects clean" grep -qx "8 of 8 effects clean" "$tmp/out"
+check "check of a folder finds the .fx files" grep -q "^effects/harris.fx: 2 of 2 techniques valid, 0 errors" "$tmp/out"
+check "the cache holds the compiled stages" test -n "$(ls -A "$tmp/cache/fx9")"
+"$fx9" check tests/fx/compat/bom.fx tests/fx/errors/unknown_render_state.fx --json >"$tmp/json" 2>"$tmp/err"
+check "check --json with a bad effect exits 1" test $? -eq 1
+check "check --json is JSON with per-file results" python3 -c "
+import json, sys
+d = json.load(open('$tmp/json'))
+assert d['total'] == 2 and d['clean'] == 1, d
+ok, bad = d['files']
+assert ok['clean'] and ok['techniques'][0]['valid'] and ok['techniques'][0]['passes'][0]['pixel']['profile'] == 'ps_2_0'
+e = bad['diagnostics'][0]
+assert (e['severity'], e['line'], e['column']) == ('error', 7, 9), e
+"
+"$fx9" check "$tmp/nothing-here" >/dev/null 2>"$tmp/err"
+check "check of a missing folder exits 2" test $? -eq 2
+
+# Samplers bound by register read the device's texture stage: --tex s0=... or the sampler name.
+"$fx9" run tests/fx/compat/spritebatch_register.fx --tex s0=data/left01.jpg -o "$tmp/s0.png" 2>"$tmp/err"
+check "run --tex s0= binds the sampler stage" test $? -eq 0 -a -s "$tmp/s0.png"
+"$fx9" run tests/fx/compat/spritebatch_register.fx --tex TextureSampler=data/left01.jpg -o "$tmp/s0b.png" 2>"$tmp/err"
+check "run --tex SAMPLER= binds the same stage" cmp -s "$tmp/s0.png" "$tmp/s0b.png"
+"$fx9" run tests/fx/compat/spritebatch_register.fx --size 4x4 -o "$tmp/s0c.png" 2>"$tmp/err"
+check "run without the stage's image exits 1" test $? -eq 1 -a ! -e "$tmp/s0c.png"
+check "run names the missing stage" grep -q "reads sampler stage s0 and has no image" "$tmp/err"
+
 "$fx9" frobnicate >/dev/null 2>&1
 check "an unknown subcommand exits 2" test $? -eq 2
 
@@ -70,7 +100,7 @@ check "run writes the image" test -s "$tmp/grey.png"
 check "run --size/--format" test "$(head -c 2 "$tmp/small.pfm")" = "Pf"
 "$fx9" run effects/grey.fx --tex nosuch=data/left01.jpg -o "$tmp/x1.png" 2>"$tmp/err"
 check "run: unknown parameter exits 1" test $? -eq 1
-check "run: unknown parameter is named" grep -q "no parameter named 'nosuch'" "$tmp/err"
+check "run: unknown parameter is named" grep -q "no texture parameter, sampler or sampler stage (s0..s15) named 'nosuch'" "$tmp/err"
 "$fx9" run effects/grey.fx --tex inputImage=no/such.png -o "$tmp/x2.png" 2>"$tmp/err"
 check "run: unreadable image exits 1" test $? -eq 1
 check "run: unreadable image is named" grep -q "cannot open 'no/such.png'" "$tmp/err"

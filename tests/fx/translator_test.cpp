@@ -1,6 +1,10 @@
 // Translation without a GL context: the GLSL is checked by glslang's GLSL front end and by
 // what it must contain; reflection against hand-computed std140/HLSL layouts.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "fx/effect_compiler.h"
 #include "glsl_check.h"
@@ -248,6 +252,45 @@ TEST(Translator, SecondLoadComesFromTheCache) {
   nocache.translate.use_cache = false;
   auto fresh = translate(src, nocache);
   EXPECT_FALSE(fresh.pass().pixel.from_cache);
+}
+
+TEST(Translator, OnDiskCacheServesASecondProcessAndAChangedIncludeMisses) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("fx9_disk_cache_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "src");
+  auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  write(dir / "src" / "tint.fxh", "float4 tint(float4 c) { return c * 0.5; }\n");
+  write(dir / "src" / "a.fx", std::string("#include \"tint.fxh\"\n") + kQuad +
+                                  "float4 PS(float2 uv : TEXCOORD0) : COLOR { return tint(tex2D(s, uv)); }\n"
+                                  "technique T { pass P { VertexShader = compile vs_3_0 VS(); "
+                                  "PixelShader = compile ps_3_0 PS(); } }");
+  fx::CompileOptions options;
+  options.translate.disk_cache_dir = (dir / "cache").string();
+  auto run = [&] {
+    fx::clear_translation_cache();  // as a new process starts: only the disk remembers
+    auto r = fx::compile_effect_file((dir / "src" / "a.fx").string(), options);
+    EXPECT_TRUE(r->ok()) << r->format_diagnostics();
+    return r;
+  };
+  auto first = run();
+  EXPECT_EQ(fx::translation_cache_stats().misses, 2u);
+  EXPECT_EQ(fx::translation_cache_stats().disk_writes, 2u);
+  auto second = run();
+  EXPECT_EQ(fx::translation_cache_stats().misses, 0u) << "the second run compiles nothing";
+  EXPECT_EQ(fx::translation_cache_stats().disk_hits, 2u);
+  EXPECT_EQ(second->techniques[0].passes[0]->pixel.glsl, first->techniques[0].passes[0]->pixel.glsl);
+  // A changed include changes the pixel stage (a miss); the vertex stage is unchanged.
+  write(dir / "src" / "tint.fxh", "float4 tint(float4 c) { return c * 0.25; }\n");
+  auto third = run();
+  EXPECT_EQ(fx::translation_cache_stats().misses, 1u);
+  EXPECT_NE(third->techniques[0].passes[0]->pixel.glsl, first->techniques[0].passes[0]->pixel.glsl);
+  // A damaged entry is a miss, not an error.
+  for (const auto& e : fs::directory_iterator(dir / "cache")) write(e.path(), "{not json");
+  auto fourth = run();
+  EXPECT_EQ(fx::translation_cache_stats().misses, 2u);
+  fx::clear_translation_cache();
+  fs::remove_all(dir);
 }
 
 TEST(Translator, HlslErrorsPointAtTheUsersLine) {

@@ -30,6 +30,9 @@ struct TranslateOptions {
   bool validate_spirv = true;
   // Use the in-process cache of compiled stages.
   bool use_cache = true;
+  // Also keep compiled stages in this folder across processes (empty: in-process only). Keyed
+  // by the exact HLSL glslang sees, so a changed include or define is a miss.
+  std::string disk_cache_dir;
   // Run glslang in a separate compiler process: glslang crashes on some malformed HLSL (a
   // null dereference on `tex2D(s, uv) ++ + 1`, found by the fuzzer), and a crash there must
   // become a located error, not take the host down. The process is forked once and reused.
@@ -64,7 +67,8 @@ std::optional<PassProgram> translate_pass(const Effect& effect, size_t technique
 
 // Statistics of the process-wide stage cache.
 struct CacheStats {
-  size_t hits = 0, misses = 0, entries = 0;
+  size_t hits = 0, misses = 0, entries = 0;  // misses: stages compiled
+  size_t disk_hits = 0, disk_writes = 0;
 };
 CacheStats translation_cache_stats();
 void clear_translation_cache();
