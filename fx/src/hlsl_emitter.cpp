@@ -586,7 +586,14 @@ class Emitter {
         if (leaf.semantic.rfind("COLOR", 0) == 0 && interp.find("centroid") == std::string::npos)
           interp += "centroid ";
         params.push_back(interp + "in float4 " + in + " : " + leaf.semantic);
-        pre.push_back(assign(leaf, cast + in + "." + swizzle(n)));
+        // The vertex stage sits 1/128 pixel short of D3D9's half-pixel shift vertically (the
+        // fill rule, see below): its screen-space slope moves each varying back to the value
+        // D3D9 interpolates at the pixel centre (exact for affine varyings).
+        bool flat = interp.find("nointerpolation") != std::string::npos;
+        std::string value = opt_.d3d9_pixel_offset && !flat
+                                ? "(" + in + " - ddy(" + in + ") * (1.0 / 128.0))"
+                                : in;
+        pre.push_back(assign(leaf, cast + value + "." + swizzle(n)));
       }
     }
     if (fragcoord) params.push_back("in float4 fx9_fragcoord : SV_Position");

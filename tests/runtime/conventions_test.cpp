@@ -16,15 +16,15 @@ TEST_P(RenderTest, TopLeftPixelOfAn8x8TargetSamplesUv0_0625ThroughAD3D9Quad) {
     technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } })");
   ASSERT_TRUE(e);
   rt::Image img = render(*e, 8, 8);
-  // Pixel (i, j) of a W x H target: uv = ((i + 0.5) / W, (j + 0.5) / H). Vertically fx9 sits
-  // 1/128 pixel off (the fill-rule bias), which moves v by 1/(128 H): tolerance 1/(64 H).
-  const float kTie = 1.0f / (64 * 8);
-  EXPECT_FLOAT_EQ(img.at(0, 0, 0), 0.0625f);
-  EXPECT_NEAR(img.at(0, 0, 1), 0.0625f, kTie);
-  EXPECT_FLOAT_EQ(img.at(7, 0, 0), 0.9375f);
-  EXPECT_NEAR(img.at(0, 7, 1), 0.9375f, kTie);  // memory row 7 is the bottom row
-  EXPECT_FLOAT_EQ(img.at(3, 5, 0), 0.4375f);
-  EXPECT_NEAR(img.at(3, 5, 1), 0.6875f, kTie);
+  // Pixel (i, j) of a W x H target: uv = ((i + 0.5) / W, (j + 0.5) / H), exactly (1e-6): the
+  // fill-rule bias of the position is taken back out of every varying.
+  const float kExact = 1e-6f;
+  EXPECT_NEAR(img.at(0, 0, 0), 0.0625f, kExact);
+  EXPECT_NEAR(img.at(0, 0, 1), 0.0625f, kExact);
+  EXPECT_NEAR(img.at(7, 0, 0), 0.9375f, kExact);
+  EXPECT_NEAR(img.at(0, 7, 1), 0.9375f, kExact);  // memory row 7 is the bottom row
+  EXPECT_NEAR(img.at(3, 5, 0), 0.4375f, kExact);
+  EXPECT_NEAR(img.at(3, 5, 1), 0.6875f, kExact);
 }
 
 TEST_P(RenderTest, PassWithoutVertexShaderTakesPretransformedVertices) {
@@ -33,7 +33,7 @@ TEST_P(RenderTest, PassWithoutVertexShaderTakesPretransformedVertices) {
     technique T { pass P { VertexShader = NULL; PixelShader = compile ps_2_0 PS(); } })");
   ASSERT_TRUE(e);
   rt::Image img = render(*e, 8, 4);
-  const float kTie = 1.0f / (64 * 4);
+  const float kTie = 1e-6f;  // exact: the fill-rule bias is taken out of the varyings
   EXPECT_FLOAT_EQ(img.at(0, 0, 0), 0.0625f);
   EXPECT_NEAR(img.at(0, 0, 1), 0.125f, kTie);
   EXPECT_FLOAT_EQ(img.at(7, 3, 0), 0.9375f);
@@ -57,7 +57,7 @@ TEST_P(RenderTest, ClipSpaceQuadKeepsD3D9sHalfTexelShift) {
   // D3D9 puts pixel centres on integer coordinates: a -1..1 quad samples pixel i at u = i / W,
   // and covers every pixel (the top row lies on the quad's top edge: D3D9's top-left rule
   // includes it).
-  const float kTie = 1.0f / (64 * 8);
+  const float kTie = 1e-6f;  // exact: the fill-rule bias is taken out of the varyings
   for (uint32_t y = 0; y < 8; ++y)
     for (uint32_t x = 0; x < 8; ++x) {
       EXPECT_FLOAT_EQ(img.at(x, y, 3), 1.0f) << x << "," << y << " not covered";

@@ -94,9 +94,8 @@ TEST_P(Sampling, EveryAddressModeAndFilterMatchesTheReference) {
       rt::Image want(W, H, 4);
       for (uint32_t y = 0; y < H; ++y)
         for (uint32_t x = 0; x < W; ++x) {
-          // Interpolated uv at the pixel centre: ((x + 0.5) / W) * 3 - 1 (v includes fx9's
-          // 1/128-pixel fill-rule bias).
-          float u = (float(x) + 0.5f) / W * 3 - 1, v = (float(y) + 0.5f - 1.0f / 128) / H * 3 - 1;
+          // Interpolated uv at the pixel centre: ((x + 0.5) / W) * 3 - 1, as D3D9 has it.
+          float u = (float(x) + 0.5f) / W * 3 - 1, v = (float(y) + 0.5f) / H * 3 - 1;
           auto c = src.sample(u, v, mode, std::string(filter) == "LINEAR");
           for (uint32_t k = 0; k < 4; ++k) want.at(x, y, k) = c[k];
         }

@@ -152,7 +152,7 @@ TEST_P(Thesis, DistortionCorrectionMatchesTheReverseMapping) {
   rt::Image want(src.width, src.height, 4);
   for (uint32_t y = 0; y < src.height; ++y)
     for (uint32_t x = 0; x < src.width; ++x) {
-      double ux = (x - cx) / fx, uy = (y + 1.0 / 128 - cy) / fy;  // fx9's 1/128 px vertical bias
+      double ux = (x - cx) / fx, uy = (y - cy) / fy;  // D3D9 pixel centres, exactly
       double r2 = ux * ux + uy * uy, radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
       double dx = ux * radial + 2 * p1 * ux * uy + p2 * (r2 + 2 * ux * ux);
       double dy = uy * radial + p1 * (r2 + 2 * uy * uy) + 2 * p2 * ux * uy;

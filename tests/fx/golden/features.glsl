@@ -76,17 +76,21 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _250 = texture(envSampler, v_TEXCOORD1.xyz);
-    vec4 _254 = texture(rampSampler, clamp(dot(normalize(v_TEXCOORD1.xyz), _46.LightDir), 0.0, 1.0));
-    vec4 _259 = texture(diffuseSampler, v_TEXCOORD0.xy);
-    vec4 _262 = _259 * v_COLOR0;
-    float _272 = _262.w;
-    int _288 = int(_46.fx9_AlphaTest.x);
-    if (!((_288 == 0) || (((_288 - 1) & ((_272 < _46.fx9_AlphaTest.y) ? 1 : ((_272 == _46.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _230 = dFdy(v_TEXCOORD0);
+    vec4 _237 = dFdy(v_TEXCOORD1);
+    vec3 _240 = (v_TEXCOORD1 - (_237 * 0.0078125)).xyz;
+    vec4 _244 = dFdy(v_COLOR0);
+    vec4 _275 = texture(envSampler, _240);
+    vec4 _279 = texture(rampSampler, clamp(dot(normalize(_240), _46.LightDir), 0.0, 1.0));
+    vec4 _284 = texture(diffuseSampler, (v_TEXCOORD0 - (_230 * 0.0078125)).xy);
+    vec4 _287 = _284 * (v_COLOR0 - (_244 * 0.0078125));
+    float _297 = _287.w;
+    int _313 = int(_46.fx9_AlphaTest.x);
+    if (!((_313 == 0) || (((_313 - 1) & ((_297 < _46.fx9_AlphaTest.y) ? 1 : ((_297 == _46.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(((_262.xyz * _254.xyz) * 1.5) + (_250.xyz * 0.100000001490116119384765625), _272);
+    fx9_Color0 = vec4(((_287.xyz * _279.xyz) * 1.5) + (_275.xyz * 0.100000001490116119384765625), _297);
 }
 
 // ==== technique Deferred, pass Gbuffer: vertex (vs_3_0 vsQuad)
@@ -146,14 +150,16 @@ vec4 Accumulator;
 void main()
 {
     Accumulator = _49.fx9_uniform_Accumulator;
-    Accumulator += vec4(v_TEXCOORD0.xy, 0.0, 0.0);
-    vec4 _298 = texture(volumeSampler, vec3(v_TEXCOORD0.xy, 1.0));
-    int _341 = int(_49.fx9_AlphaTest.x);
-    if (!((_341 == 0) || (((_341 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _259 = dFdy(v_TEXCOORD0);
+    vec4 _261 = v_TEXCOORD0 - (_259 * 0.0078125);
+    Accumulator += vec4(_261.xy, 0.0, 0.0);
+    vec4 _307 = texture(volumeSampler, vec3(_261.xy, 1.0));
+    int _350 = int(_49.fx9_AlphaTest.x);
+    if (!((_350 == 0) || (((_350 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_298.xyz * 1.5, 1.0);
+    fx9_Color0 = vec4(_307.xyz * 1.5, 1.0);
     fx9_Color1 = vec4(vec4(gl_FragCoord.xy - vec2(0.5), 0.0, 1.0).xy * vec2(0.001953125), gl_FrontFacing ? 1.0 : (-1.0), Accumulator.x);
     gl_FragDepth = _49.WorldViewProj[0].x * 0.5;
 }
@@ -208,15 +214,16 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _164 = texture(diffuseSampler, v_TEXCOORD0.xy);
-    vec4 _167 = _164 * _41.Tint;
-    float _154 = _167.w;
-    int _179 = int(_41.fx9_AlphaTest.x);
-    if (!((_179 == 0) || (((_179 - 1) & ((_154 < _41.fx9_AlphaTest.y) ? 1 : ((_154 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _154 = dFdy(v_TEXCOORD0);
+    vec4 _173 = texture(diffuseSampler, (v_TEXCOORD0 - (_154 * 0.0078125)).xy);
+    vec4 _176 = _173 * _41.Tint;
+    float _163 = _176.w;
+    int _188 = int(_41.fx9_AlphaTest.x);
+    if (!((_188 == 0) || (((_188 - 1) & ((_163 < _41.fx9_AlphaTest.y) ? 1 : ((_163 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _167;
+    fx9_Color0 = _176;
 }
 
 // ==== technique PostProcess, pass NoVertexShaderAtAll: vertex (generated fx9_entry)
@@ -269,15 +276,16 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _164 = texture(diffuseSampler, v_TEXCOORD0.xy);
-    vec4 _167 = _164 * _41.Tint;
-    float _154 = _167.w;
-    int _179 = int(_41.fx9_AlphaTest.x);
-    if (!((_179 == 0) || (((_179 - 1) & ((_154 < _41.fx9_AlphaTest.y) ? 1 : ((_154 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _154 = dFdy(v_TEXCOORD0);
+    vec4 _173 = texture(diffuseSampler, (v_TEXCOORD0 - (_154 * 0.0078125)).xy);
+    vec4 _176 = _173 * _41.Tint;
+    float _163 = _176.w;
+    int _188 = int(_41.fx9_AlphaTest.x);
+    if (!((_188 == 0) || (((_188 - 1) & ((_163 < _41.fx9_AlphaTest.y) ? 1 : ((_163 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _167;
+    fx9_Color0 = _176;
 }
 
 // ==== technique Direct3D10Spelling, pass P0: vertex (vs_4_0 vsQuad)
@@ -334,14 +342,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _164 = texture(diffuseSampler, v_TEXCOORD0.xy);
-    vec4 _167 = _164 * _41.Tint;
-    float _154 = _167.w;
-    int _179 = int(_41.fx9_AlphaTest.x);
-    if (!((_179 == 0) || (((_179 - 1) & ((_154 < _41.fx9_AlphaTest.y) ? 1 : ((_154 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _154 = dFdy(v_TEXCOORD0);
+    vec4 _173 = texture(diffuseSampler, (v_TEXCOORD0 - (_154 * 0.0078125)).xy);
+    vec4 _176 = _173 * _41.Tint;
+    float _163 = _176.w;
+    int _188 = int(_41.fx9_AlphaTest.x);
+    if (!((_188 == 0) || (((_188 - 1) & ((_163 < _41.fx9_AlphaTest.y) ? 1 : ((_163 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _167;
+    fx9_Color0 = _176;
 }
 

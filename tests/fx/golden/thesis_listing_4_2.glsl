@@ -58,21 +58,28 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _307 = texture(convolutionSampler, v_TEXCOORD1.xy);
-    vec4 _315 = texture(convolutionSampler, v_TEXCOORD1.zw);
-    vec4 _324 = texture(convolutionSampler, v_TEXCOORD2.xy);
-    vec4 _332 = texture(convolutionSampler, v_TEXCOORD0.xy);
-    vec4 _341 = texture(convolutionSampler, v_TEXCOORD2.zw);
-    vec4 _350 = texture(convolutionSampler, v_TEXCOORD3.xy);
-    vec4 _359 = texture(convolutionSampler, v_TEXCOORD3.zw);
-    vec4 _364 = (((((((_307 * _55.horConv_weightDistribution[0].x) + (_315 * _55.horConv_weightDistribution[0].y)) + (_324 * _55.horConv_weightDistribution[0].z)) + (_332 * _55.horConv_weightDistribution[0].w)) + (_341 * _55.horConv_weightDistribution[1].x)) + (_350 * _55.horConv_weightDistribution[1].y)) + (_359 * _55.horConv_weightDistribution[1].z)) * _55.horConv_normalisationFactor;
-    float _282 = _364.w;
-    int _376 = int(_55.fx9_AlphaTest.x);
-    if (!((_376 == 0) || (((_376 - 1) & ((_282 < _55.fx9_AlphaTest.y) ? 1 : ((_282 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _277 = dFdy(v_TEXCOORD0);
+    vec4 _284 = dFdy(v_TEXCOORD1);
+    vec4 _286 = v_TEXCOORD1 - (_284 * 0.0078125);
+    vec4 _290 = dFdy(v_TEXCOORD2);
+    vec4 _292 = v_TEXCOORD2 - (_290 * 0.0078125);
+    vec4 _296 = dFdy(v_TEXCOORD3);
+    vec4 _298 = v_TEXCOORD3 - (_296 * 0.0078125);
+    vec4 _340 = texture(convolutionSampler, _286.xy);
+    vec4 _348 = texture(convolutionSampler, _286.zw);
+    vec4 _357 = texture(convolutionSampler, _292.xy);
+    vec4 _365 = texture(convolutionSampler, (v_TEXCOORD0 - (_277 * 0.0078125)).xy);
+    vec4 _374 = texture(convolutionSampler, _292.zw);
+    vec4 _383 = texture(convolutionSampler, _298.xy);
+    vec4 _392 = texture(convolutionSampler, _298.zw);
+    vec4 _397 = (((((((_340 * _55.horConv_weightDistribution[0].x) + (_348 * _55.horConv_weightDistribution[0].y)) + (_357 * _55.horConv_weightDistribution[0].z)) + (_365 * _55.horConv_weightDistribution[0].w)) + (_374 * _55.horConv_weightDistribution[1].x)) + (_383 * _55.horConv_weightDistribution[1].y)) + (_392 * _55.horConv_weightDistribution[1].z)) * _55.horConv_normalisationFactor;
+    float _315 = _397.w;
+    int _409 = int(_55.fx9_AlphaTest.x);
+    if (!((_409 == 0) || (((_409 - 1) & ((_315 < _55.fx9_AlphaTest.y) ? 1 : ((_315 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _364;
+    fx9_Color0 = _397;
 }
 
 // ==== technique aLive_VerticalConvolution, pass P0: vertex (vs_3_0 vs_verConvolution)
@@ -135,20 +142,27 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _307 = texture(convolutionSampler, v_TEXCOORD1.xy);
-    vec4 _315 = texture(convolutionSampler, v_TEXCOORD1.zw);
-    vec4 _324 = texture(convolutionSampler, v_TEXCOORD2.xy);
-    vec4 _332 = texture(convolutionSampler, v_TEXCOORD0.xy);
-    vec4 _341 = texture(convolutionSampler, v_TEXCOORD2.zw);
-    vec4 _350 = texture(convolutionSampler, v_TEXCOORD3.xy);
-    vec4 _359 = texture(convolutionSampler, v_TEXCOORD3.zw);
-    vec4 _364 = (((((((_307 * _55.verConv_weightDistribution[0].x) + (_315 * _55.verConv_weightDistribution[0].y)) + (_324 * _55.verConv_weightDistribution[0].z)) + (_332 * _55.verConv_weightDistribution[0].w)) + (_341 * _55.verConv_weightDistribution[1].x)) + (_350 * _55.verConv_weightDistribution[1].y)) + (_359 * _55.verConv_weightDistribution[1].z)) * _55.verConv_normalisationFactor;
-    float _282 = _364.w;
-    int _376 = int(_55.fx9_AlphaTest.x);
-    if (!((_376 == 0) || (((_376 - 1) & ((_282 < _55.fx9_AlphaTest.y) ? 1 : ((_282 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _277 = dFdy(v_TEXCOORD0);
+    vec4 _284 = dFdy(v_TEXCOORD1);
+    vec4 _286 = v_TEXCOORD1 - (_284 * 0.0078125);
+    vec4 _290 = dFdy(v_TEXCOORD2);
+    vec4 _292 = v_TEXCOORD2 - (_290 * 0.0078125);
+    vec4 _296 = dFdy(v_TEXCOORD3);
+    vec4 _298 = v_TEXCOORD3 - (_296 * 0.0078125);
+    vec4 _340 = texture(convolutionSampler, _286.xy);
+    vec4 _348 = texture(convolutionSampler, _286.zw);
+    vec4 _357 = texture(convolutionSampler, _292.xy);
+    vec4 _365 = texture(convolutionSampler, (v_TEXCOORD0 - (_277 * 0.0078125)).xy);
+    vec4 _374 = texture(convolutionSampler, _292.zw);
+    vec4 _383 = texture(convolutionSampler, _298.xy);
+    vec4 _392 = texture(convolutionSampler, _298.zw);
+    vec4 _397 = (((((((_340 * _55.verConv_weightDistribution[0].x) + (_348 * _55.verConv_weightDistribution[0].y)) + (_357 * _55.verConv_weightDistribution[0].z)) + (_365 * _55.verConv_weightDistribution[0].w)) + (_374 * _55.verConv_weightDistribution[1].x)) + (_383 * _55.verConv_weightDistribution[1].y)) + (_392 * _55.verConv_weightDistribution[1].z)) * _55.verConv_normalisationFactor;
+    float _315 = _397.w;
+    int _409 = int(_55.fx9_AlphaTest.x);
+    if (!((_409 == 0) || (((_409 - 1) & ((_315 < _55.fx9_AlphaTest.y) ? 1 : ((_315 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _364;
+    fx9_Color0 = _397;
 }
 

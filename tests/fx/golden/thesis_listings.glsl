@@ -36,14 +36,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _164 = texture(inputSampler, v_TEXCOORD0.xy);
-    float _151 = _164.w;
-    int _179 = int(_38.fx9_AlphaTest.x);
-    if (!((_179 == 0) || (((_179 - 1) & ((_151 < _38.fx9_AlphaTest.y) ? 1 : ((_151 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _149 = dFdy(v_TEXCOORD0);
+    vec4 _173 = texture(inputSampler, (v_TEXCOORD0 - (_149 * 0.0078125)).xy);
+    float _160 = _173.w;
+    int _188 = int(_38.fx9_AlphaTest.x);
+    if (!((_188 == 0) || (((_188 - 1) & ((_160 < _38.fx9_AlphaTest.y) ? 1 : ((_160 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _164;
+    fx9_Color0 = _173;
 }
 
 // ==== technique Example_Backup, pass P0: vertex (vs_1_1 vs_std)
@@ -84,14 +85,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _164 = texture(inputSampler, v_TEXCOORD0.xy);
-    float _151 = _164.w;
-    int _179 = int(_38.fx9_AlphaTest.x);
-    if (!((_179 == 0) || (((_179 - 1) & ((_151 < _38.fx9_AlphaTest.y) ? 1 : ((_151 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _149 = dFdy(v_TEXCOORD0);
+    vec4 _173 = texture(inputSampler, (v_TEXCOORD0 - (_149 * 0.0078125)).xy);
+    float _160 = _173.w;
+    int _188 = int(_38.fx9_AlphaTest.x);
+    if (!((_188 == 0) || (((_188 - 1) & ((_160 < _38.fx9_AlphaTest.y) ? 1 : ((_160 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _164;
+    fx9_Color0 = _173;
 }
 
 // ==== technique GreyConversion, pass P0: vertex (vs_3_0 vs_std)
@@ -132,13 +134,14 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _180 = texture(clampSampler0, v_TEXCOORD0.xy);
-    float _183 = dot(_180.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
-    int _204 = int(_38.fx9_AlphaTest.x);
-    if (!((_204 == 0) || (((_204 - 1) & ((1.0 < _38.fx9_AlphaTest.y) ? 1 : ((1.0 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _165 = dFdy(v_TEXCOORD0);
+    vec4 _189 = texture(clampSampler0, (v_TEXCOORD0 - (_165 * 0.0078125)).xy);
+    float _192 = dot(_189.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
+    int _213 = int(_38.fx9_AlphaTest.x);
+    if (!((_213 == 0) || (((_213 - 1) & ((1.0 < _38.fx9_AlphaTest.y) ? 1 : ((1.0 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_183, _183, _183, 1.0);
+    fx9_Color0 = vec4(_192, _192, _192, 1.0);
 }
 

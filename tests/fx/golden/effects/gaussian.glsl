@@ -59,19 +59,24 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _292 = texture(clampSampler0, v_TEXCOORD1.zw);
-    vec4 _300 = texture(clampSampler0, v_TEXCOORD1.xy);
-    vec4 _308 = texture(clampSampler0, v_TEXCOORD0.xy);
-    vec4 _317 = texture(clampSampler0, v_TEXCOORD2.xy);
-    vec4 _326 = texture(clampSampler0, v_TEXCOORD2.zw);
-    vec4 _331 = (((((_292 * _54.horConv_weightDistribution[0]) + (_300 * _54.horConv_weightDistribution[1])) + (_308 * _54.horConv_weightDistribution[2])) + (_317 * _54.horConv_weightDistribution[3])) + (_326 * _54.horConv_weightDistribution[4])) * _54.horConv_normalisationFactor;
-    float _267 = _331.w;
-    int _343 = int(_54.fx9_AlphaTest.x);
-    if (!((_343 == 0) || (((_343 - 1) & ((_267 < _54.fx9_AlphaTest.y) ? 1 : ((_267 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _254 = dFdy(v_TEXCOORD0);
+    vec4 _261 = dFdy(v_TEXCOORD1);
+    vec4 _263 = v_TEXCOORD1 - (_261 * 0.0078125);
+    vec4 _267 = dFdy(v_TEXCOORD2);
+    vec4 _269 = v_TEXCOORD2 - (_267 * 0.0078125);
+    vec4 _317 = texture(clampSampler0, _263.zw);
+    vec4 _325 = texture(clampSampler0, _263.xy);
+    vec4 _333 = texture(clampSampler0, (v_TEXCOORD0 - (_254 * 0.0078125)).xy);
+    vec4 _342 = texture(clampSampler0, _269.xy);
+    vec4 _351 = texture(clampSampler0, _269.zw);
+    vec4 _356 = (((((_317 * _54.horConv_weightDistribution[0]) + (_325 * _54.horConv_weightDistribution[1])) + (_333 * _54.horConv_weightDistribution[2])) + (_342 * _54.horConv_weightDistribution[3])) + (_351 * _54.horConv_weightDistribution[4])) * _54.horConv_normalisationFactor;
+    float _292 = _356.w;
+    int _368 = int(_54.fx9_AlphaTest.x);
+    if (!((_368 == 0) || (((_368 - 1) & ((_292 < _54.fx9_AlphaTest.y) ? 1 : ((_292 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _331;
+    fx9_Color0 = _356;
 }
 
 // ==== technique aLive_VerticalConvolution, pass P0: vertex (vs_3_0 vs_verConvolution)
@@ -135,18 +140,23 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _292 = texture(clampSampler0, v_TEXCOORD1.zw);
-    vec4 _300 = texture(clampSampler0, v_TEXCOORD1.xy);
-    vec4 _308 = texture(clampSampler0, v_TEXCOORD0.xy);
-    vec4 _317 = texture(clampSampler0, v_TEXCOORD2.xy);
-    vec4 _326 = texture(clampSampler0, v_TEXCOORD2.zw);
-    vec4 _331 = (((((_292 * _54.verConv_weightDistribution[0]) + (_300 * _54.verConv_weightDistribution[1])) + (_308 * _54.verConv_weightDistribution[2])) + (_317 * _54.verConv_weightDistribution[3])) + (_326 * _54.verConv_weightDistribution[4])) * _54.verConv_normalisationFactor;
-    float _267 = _331.w;
-    int _343 = int(_54.fx9_AlphaTest.x);
-    if (!((_343 == 0) || (((_343 - 1) & ((_267 < _54.fx9_AlphaTest.y) ? 1 : ((_267 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _254 = dFdy(v_TEXCOORD0);
+    vec4 _261 = dFdy(v_TEXCOORD1);
+    vec4 _263 = v_TEXCOORD1 - (_261 * 0.0078125);
+    vec4 _267 = dFdy(v_TEXCOORD2);
+    vec4 _269 = v_TEXCOORD2 - (_267 * 0.0078125);
+    vec4 _317 = texture(clampSampler0, _263.zw);
+    vec4 _325 = texture(clampSampler0, _263.xy);
+    vec4 _333 = texture(clampSampler0, (v_TEXCOORD0 - (_254 * 0.0078125)).xy);
+    vec4 _342 = texture(clampSampler0, _269.xy);
+    vec4 _351 = texture(clampSampler0, _269.zw);
+    vec4 _356 = (((((_317 * _54.verConv_weightDistribution[0]) + (_325 * _54.verConv_weightDistribution[1])) + (_333 * _54.verConv_weightDistribution[2])) + (_342 * _54.verConv_weightDistribution[3])) + (_351 * _54.verConv_weightDistribution[4])) * _54.verConv_normalisationFactor;
+    float _292 = _356.w;
+    int _368 = int(_54.fx9_AlphaTest.x);
+    if (!((_368 == 0) || (((_368 - 1) & ((_292 < _54.fx9_AlphaTest.y) ? 1 : ((_292 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _331;
+    fx9_Color0 = _356;
 }
 

@@ -44,15 +44,16 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _206 = texture(clampSampler0, v_TEXCOORD0.xy);
-    float _223 = _206.x + _206.y;
-    float _229 = fma(-(_39.harrisK * _223), _223, fma(_206.x, _206.y, -(_206.z * _206.z)));
-    int _247 = int(_39.fx9_AlphaTest.x);
-    if (!((_247 == 0) || (((_247 - 1) & ((1.0 < _39.fx9_AlphaTest.y) ? 1 : ((1.0 == _39.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _186 = dFdy(v_TEXCOORD0);
+    vec4 _215 = texture(clampSampler0, (v_TEXCOORD0 - (_186 * 0.0078125)).xy);
+    float _232 = _215.x + _215.y;
+    float _238 = fma(-(_39.harrisK * _232), _232, fma(_215.x, _215.y, -(_215.z * _215.z)));
+    int _256 = int(_39.fx9_AlphaTest.x);
+    if (!((_256 == 0) || (((_256 - 1) & ((1.0 < _39.fx9_AlphaTest.y) ? 1 : ((1.0 == _39.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_229, _229, _229, 1.0);
+    fx9_Color0 = vec4(_238, _238, _238, 1.0);
 }
 
 // ==== technique aLive_CornerSelection, pass P0: vertex (vs_3_0 vs_std)
@@ -101,36 +102,38 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _263 = texture(clampSampler0, v_TEXCOORD0.xy);
-    float _264 = _263.x;
-    bool _386;
-    _386 = _264 > _39.cornerThreshold;
-    bool _389;
-    for (int _385 = -2; _385 <= 2; _386 = _389, _385++)
+    vec4 _239 = dFdy(v_TEXCOORD0);
+    vec2 _242 = (v_TEXCOORD0 - (_239 * 0.0078125)).xy;
+    vec4 _272 = texture(clampSampler0, _242);
+    float _273 = _272.x;
+    bool _395;
+    _395 = _273 > _39.cornerThreshold;
+    bool _398;
+    for (int _394 = -2; _394 <= 2; _395 = _398, _394++)
     {
-        _389 = _386;
-        bool _392;
-        for (int _387 = -2; _387 <= 2; _389 = _392, _387++)
+        _398 = _395;
+        bool _401;
+        for (int _396 = -2; _396 <= 2; _398 = _401, _396++)
         {
-            if (((_387 != 0) || (_385 != 0)) && (((_387 * _387) + (_385 * _385)) <= 5))
+            if (((_396 != 0) || (_394 != 0)) && (((_396 * _396) + (_394 * _394)) <= 5))
             {
-                vec4 _303 = texture(clampSampler0, fma(vec2(float(_387), float(_385)), _39.texelSize, v_TEXCOORD0.xy));
-                float _304 = _303.x;
-                _392 = _389 && (!(((_385 < 0) || ((_385 == 0) && (_387 < 0))) ? (_304 >= _264) : (_304 > _264)));
+                vec4 _312 = texture(clampSampler0, fma(vec2(float(_396), float(_394)), _39.texelSize, _242));
+                float _313 = _312.x;
+                _401 = _398 && (!(((_394 < 0) || ((_394 == 0) && (_396 < 0))) ? (_313 >= _273) : (_313 > _273)));
             }
             else
             {
-                _392 = _389;
+                _401 = _398;
             }
         }
     }
-    vec4 _335 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_386));
-    float _243 = _335.w;
-    int _348 = int(_39.fx9_AlphaTest.x);
-    if (!((_348 == 0) || (((_348 - 1) & ((_243 < _39.fx9_AlphaTest.y) ? 1 : ((_243 == _39.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _344 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_395));
+    float _252 = _344.w;
+    int _357 = int(_39.fx9_AlphaTest.x);
+    if (!((_357 == 0) || (((_357 - 1) & ((_252 < _39.fx9_AlphaTest.y) ? 1 : ((_252 == _39.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _335;
+    fx9_Color0 = _344;
 }
 

@@ -56,14 +56,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _184 = texture(clampSampler0, v_TEXCOORD0.xy);
-    float _187 = dot(_184.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
-    int _208 = int(_42.fx9_AlphaTest.x);
-    if (!((_208 == 0) || (((_208 - 1) & ((1.0 < _42.fx9_AlphaTest.y) ? 1 : ((1.0 == _42.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _169 = dFdy(v_TEXCOORD0);
+    vec4 _193 = texture(clampSampler0, (v_TEXCOORD0 - (_169 * 0.0078125)).xy);
+    float _196 = dot(_193.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
+    int _217 = int(_42.fx9_AlphaTest.x);
+    if (!((_217 == 0) || (((_217 - 1) & ((1.0 < _42.fx9_AlphaTest.y) ? 1 : ((1.0 == _42.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_187, _187, _187, 1.0);
+    fx9_Color0 = vec4(_196, _196, _196, 1.0);
 }
 
 // ==== technique aLive_PrewittProducts, pass P0: vertex (vs_3_0 vs_std)
@@ -124,26 +125,28 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _360 = texture(clampSampler0, fma(vec2(-1.0), _49.texelSize, v_TEXCOORD0.xy));
-    float _361 = _360.x;
-    vec4 _371 = texture(clampSampler0, fma(vec2(0.0, -1.0), _49.texelSize, v_TEXCOORD0.xy));
-    vec4 _382 = texture(clampSampler0, fma(vec2(1.0, -1.0), _49.texelSize, v_TEXCOORD0.xy));
-    float _383 = _382.x;
-    vec4 _393 = texture(clampSampler0, fma(vec2(-1.0, 0.0), _49.texelSize, v_TEXCOORD0.xy));
-    vec4 _404 = texture(clampSampler0, fma(vec2(1.0, 0.0), _49.texelSize, v_TEXCOORD0.xy));
-    vec4 _415 = texture(clampSampler0, fma(vec2(-1.0, 1.0), _49.texelSize, v_TEXCOORD0.xy));
-    float _416 = _415.x;
-    vec4 _426 = texture(clampSampler0, fma(vec2(0.0, 1.0), _49.texelSize, v_TEXCOORD0.xy));
-    vec4 _437 = texture(clampSampler0, v_TEXCOORD0.xy + _49.texelSize);
-    float _438 = _437.x;
-    float _324 = (((_383 + _404.x) + _438) - ((_361 + _393.x) + _416)) * 0.16666667163372039794921875;
-    float _337 = (((_416 + _426.x) + _438) - ((_361 + _371.x) + _383)) * 0.16666667163372039794921875;
-    int _450 = int(_49.fx9_AlphaTest.x);
-    if (!((_450 == 0) || (((_450 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _257 = dFdy(v_TEXCOORD0);
+    vec2 _260 = (v_TEXCOORD0 - (_257 * 0.0078125)).xy;
+    vec4 _369 = texture(clampSampler0, fma(vec2(-1.0), _49.texelSize, _260));
+    float _370 = _369.x;
+    vec4 _380 = texture(clampSampler0, fma(vec2(0.0, -1.0), _49.texelSize, _260));
+    vec4 _391 = texture(clampSampler0, fma(vec2(1.0, -1.0), _49.texelSize, _260));
+    float _392 = _391.x;
+    vec4 _402 = texture(clampSampler0, fma(vec2(-1.0, 0.0), _49.texelSize, _260));
+    vec4 _413 = texture(clampSampler0, fma(vec2(1.0, 0.0), _49.texelSize, _260));
+    vec4 _424 = texture(clampSampler0, fma(vec2(-1.0, 1.0), _49.texelSize, _260));
+    float _425 = _424.x;
+    vec4 _435 = texture(clampSampler0, fma(vec2(0.0, 1.0), _49.texelSize, _260));
+    vec4 _446 = texture(clampSampler0, _260 + _49.texelSize);
+    float _447 = _446.x;
+    float _333 = (((_392 + _413.x) + _447) - ((_370 + _402.x) + _425)) * 0.16666667163372039794921875;
+    float _346 = (((_425 + _435.x) + _447) - ((_370 + _380.x) + _392)) * 0.16666667163372039794921875;
+    int _459 = int(_49.fx9_AlphaTest.x);
+    if (!((_459 == 0) || (((_459 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_324 * _324, _337 * _337, _324 * _337, 1.0);
+    fx9_Color0 = vec4(_333 * _333, _346 * _346, _333 * _346, 1.0);
 }
 
 // ==== technique aLive_HorizontalConvolution, pass P0: vertex (vs_3_0 vs_horConvolution)
@@ -211,19 +214,24 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _293 = texture(clampSampler0, v_TEXCOORD1.zw);
-    vec4 _301 = texture(clampSampler0, v_TEXCOORD1.xy);
-    vec4 _309 = texture(clampSampler0, v_TEXCOORD0.xy);
-    vec4 _318 = texture(clampSampler0, v_TEXCOORD2.xy);
-    vec4 _327 = texture(clampSampler0, v_TEXCOORD2.zw);
-    vec4 _332 = (((((_293 * _54.horConv_weightDistribution[0]) + (_301 * _54.horConv_weightDistribution[1])) + (_309 * _54.horConv_weightDistribution[2])) + (_318 * _54.horConv_weightDistribution[3])) + (_327 * _54.horConv_weightDistribution[4])) * _54.horConv_normalisationFactor;
-    float _268 = _332.w;
-    int _344 = int(_54.fx9_AlphaTest.x);
-    if (!((_344 == 0) || (((_344 - 1) & ((_268 < _54.fx9_AlphaTest.y) ? 1 : ((_268 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _255 = dFdy(v_TEXCOORD0);
+    vec4 _262 = dFdy(v_TEXCOORD1);
+    vec4 _264 = v_TEXCOORD1 - (_262 * 0.0078125);
+    vec4 _268 = dFdy(v_TEXCOORD2);
+    vec4 _270 = v_TEXCOORD2 - (_268 * 0.0078125);
+    vec4 _318 = texture(clampSampler0, _264.zw);
+    vec4 _326 = texture(clampSampler0, _264.xy);
+    vec4 _334 = texture(clampSampler0, (v_TEXCOORD0 - (_255 * 0.0078125)).xy);
+    vec4 _343 = texture(clampSampler0, _270.xy);
+    vec4 _352 = texture(clampSampler0, _270.zw);
+    vec4 _357 = (((((_318 * _54.horConv_weightDistribution[0]) + (_326 * _54.horConv_weightDistribution[1])) + (_334 * _54.horConv_weightDistribution[2])) + (_343 * _54.horConv_weightDistribution[3])) + (_352 * _54.horConv_weightDistribution[4])) * _54.horConv_normalisationFactor;
+    float _293 = _357.w;
+    int _369 = int(_54.fx9_AlphaTest.x);
+    if (!((_369 == 0) || (((_369 - 1) & ((_293 < _54.fx9_AlphaTest.y) ? 1 : ((_293 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _332;
+    fx9_Color0 = _357;
 }
 
 // ==== technique aLive_VerticalConvolution, pass P0: vertex (vs_3_0 vs_verConvolution)
@@ -291,19 +299,24 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _293 = texture(clampSampler0, v_TEXCOORD1.zw);
-    vec4 _301 = texture(clampSampler0, v_TEXCOORD1.xy);
-    vec4 _309 = texture(clampSampler0, v_TEXCOORD0.xy);
-    vec4 _318 = texture(clampSampler0, v_TEXCOORD2.xy);
-    vec4 _327 = texture(clampSampler0, v_TEXCOORD2.zw);
-    vec4 _332 = (((((_293 * _54.verConv_weightDistribution[0]) + (_301 * _54.verConv_weightDistribution[1])) + (_309 * _54.verConv_weightDistribution[2])) + (_318 * _54.verConv_weightDistribution[3])) + (_327 * _54.verConv_weightDistribution[4])) * _54.verConv_normalisationFactor;
-    float _268 = _332.w;
-    int _344 = int(_54.fx9_AlphaTest.x);
-    if (!((_344 == 0) || (((_344 - 1) & ((_268 < _54.fx9_AlphaTest.y) ? 1 : ((_268 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _255 = dFdy(v_TEXCOORD0);
+    vec4 _262 = dFdy(v_TEXCOORD1);
+    vec4 _264 = v_TEXCOORD1 - (_262 * 0.0078125);
+    vec4 _268 = dFdy(v_TEXCOORD2);
+    vec4 _270 = v_TEXCOORD2 - (_268 * 0.0078125);
+    vec4 _318 = texture(clampSampler0, _264.zw);
+    vec4 _326 = texture(clampSampler0, _264.xy);
+    vec4 _334 = texture(clampSampler0, (v_TEXCOORD0 - (_255 * 0.0078125)).xy);
+    vec4 _343 = texture(clampSampler0, _270.xy);
+    vec4 _352 = texture(clampSampler0, _270.zw);
+    vec4 _357 = (((((_318 * _54.verConv_weightDistribution[0]) + (_326 * _54.verConv_weightDistribution[1])) + (_334 * _54.verConv_weightDistribution[2])) + (_343 * _54.verConv_weightDistribution[3])) + (_352 * _54.verConv_weightDistribution[4])) * _54.verConv_normalisationFactor;
+    float _293 = _357.w;
+    int _369 = int(_54.fx9_AlphaTest.x);
+    if (!((_369 == 0) || (((_369 - 1) & ((_293 < _54.fx9_AlphaTest.y) ? 1 : ((_293 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _332;
+    fx9_Color0 = _357;
 }
 
 // ==== technique aLive_Cornerness, pass P0: vertex (vs_3_0 vs_std)
@@ -364,15 +377,16 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _210 = texture(clampSampler0, v_TEXCOORD0.xy);
-    float _227 = _210.x + _210.y;
-    float _233 = fma(-(_43.harrisK * _227), _227, fma(_210.x, _210.y, -(_210.z * _210.z)));
-    int _251 = int(_43.fx9_AlphaTest.x);
-    if (!((_251 == 0) || (((_251 - 1) & ((1.0 < _43.fx9_AlphaTest.y) ? 1 : ((1.0 == _43.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _190 = dFdy(v_TEXCOORD0);
+    vec4 _219 = texture(clampSampler0, (v_TEXCOORD0 - (_190 * 0.0078125)).xy);
+    float _236 = _219.x + _219.y;
+    float _242 = fma(-(_43.harrisK * _236), _236, fma(_219.x, _219.y, -(_219.z * _219.z)));
+    int _260 = int(_43.fx9_AlphaTest.x);
+    if (!((_260 == 0) || (((_260 - 1) & ((1.0 < _43.fx9_AlphaTest.y) ? 1 : ((1.0 == _43.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_233, _233, _233, 1.0);
+    fx9_Color0 = vec4(_242, _242, _242, 1.0);
 }
 
 // ==== technique aLive_CornerSelection, pass P0: vertex (vs_3_0 vs_std)
@@ -433,36 +447,38 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _268 = texture(clampSampler0, v_TEXCOORD0.xy);
-    float _269 = _268.x;
-    bool _391;
-    _391 = _269 > _43.cornerThreshold;
-    bool _394;
-    for (int _390 = -2; _390 <= 2; _391 = _394, _390++)
+    vec4 _244 = dFdy(v_TEXCOORD0);
+    vec2 _247 = (v_TEXCOORD0 - (_244 * 0.0078125)).xy;
+    vec4 _277 = texture(clampSampler0, _247);
+    float _278 = _277.x;
+    bool _400;
+    _400 = _278 > _43.cornerThreshold;
+    bool _403;
+    for (int _399 = -2; _399 <= 2; _400 = _403, _399++)
     {
-        _394 = _391;
-        bool _397;
-        for (int _392 = -2; _392 <= 2; _394 = _397, _392++)
+        _403 = _400;
+        bool _406;
+        for (int _401 = -2; _401 <= 2; _403 = _406, _401++)
         {
-            if (((_392 != 0) || (_390 != 0)) && (((_392 * _392) + (_390 * _390)) <= 5))
+            if (((_401 != 0) || (_399 != 0)) && (((_401 * _401) + (_399 * _399)) <= 5))
             {
-                vec4 _308 = texture(clampSampler0, fma(vec2(float(_392), float(_390)), _43.texelSize, v_TEXCOORD0.xy));
-                float _309 = _308.x;
-                _397 = _394 && (!(((_390 < 0) || ((_390 == 0) && (_392 < 0))) ? (_309 >= _269) : (_309 > _269)));
+                vec4 _317 = texture(clampSampler0, fma(vec2(float(_401), float(_399)), _43.texelSize, _247));
+                float _318 = _317.x;
+                _406 = _403 && (!(((_399 < 0) || ((_399 == 0) && (_401 < 0))) ? (_318 >= _278) : (_318 > _278)));
             }
             else
             {
-                _397 = _394;
+                _406 = _403;
             }
         }
     }
-    vec4 _340 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_391));
-    float _248 = _340.w;
-    int _353 = int(_43.fx9_AlphaTest.x);
-    if (!((_353 == 0) || (((_353 - 1) & ((_248 < _43.fx9_AlphaTest.y) ? 1 : ((_248 == _43.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _349 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_400));
+    float _257 = _349.w;
+    int _362 = int(_43.fx9_AlphaTest.x);
+    if (!((_362 == 0) || (((_362 - 1) & ((_257 < _43.fx9_AlphaTest.y) ? 1 : ((_257 == _43.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _340;
+    fx9_Color0 = _349;
 }
 

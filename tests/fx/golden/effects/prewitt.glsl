@@ -40,25 +40,27 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _357 = texture(clampSampler0, fma(vec2(-1.0), _45.texelSize, v_TEXCOORD0.xy));
-    float _358 = _357.x;
-    vec4 _368 = texture(clampSampler0, fma(vec2(0.0, -1.0), _45.texelSize, v_TEXCOORD0.xy));
-    vec4 _379 = texture(clampSampler0, fma(vec2(1.0, -1.0), _45.texelSize, v_TEXCOORD0.xy));
-    float _380 = _379.x;
-    vec4 _390 = texture(clampSampler0, fma(vec2(-1.0, 0.0), _45.texelSize, v_TEXCOORD0.xy));
-    vec4 _401 = texture(clampSampler0, fma(vec2(1.0, 0.0), _45.texelSize, v_TEXCOORD0.xy));
-    vec4 _412 = texture(clampSampler0, fma(vec2(-1.0, 1.0), _45.texelSize, v_TEXCOORD0.xy));
-    float _413 = _412.x;
-    vec4 _423 = texture(clampSampler0, fma(vec2(0.0, 1.0), _45.texelSize, v_TEXCOORD0.xy));
-    vec4 _434 = texture(clampSampler0, v_TEXCOORD0.xy + _45.texelSize);
-    float _435 = _434.x;
-    float _321 = (((_380 + _401.x) + _435) - ((_358 + _390.x) + _413)) * 0.16666667163372039794921875;
-    float _334 = (((_413 + _423.x) + _435) - ((_358 + _368.x) + _380)) * 0.16666667163372039794921875;
-    int _447 = int(_45.fx9_AlphaTest.x);
-    if (!((_447 == 0) || (((_447 - 1) & ((1.0 < _45.fx9_AlphaTest.y) ? 1 : ((1.0 == _45.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _254 = dFdy(v_TEXCOORD0);
+    vec2 _257 = (v_TEXCOORD0 - (_254 * 0.0078125)).xy;
+    vec4 _366 = texture(clampSampler0, fma(vec2(-1.0), _45.texelSize, _257));
+    float _367 = _366.x;
+    vec4 _377 = texture(clampSampler0, fma(vec2(0.0, -1.0), _45.texelSize, _257));
+    vec4 _388 = texture(clampSampler0, fma(vec2(1.0, -1.0), _45.texelSize, _257));
+    float _389 = _388.x;
+    vec4 _399 = texture(clampSampler0, fma(vec2(-1.0, 0.0), _45.texelSize, _257));
+    vec4 _410 = texture(clampSampler0, fma(vec2(1.0, 0.0), _45.texelSize, _257));
+    vec4 _421 = texture(clampSampler0, fma(vec2(-1.0, 1.0), _45.texelSize, _257));
+    float _422 = _421.x;
+    vec4 _432 = texture(clampSampler0, fma(vec2(0.0, 1.0), _45.texelSize, _257));
+    vec4 _443 = texture(clampSampler0, _257 + _45.texelSize);
+    float _444 = _443.x;
+    float _330 = (((_389 + _410.x) + _444) - ((_367 + _399.x) + _422)) * 0.16666667163372039794921875;
+    float _343 = (((_422 + _432.x) + _444) - ((_367 + _377.x) + _389)) * 0.16666667163372039794921875;
+    int _456 = int(_45.fx9_AlphaTest.x);
+    if (!((_456 == 0) || (((_456 - 1) & ((1.0 < _45.fx9_AlphaTest.y) ? 1 : ((1.0 == _45.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_321 * _321, _334 * _334, _321 * _334, 1.0);
+    fx9_Color0 = vec4(_330 * _330, _343 * _343, _330 * _343, 1.0);
 }
 

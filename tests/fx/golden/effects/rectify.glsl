@@ -48,15 +48,16 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec2 _350 = (fma(v_TEXCOORD0.xy, _52._imageSize, vec2(-0.5)) - _52.cameraIntrinsics.zw) / _52.cameraIntrinsics.xy;
-    float _353 = dot(_350, _350);
-    vec4 _328 = texture(linearBorderSampler, (fma((_350 * fma(_353, fma(_353, fma(_353, _52.radialDistortion.z, _52.radialDistortion.y), _52.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _52.tangentialDistortion.x) * _350.x, _350.y, _52.tangentialDistortion.y * fma(2.0 * _350.x, _350.x, _353)), fma(_52.tangentialDistortion.x, fma(2.0 * _350.y, _350.y, _353), ((2.0 * _52.tangentialDistortion.y) * _350.x) * _350.y)), _52.cameraIntrinsics.xy, _52.cameraIntrinsics.zw) + vec2(0.5)) / _52._imageSize);
-    int _435 = int(_52.fx9_AlphaTest.x);
-    if (!((_435 == 0) || (((_435 - 1) & ((1.0 < _52.fx9_AlphaTest.y) ? 1 : ((1.0 == _52.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _288 = dFdy(v_TEXCOORD0);
+    vec2 _359 = (fma((v_TEXCOORD0 - (_288 * 0.0078125)).xy, _52._imageSize, vec2(-0.5)) - _52.cameraIntrinsics.zw) / _52.cameraIntrinsics.xy;
+    float _362 = dot(_359, _359);
+    vec4 _337 = texture(linearBorderSampler, (fma((_359 * fma(_362, fma(_362, fma(_362, _52.radialDistortion.z, _52.radialDistortion.y), _52.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _52.tangentialDistortion.x) * _359.x, _359.y, _52.tangentialDistortion.y * fma(2.0 * _359.x, _359.x, _362)), fma(_52.tangentialDistortion.x, fma(2.0 * _359.y, _359.y, _362), ((2.0 * _52.tangentialDistortion.y) * _359.x) * _359.y)), _52.cameraIntrinsics.xy, _52.cameraIntrinsics.zw) + vec2(0.5)) / _52._imageSize);
+    int _444 = int(_52.fx9_AlphaTest.x);
+    if (!((_444 == 0) || (((_444 - 1) & ((1.0 < _52.fx9_AlphaTest.y) ? 1 : ((1.0 == _52.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_328.xyz, 1.0);
+    fx9_Color0 = vec4(_337.xyz, 1.0);
 }
 
 // ==== technique aLive_Rectification, pass P0: vertex (vs_3_0 vs_std)
@@ -111,14 +112,15 @@ mat3 spvWorkaroundRowMajor(mat3 wrap) { return wrap; }
 
 void main()
 {
-    vec3 _244 = spvWorkaroundRowMajor(_45.rectifiedToOriginal) * vec3(fma(v_TEXCOORD0.xy, _45._imageSize, vec2(-0.5)), 1.0);
-    vec4 _227 = texture(linearBorderSampler, ((_244.xy / vec2(_244.z)) + vec2(0.5)) / _45._imageSize);
-    int _262 = int(_45.fx9_AlphaTest.x);
-    if (!((_262 == 0) || (((_262 - 1) & ((1.0 < _45.fx9_AlphaTest.y) ? 1 : ((1.0 == _45.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _197 = dFdy(v_TEXCOORD0);
+    vec3 _253 = spvWorkaroundRowMajor(_45.rectifiedToOriginal) * vec3(fma((v_TEXCOORD0 - (_197 * 0.0078125)).xy, _45._imageSize, vec2(-0.5)), 1.0);
+    vec4 _236 = texture(linearBorderSampler, ((_253.xy / vec2(_253.z)) + vec2(0.5)) / _45._imageSize);
+    int _271 = int(_45.fx9_AlphaTest.x);
+    if (!((_271 == 0) || (((_271 - 1) & ((1.0 < _45.fx9_AlphaTest.y) ? 1 : ((1.0 == _45.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_227.xyz, 1.0);
+    fx9_Color0 = vec4(_236.xyz, 1.0);
 }
 
 // ==== technique aLive_UndistortRectify, pass P0: vertex (vs_3_0 vs_std)
@@ -173,15 +175,15 @@ mat3 spvWorkaroundRowMajor(mat3 wrap) { return wrap; }
 
 void main()
 {
-    vec3 _368 = spvWorkaroundRowMajor(_56.rectifiedToOriginal) * vec3(fma(v_TEXCOORD0.xy, _56._imageSize, vec2(-0.5)), 1.0);
-    vec2 _388 = ((_368.xy / vec2(_368.z)) - _56.cameraIntrinsics.zw) / _56.cameraIntrinsics.xy;
-    float _391 = dot(_388, _388);
-    vec4 _351 = texture(linearBorderSampler, (fma((_388 * fma(_391, fma(_391, fma(_391, _56.radialDistortion.z, _56.radialDistortion.y), _56.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _56.tangentialDistortion.x) * _388.x, _388.y, _56.tangentialDistortion.y * fma(2.0 * _388.x, _388.x, _391)), fma(_56.tangentialDistortion.x, fma(2.0 * _388.y, _388.y, _391), ((2.0 * _56.tangentialDistortion.y) * _388.x) * _388.y)), _56.cameraIntrinsics.xy, _56.cameraIntrinsics.zw) + vec2(0.5)) / _56._imageSize);
-    int _473 = int(_56.fx9_AlphaTest.x);
-    if (!((_473 == 0) || (((_473 - 1) & ((1.0 < _56.fx9_AlphaTest.y) ? 1 : ((1.0 == _56.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec3 _377 = spvWorkaroundRowMajor(_56.rectifiedToOriginal) * vec3(fma((v_TEXCOORD0 - (dFdy(v_TEXCOORD0) * 0.0078125)).xy, _56._imageSize, vec2(-0.5)), 1.0);
+    vec2 _397 = ((_377.xy / vec2(_377.z)) - _56.cameraIntrinsics.zw) / _56.cameraIntrinsics.xy;
+    float _400 = dot(_397, _397);
+    vec4 _360 = texture(linearBorderSampler, (fma((_397 * fma(_400, fma(_400, fma(_400, _56.radialDistortion.z, _56.radialDistortion.y), _56.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _56.tangentialDistortion.x) * _397.x, _397.y, _56.tangentialDistortion.y * fma(2.0 * _397.x, _397.x, _400)), fma(_56.tangentialDistortion.x, fma(2.0 * _397.y, _397.y, _400), ((2.0 * _56.tangentialDistortion.y) * _397.x) * _397.y)), _56.cameraIntrinsics.xy, _56.cameraIntrinsics.zw) + vec2(0.5)) / _56._imageSize);
+    int _482 = int(_56.fx9_AlphaTest.x);
+    if (!((_482 == 0) || (((_482 - 1) & ((1.0 < _56.fx9_AlphaTest.y) ? 1 : ((1.0 == _56.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_351.xyz, 1.0);
+    fx9_Color0 = vec4(_360.xyz, 1.0);
 }
 

@@ -46,14 +46,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec2 _349 = (fma(v_TEXCOORD0.xy, _51._imageSize, vec2(-0.5)) - _51.cameraIntrinsics.zw) / _51.cameraIntrinsics.xy;
-    float _352 = dot(_349, _349);
-    vec4 _327 = texture(linearBorderSampler, (fma((_349 * fma(_352, fma(_352, fma(_352, _51.radialDistortion.z, _51.radialDistortion.y), _51.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _51.tangentialDistortion.x) * _349.x, _349.y, _51.tangentialDistortion.y * fma(2.0 * _349.x, _349.x, _352)), fma(_51.tangentialDistortion.x, fma(2.0 * _349.y, _349.y, _352), ((2.0 * _51.tangentialDistortion.y) * _349.x) * _349.y)), _51.cameraIntrinsics.xy, _51.cameraIntrinsics.zw) + vec2(0.5)) / _51._imageSize);
-    int _434 = int(_51.fx9_AlphaTest.x);
-    if (!((_434 == 0) || (((_434 - 1) & ((1.0 < _51.fx9_AlphaTest.y) ? 1 : ((1.0 == _51.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _287 = dFdy(v_TEXCOORD0);
+    vec2 _358 = (fma((v_TEXCOORD0 - (_287 * 0.0078125)).xy, _51._imageSize, vec2(-0.5)) - _51.cameraIntrinsics.zw) / _51.cameraIntrinsics.xy;
+    float _361 = dot(_358, _358);
+    vec4 _336 = texture(linearBorderSampler, (fma((_358 * fma(_361, fma(_361, fma(_361, _51.radialDistortion.z, _51.radialDistortion.y), _51.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _51.tangentialDistortion.x) * _358.x, _358.y, _51.tangentialDistortion.y * fma(2.0 * _358.x, _358.x, _361)), fma(_51.tangentialDistortion.x, fma(2.0 * _358.y, _358.y, _361), ((2.0 * _51.tangentialDistortion.y) * _358.x) * _358.y)), _51.cameraIntrinsics.xy, _51.cameraIntrinsics.zw) + vec2(0.5)) / _51._imageSize);
+    int _443 = int(_51.fx9_AlphaTest.x);
+    if (!((_443 == 0) || (((_443 - 1) & ((1.0 < _51.fx9_AlphaTest.y) ? 1 : ((1.0 == _51.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_327.xyz, 1.0);
+    fx9_Color0 = vec4(_336.xyz, 1.0);
 }
 
