@@ -16,7 +16,14 @@ struct EffectArgs {
   std::vector<std::string> include_dirs;
   std::string technique;
   std::string pass;
+  std::string profile, entry;  // a stand-alone shader file: compile `entry` with `profile`
 };
+
+// Adds --profile/--entry (fxc's /T and /E) to a subcommand.
+void add_standalone_args(CLI::App& cmd, EffectArgs& args);
+
+// fxc's spellings (/T ps_3_0, /E main, /D X=1, /I dir, also /Tps_3_0) as fx9's options.
+std::vector<std::string> translate_fxc_arguments(int argc, char** argv);
 
 void add_effect_args(CLI::App& cmd, EffectArgs& args);
 

@@ -25,6 +25,9 @@ fx::CompileOptions options_from(const EffectArgs& a) {
   for (const std::string& d : a.defines) o.preprocess.defines.push_back(fx::parse_define(d));
   if (!a.technique.empty()) o.technique = a.technique;
   if (!a.pass.empty()) o.pass = a.pass;
+  if (!a.profile.empty() || !a.entry.empty())
+    o.standalone = fx::CompileOptions::StandAlone{a.profile.empty() ? "ps_3_0" : a.profile,
+                                                  a.entry.empty() ? "main" : a.entry};
   return o;
 }
 
@@ -142,7 +145,8 @@ struct CheckArgs {
 };
 
 // Effects named on the command line, and the .fx files under named folders (sorted).
-std::vector<std::string> effect_files(const std::vector<std::string>& paths, std::string& error) {
+std::vector<std::string> effect_files(const std::vector<std::string>& paths, bool shaders,
+                                      std::string& error) {
   namespace fs = std::filesystem;
   std::vector<std::string> out;
   for (const std::string& p : paths) {
@@ -155,7 +159,8 @@ std::vector<std::string> effect_files(const std::vector<std::string>& paths, std
     for (fs::recursive_directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec)) {
       std::string ext = it->path().extension().string();
       for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-      if (it->is_regular_file(ec) && ext == ".fx") found.push_back(it->path().string());
+      bool wanted = shaders ? (ext == ".hlsl" || ext == ".vsh" || ext == ".psh") : ext == ".fx";
+      if (it->is_regular_file(ec) && wanted) found.push_back(it->path().string());
     }
     if (ec) error = "cannot read folder '" + p + "': " + ec.message();
     std::sort(found.begin(), found.end());
@@ -202,13 +207,15 @@ nlohmann::json check_json(const std::string& file, const fx::CompiledEffect& r) 
 
 int run_check(const CheckArgs& a) {
   std::string error;
-  std::vector<std::string> files = effect_files(a.paths, error);
+  bool shaders = !a.effect.profile.empty() || !a.effect.entry.empty();
+  std::vector<std::string> files = effect_files(a.paths, shaders, error);
   if (!error.empty()) {
     std::cerr << "fx9: error: " << error << "\n";
     return 2;
   }
   if (files.empty()) {
-    std::cerr << "fx9: error: no .fx files in " << a.paths.front() << "\n";
+    std::cerr << "fx9: error: no " << (shaders ? ".hlsl/.vsh/.psh" : ".fx") << " files in "
+              << a.paths.front() << "\n";
     return 2;
   }
   fx::CompileOptions options = options_from(a.effect);
@@ -265,6 +272,7 @@ void register_check(CLI::App& app, int& exit_code) {
       ->take_all();
   cmd->add_option("-t,--technique", args->effect.technique, "only this technique");
   cmd->add_option("-p,--pass", args->effect.pass, "only this pass (with or without -t)");
+  add_standalone_args(*cmd, args->effect);
   cmd->add_flag("--json", args->json, "print per-file results as JSON");
   cmd->add_option("-j,--jobs", args->jobs, "check this many files at once (0: one per core)")
       ->default_val(1);

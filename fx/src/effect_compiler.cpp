@@ -2,6 +2,8 @@
 
 #include "fx/validate.h"
 
+#include <filesystem>
+
 namespace fx {
 
 namespace {
@@ -49,6 +51,38 @@ void compile_loaded(CompiledEffect& out, uint32_t main_file, const CompileOption
   }
 }
 
+// The shader file is included by a generated effect that compiles its entry point, so the
+// user's file keeps its own name, lines and relative includes in every diagnostic.
+std::unique_ptr<CompiledEffect> compile_standalone_shader(const std::string& path,
+                                                          const CompileOptions& options) {
+  auto out = std::make_unique<CompiledEffect>();
+  const CompileOptions::StandAlone& sa = *options.standalone;
+  auto profile = parse_profile(sa.profile);
+  if (!profile) {
+    out->diagnostics.error({}, "unknown shader profile '" + sa.profile +
+                                   "' (expected vs_1_1..vs_3_0, ps_2_0..ps_3_0 or a *_4_0_level_9_x)");
+    return out;
+  }
+  auto text = options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);
+  if (!text) {
+    out->diagnostics.error({}, "cannot read shader file '" + path + "'");
+    return out;
+  }
+  std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  std::string quoted;
+  for (char c : absolute) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  const char* state = profile->stage == Stage::Vertex ? "VertexShader" : "PixelShader";
+  std::string effect = "#include \"" + quoted + "\"\ntechnique standalone { pass p0 { " + state +
+                       " = compile " + sa.profile + " " + sa.entry + "(); } }\n";
+  uint32_t id = out->sources.add("<fx9 --profile " + sa.profile + " --entry " + sa.entry + ">",
+                                 std::move(effect));
+  compile_loaded(*out, id, options);
+  return out;
+}
+
 }  // namespace
 
 std::string format_listing(const CompiledEffect& result, bool hlsl) {
@@ -74,6 +108,7 @@ std::string format_listing(const CompiledEffect& result, bool hlsl) {
 
 std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
                                                     const CompileOptions& options) {
+  if (options.standalone) return compile_standalone_shader(path, options);
   auto out = std::make_unique<CompiledEffect>();
   auto text =
       options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);

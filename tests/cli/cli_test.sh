@@ -80,6 +80,21 @@ assert (e['severity'], e['line'], e['column']) == ('error', 7, 9), e
 "$fx9" check "$tmp/nothing-here" >/dev/null 2>"$tmp/err"
 check "check of a missing folder exits 2" test $? -eq 2
 
+# Stand-alone shaders, as fxc /T /E compiles them.
+"$fx9" check --profile ps_2_0 --entry main tests/fx/standalone/blur.hlsl >"$tmp/out" 2>"$tmp/err"
+check "check --profile --entry compiles a stand-alone shader" test $? -eq 0
+"$fx9" check /T vs_2_0 /E VSMain tests/fx/standalone/transform.vsh >/dev/null 2>&1
+check "fxc's /T /E spellings work" test $? -eq 0
+"$fx9" check /Tvs_2_0 /EVSMain tests/fx/standalone/transform.vsh >/dev/null 2>&1
+check "fxc's joined /Tvs_2_0 /EVSMain spellings work" test $? -eq 0
+"$fx9" check --profile vs_2_0 --entry Nope tests/fx/standalone/transform.vsh >/dev/null 2>"$tmp/err"
+check "a missing entry point exits 1" test $? -eq 1
+check "a missing entry point is named" grep -q "unknown function 'Nope'" "$tmp/err"
+"$fx9" translate --profile ps_2_0 tests/fx/standalone/blur.hlsl >"$tmp/out" 2>&1
+check "translate of a stand-alone shader prints GLSL" grep -q "#version 450" "$tmp/out"
+"$fx9" check --profile ps_3_0 tests/fx/standalone >"$tmp/out" 2>&1
+check "check of a folder of shaders finds .hlsl and .vsh" grep -q "tests/fx/standalone/transform.vsh" "$tmp/out"
+
 # Samplers bound by register read the device's texture stage: --tex s0=... or the sampler name.
 "$fx9" run tests/fx/compat/spritebatch_register.fx --tex s0=data/left01.jpg -o "$tmp/s0.png" 2>"$tmp/err"
 check "run --tex s0= binds the sampler stage" test $? -eq 0 -a -s "$tmp/s0.png"

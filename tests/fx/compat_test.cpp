@@ -193,3 +193,51 @@ TEST(Compat, AnnotationsWithSeveralDeclaratorsAndModifiers) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(StandAlone, ShaderFilesCompileAsFxcTakesThem) {
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  options.standalone = fx::CompileOptions::StandAlone{"ps_2_0", "main"};
+  auto ps = fx::compile_effect_file(fx9_test::source_path("tests/fx/standalone/blur.hlsl"), options);
+  ASSERT_TRUE(ps->ok()) << ps->format_diagnostics();
+  ASSERT_EQ(ps->techniques.size(), 1u);
+  const fx::PassProgram& p = *ps->techniques[0].passes[0];
+  EXPECT_TRUE(p.generated_vertex);
+  EXPECT_EQ(p.pixel.profile, "ps_2_0");
+  ASSERT_EQ(p.pixel.reflection.samplers.size(), 1u);
+  EXPECT_EQ(p.pixel.reflection.samplers[0].name, "input");
+  bool offsets = false;
+  for (const auto& f : p.pixel.reflection.globals.fields) offsets = offsets || f.name == "offsets";
+  EXPECT_TRUE(offsets);
+  EXPECT_EQ(ps->effect->find_variable("offsets")->register_binding, "c0");
+
+  options.standalone = fx::CompileOptions::StandAlone{"vs_2_0", "VSMain"};
+  auto vs = fx::compile_effect_file(fx9_test::source_path("tests/fx/standalone/transform.vsh"), options);
+  ASSERT_TRUE(vs->ok()) << vs->format_diagnostics();
+  EXPECT_TRUE(vs->techniques[0].passes[0]->generated_pixel);
+  EXPECT_EQ(fx9_test::check_glsl_program(vs->techniques[0].passes[0]->vertex.glsl,
+                                         vs->techniques[0].passes[0]->pixel.glsl),
+            "");
+}
+
+TEST(StandAlone, ErrorsPointIntoTheShaderFile) {
+  std::string path = ::testing::TempDir() + "fx9_broken_standalone.hlsl";
+  fx9_test::write_file(path, "float4 main(float2 uv : TEXCOORD0) : COLOR\n{\n  return undefined_thing;\n}\n");
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  options.standalone = fx::CompileOptions::StandAlone{"ps_3_0", "main"};
+  auto r = fx::compile_effect_file(path, options);
+  ASSERT_FALSE(r->ok());
+  const fx::Diagnostic& d = r->diagnostics.list().at(0);
+  EXPECT_EQ(r->sources.file(d.loc.file).path, path);
+  EXPECT_EQ(d.loc.line, 3u);
+  EXPECT_NE(d.message.find("undefined_thing"), std::string::npos) << d.message;
+  options.standalone = fx::CompileOptions::StandAlone{"ps_9_9", "main"};
+  auto bad = fx::compile_effect_file(fx9_test::source_path("tests/fx/standalone/blur.hlsl"), options);
+  EXPECT_FALSE(bad->ok());
+  EXPECT_NE(bad->format_diagnostics(false).find("unknown shader profile 'ps_9_9'"), std::string::npos);
+}
+
+}  // namespace

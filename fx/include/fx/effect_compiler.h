@@ -25,6 +25,14 @@ struct CompileOptions {
   bool translate_passes = true;          // false: parse and validate only
   std::optional<std::string> technique;  // translate only this technique (name)
   std::optional<std::string> pass;       // and only this pass (name)
+  // A stand-alone shader (.hlsl, .vsh, .psh, as `fxc /T ps_3_0 /E main` compiles it): the file
+  // holds no techniques; fx9 compiles `entry` with `profile` as the one pass of a technique
+  // named "standalone" (the other stage is generated: a pass-through vertex stage, or the
+  // fixed-function diffuse pixel stage).
+  struct StandAlone {
+    std::string profile, entry;
+  };
+  std::optional<StandAlone> standalone;
 };
 
 struct TechniqueResult {
