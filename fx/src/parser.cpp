@@ -792,7 +792,8 @@ class Parser {
       next();
       auto e = make(Expr::Kind::TextureRef, t, "<>");
       const Token& n = expect_ident("a texture name");
-      e->children.push_back(make(Expr::Kind::Name, n, n.text));
+      // <tex> or an element <textures[1]> (the index may not use '>').
+      e->children.push_back(postfix(make(Expr::Kind::Name, n, n.text)));
       expect(">", "after the texture name");
       return e;
     }

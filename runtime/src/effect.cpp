@@ -1070,8 +1070,9 @@ void Effect::bind_samplers() {
           if (info->cls == fx::StateClass::Texture) {
             const fx::Expr* e = s.value.get();
             if (e->kind == fx::Expr::Kind::TextureRef) e = e->children[0].get();
-            if (e->kind == fx::Expr::Kind::Name) {
-              Handle th = parameter_by_name(kNoHandle, e->text);
+            // <tex> or an element of a texture array, <textures[1]> ("textures[1]" by name).
+            if (e->kind == fx::Expr::Kind::Name || e->kind == fx::Expr::Kind::Index) {
+              Handle th = parameter_by_name(kNoHandle, fx::expr_to_hlsl(*e));
               if (th != kNoHandle) tex = impl_->params[size_t(th)].texture;
             }
             continue;
