@@ -631,6 +631,8 @@ class Parser {
         s.value = std::move(e);
       } else {
         s.value = expression(false);
+        // SetGeometryShader(0) is NULL, as in a pass state.
+        if (s.value->kind == Expr::Kind::Int && s.value->text == "0") s.value->kind = Expr::Kind::Null;
       }
     } else {
       // SetBlendState / SetDepthStencilState / SetRasterizerState: recorded, decided later.

@@ -183,6 +183,20 @@ TEST(Compat, CompileArgumentsAndDefaultsTakeTheParameterType) {
   EXPECT_TRUE(has(pass(*r, 2).pixel.hlsl, "(float)(2.0)")) << pass(*r, 2).pixel.hlsl;
 }
 
+TEST(Compat, PortabilityMacrosCompileForBothShaderModels) {
+  for (bool sm4 : {false, true}) {
+    fx::CompileOptions options;
+    options.translate.use_cache = false;
+    if (sm4) options.preprocess.defines.push_back({"SM4", "1"});
+    auto r = fx::compile_effect_file(compat("stock_style.fx"), options);
+    ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+    EXPECT_EQ(r->techniques.at(0).name, "BasicEffect_Texture");
+    EXPECT_EQ(variable(*r, "DiffuseColor").register_binding, sm4 ? "" : "vs,c0");
+    EXPECT_EQ(variable(*r, "TextureSampler").register_binding, "s0");
+    EXPECT_EQ(pass(*r, 0).pixel.profile, sm4 ? "ps_4_0_level_9_1" : "ps_2_0");
+  }
+}
+
 TEST(Compat, AnnotationsWithSeveralDeclaratorsAndModifiers) {
   auto r = compile(compat("annotations.fx"));
   ASSERT_TRUE(r->ok()) << r->format_diagnostics();
