@@ -99,7 +99,6 @@ uint32_t SourceManager::add(std::string path, std::string text) {
 
 void Diagnostics::error(SourceLoc loc, std::string message) {
   add({Severity::Error, loc, std::move(message)});
-  ++error_count_;
 }
 void Diagnostics::warning(SourceLoc loc, std::string message) {
   add({Severity::Warning, loc, std::move(message)});
@@ -109,10 +108,7 @@ void Diagnostics::note(SourceLoc loc, std::string message) {
 }
 
 void Diagnostics::append(const Diagnostics& other) {
-  for (const Diagnostic& d : other.list_) {
-    list_.push_back(d);
-    if (d.severity == Severity::Error) ++error_count_;
-  }
+  for (const Diagnostic& d : other.list_) add(d);
 }
 
 std::string Diagnostics::format_one(const Diagnostic& d, const SourceManager* sources,

@@ -634,8 +634,11 @@ class Emitter {
         }
       }
     }
-    if (vertex() && !has_position)
-      diags_.error(fn.loc, "vertex shader '" + fn.name + "' writes no POSITION");
+    if (vertex() && !has_position) {
+      // The mistake is the use (often a pixel-shader function compiled as a vertex shader).
+      diags_.error(req_.compile->name_loc, "'" + fn.name + "' writes no POSITION, so it cannot be compiled as a vertex shader");
+      diags_.note(fn.loc, "'" + fn.name + "' declared here");
+    }
     if (vertex() && has_position && opt_.d3d9_pixel_offset)
       // Half a pixel right and down: GL's pixel centres land where D3D9's are. Vertically it is
       // 1/128 pixel short of half (as wined3d: more than llvmpipe's 1/256 subpixel step), so a

@@ -449,7 +449,12 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
   preq.available_varyings = vs_outputs;
 
   auto vprog = compile_stage(fx, vreq, opt, units, diags);
-  auto pprog = compile_stage(fx, preq, opt, units, diags);
+  // When the vertex stage failed, its outputs say nothing about the varyings: keep the pixel
+  // stage's errors, drop its warnings about them.
+  Diagnostics pixel_diags;
+  auto pprog = compile_stage(fx, preq, opt, units, pixel_diags);
+  for (const Diagnostic& d : pixel_diags.list())
+    if (vprog || d.severity != Severity::Warning) diags.add(d);
   if (!vprog || !pprog) return std::nullopt;
   out.vertex = std::move(*vprog);
   out.pixel = std::move(*pprog);

@@ -255,3 +255,25 @@ TEST(StandAlone, ErrorsPointIntoTheShaderFile) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Diagnostics, MisusedFunctionIsAnErrorAtTheUseWithANoteAtTheDeclaration) {
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  auto r = fx::compile_effect_file(
+      fx9_test::source_path("tests/fx/errors/pixel_shader_compiled_as_vertex_shader.fx"), options);
+  ASSERT_FALSE(r->ok());
+  const auto& list = r->diagnostics.list();
+  auto error = std::find_if(list.begin(), list.end(),
+                            [](const fx::Diagnostic& d) { return d.severity == fx::Severity::Error; });
+  ASSERT_NE(error, list.end());
+  EXPECT_EQ(error->loc.line, 7u);
+  EXPECT_EQ(error->loc.col, 39u);  // the function name in the compile
+  ASSERT_NE(error + 1, list.end());
+  EXPECT_EQ((error + 1)->severity, fx::Severity::Note);
+  EXPECT_EQ((error + 1)->message, "'PS' declared here");
+  EXPECT_EQ((error + 1)->loc.line, 2u);
+}
+
+}  // namespace

@@ -66,7 +66,10 @@ class Diagnostics {
   void error(SourceLoc loc, std::string message);
   void warning(SourceLoc loc, std::string message);
   void note(SourceLoc loc, std::string message);
-  void add(Diagnostic d) { list_.push_back(std::move(d)); }
+  void add(Diagnostic d) {
+    if (d.severity == Severity::Error) ++error_count_;
+    list_.push_back(std::move(d));
+  }
   void append(const Diagnostics& other);
 
   bool has_errors() const { return error_count_ > 0; }
