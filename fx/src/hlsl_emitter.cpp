@@ -217,12 +217,38 @@ class Emitter {
   void find_object_calls() {
     for (const Function& f : fx_.functions) {
       if (!reached_.count(f.name) || !f.is_definition) continue;
-      for (uint32_t i = f.tokens.begin; i < f.tokens.end; ++i)
+      for (uint32_t i = f.tokens.begin; i < f.tokens.end; ++i) {
+        const Token& t = fx_.tokens[i];
+        if (t.is_ident() && i + 1 < f.tokens.end && fx_.tokens[i + 1].is("(") &&
+            kIntrinsicHelpers.count(t.text))
+          helpers_used_.insert(t.text);
         if (auto call = match_object_call(fx_, i, f.tokens.end)) {
           uses_objects_ = true;
           if (call->method == "Load" || call->method == "GetDimensions")
             size_uniforms_.insert(texture_size_uniform(call->texture));
         }
+      }
+    }
+  }
+
+  // Intrinsics glslang mistranslates, called through an fx9_ helper of the same signature.
+  static inline const std::map<std::string, const char*> kIntrinsicHelpers = {
+      // SPIR-V has no projective cube sampling; a direction's scale does not change the face.
+      {"texCUBEproj",
+       "float4 fx9_texCUBEproj(samplerCUBE s, float4 v) { return texCUBE(s, v.xyz / v.w); }"},
+      // glslang passes HLSL's float exponent to GLSL's int-only ldexp.
+      {"ldexp",
+       "float fx9_ldexp(float x, float e) { return x * exp2(e); }\n"
+       "float2 fx9_ldexp(float2 x, float2 e) { return x * exp2(e); }\n"
+       "float3 fx9_ldexp(float3 x, float3 e) { return x * exp2(e); }\n"
+       "float4 fx9_ldexp(float4 x, float4 e) { return x * exp2(e); }"},
+  };
+
+  void lines(const std::string& text) {
+    for (size_t b = 0, e; b < text.size(); b = e + 1) {
+      e = text.find('\n', b);
+      if (e == std::string::npos) e = text.size();
+      w_.line(text.substr(b, e - b));
     }
   }
 
@@ -254,14 +280,8 @@ class Emitter {
     w_.line("float4 fx9_widen(float4 v) { return v; }");
     for (const std::string& u : size_uniforms_)
       w_.line("float4 " + u + ";  // (width, height, depth, mip levels) of the bound texture");
-    if (uses_objects_) {
-      std::string helpers = object_call_helpers();
-      for (size_t b = 0, e; b < helpers.size(); b = e + 1) {
-        e = helpers.find('\n', b);
-        if (e == std::string::npos) e = helpers.size();
-        w_.line(helpers.substr(b, e - b));
-      }
-    }
+    for (const std::string& h : helpers_used_) lines(kIntrinsicHelpers.at(h));
+    if (uses_objects_) lines(object_call_helpers());
   }
 
   std::string sampler_type(const Variable& v) {
@@ -449,6 +469,10 @@ class Emitter {
       }
       // A user function named main would collide with the SPIR-V entry point (glslang then
       // writes invalid SPIR-V): it is emitted as fx9_main.
+      if (helpers_used_.count(t.text) && i + 1 < f.tokens.end && fx_.tokens[i + 1].is("(")) {
+        w.token_text("fx9_" + t.text, t.loc);
+        return true;
+      }
       if (t.is_ident() && t.text == "main" && !(i > f.tokens.begin && fx_.tokens[i - 1].is("."))) {
         w.token_text(emitted_name("main"), t.loc);
         return true;
@@ -720,6 +744,7 @@ class Emitter {
   std::set<std::string> samplers_;
   int skip_ = 0;
   bool uses_objects_ = false;
+  std::set<std::string> helpers_used_;  // kIntrinsicHelpers the reachable code calls
   std::set<std::string> size_uniforms_;
   std::map<uint32_t, std::string> object_closes_;
   std::map<uint32_t, std::string> inserts_;  // token index -> text written before it  // token index of a call's ')' -> its text
