@@ -79,6 +79,19 @@ const Technique* Effect::find_technique(const std::string& name) const {
   return nullptr;
 }
 
+const char* texture_dim_suffix(TextureDim dim) {
+  switch (dim) {
+    case TextureDim::Tex1D:
+      return "1D";
+    case TextureDim::Tex3D:
+      return "3D";
+    case TextureDim::Cube:
+      return "CUBE";
+    default:
+      return "2D";
+  }
+}
+
 std::optional<Type> builtin_type(const std::string& name) {
   Type t;
   t.name = name;

@@ -10,19 +10,6 @@ namespace fx {
 
 namespace {
 
-const char* dim_suffix(TextureDim d) {
-  switch (d) {
-    case TextureDim::Tex1D:
-      return "1D";
-    case TextureDim::Tex3D:
-      return "3D";
-    case TextureDim::Cube:
-      return "CUBE";
-    default:
-      return "2D";
-  }
-}
-
 bool is_sampling_method(const std::string& m) {
   return m == "Sample" || m == "SampleLevel" || m == "SampleBias" || m == "SampleGrad" ||
          m == "SampleCmp" || m == "SampleCmpLevelZero";
@@ -103,7 +90,7 @@ std::optional<ObjectCall> match_object_call(const Effect& fx, uint32_t i, uint32
 }
 
 ObjectCallRewrite rewrite_object_call(const Effect& fx, const ObjectCall& c) {
-  std::string tex = std::string("tex") + dim_suffix(c.dim);
+  std::string tex = std::string("tex") + texture_dim_suffix(c.dim);
   std::string combined = combined_sampler_name(c.texture, c.sampler);
   const std::string& m = c.method;
   if (m == "Sample") return {tex + "(" + combined + ",", ")"};

@@ -313,16 +313,7 @@ class Emitter {
         }
       }
     }
-    switch (dim) {
-      case TextureDim::Tex1D:
-        return "sampler1D";
-      case TextureDim::Tex3D:
-        return "sampler3D";
-      case TextureDim::Cube:
-        return "samplerCUBE";
-      default:
-        return "sampler2D";
-    }
+    return std::string("sampler") + texture_dim_suffix(dim);
   }
 
   static std::string dims(const std::vector<uint32_t>& d) {

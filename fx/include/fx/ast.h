@@ -219,6 +219,9 @@ std::string expr_to_hlsl(const Expr& e);
 // Re-spells a token range with single spaces where the source had whitespace.
 std::string spell_tokens(const Effect& effect, TokenRange range);
 
+// "1D", "2D", "3D" or "CUBE", as D3D9 spells sampler types and tex* intrinsics (Any: "2D").
+const char* texture_dim_suffix(TextureDim dim);
+
 // Parses a type name such as float4x4, half3, texture2D, samplerCUBE.
 std::optional<Type> builtin_type(const std::string& name);
 
