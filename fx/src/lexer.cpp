@@ -111,7 +111,10 @@ class Lexer {
         advance();
         bool closed = false;
         while (pos_ < s.size() && s[pos_] != '\n') {
-          if (s[pos_] == '\\' && pos_ + 1 < s.size() && s[pos_ + 1] != '\n')
+          // A backslash right after a non-ASCII byte is the trail byte of a Shift-JIS (or other
+          // double-byte) character, as in Japanese annotation strings, not an escape.
+          bool trail = pos_ > begin + 1 && static_cast<unsigned char>(s[pos_ - 1]) >= 0x80;
+          if (s[pos_] == '\\' && !trail && pos_ + 1 < s.size() && s[pos_ + 1] != '\n')
             advance();
           else if (s[pos_] == '"') {
             advance();

@@ -63,3 +63,33 @@ TEST(Lexer, IequalsIgnoresAsciiCase) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Lexer, ShiftJisTrailBackslashInAStringIsNoEscape) {
+  // "\x95\x5c" is one Shift-JIS character whose second byte is '\': the quote after it closes
+  // the string (MikuMikuDance effects have Japanese UI names).
+  fx::Diagnostics d;
+  auto t = lex("string UIName = \"\x95\x5c\"; float x;", d);
+  ASSERT_FALSE(d.has_errors()) << d.format(nullptr, false);
+  ASSERT_EQ(t.size(), 9u);
+  EXPECT_EQ(t[3].kind, fx::TokenKind::StringLiteral);
+  EXPECT_EQ(t[3].text, "\"\x95\x5c\"");
+  // An ASCII escape still escapes.
+  auto e = lex("string s = \"a\\\"b\";", d);
+  ASSERT_FALSE(d.has_errors());
+  EXPECT_EQ(e[3].text, "\"a\\\"b\"");
+}
+
+TEST(Lexer, EncodingsAreDecodedBeforeLexing) {
+  EXPECT_EQ(fx::decode_source_text("\xEF\xBB\xBF" "float x;"), "float x;");
+  EXPECT_EQ(fx::decode_source_text(std::string("\xFF\xFE" "f\0;\0", 6)), "f;");
+  EXPECT_EQ(fx::decode_source_text(std::string("\xFE\xFF\0f\0;", 6)), "f;");
+  EXPECT_EQ(fx::decode_source_text(std::string("f\0l\0o\0a\0t\0", 10)), "float");  // no BOM
+  EXPECT_EQ(fx::decode_source_text("a\rb\r\nc"), "a\nb\r\nc");                     // classic Mac CR
+  // U+00E9 and U+1F600 (a surrogate pair) become UTF-8.
+  EXPECT_EQ(fx::decode_source_text(std::string("\xFF\xFE\xE9\0\x3D\xD8\x00\xDE", 8)),
+            "\xC3\xA9\xF0\x9F\x98\x80");
+}
+
+}  // namespace
