@@ -146,16 +146,6 @@ int run(const RunArgs& a) {
               if (b.name == sampler.name) return b.unit;
     return std::nullopt;
   };
-  auto texture_of = [&](const fx::Variable& sampler) -> const fx::Expr* {
-    if (!sampler.initializer || sampler.initializer->kind != fx::Expr::Kind::SamplerState) return nullptr;
-    for (const fx::StateAssignment& st : sampler.initializer->states) {
-      if (!fx::iequals(st.name, "Texture")) continue;
-      const fx::Expr* t = st.value.get();
-      if (t->kind == fx::Expr::Kind::TextureRef) t = t->children[0].get();
-      return t->kind == fx::Expr::Kind::Name ? t : nullptr;
-    }
-    return nullptr;
-  };
   std::vector<std::unique_ptr<rt::Texture>> owned;
   for (auto& [name, img] : images) {
     owned.push_back(std::make_unique<rt::Texture>(
@@ -169,8 +159,8 @@ int run(const RunArgs& a) {
         name.find_first_not_of("0123456789", 1) == std::string::npos && !ast.find_variable(name))
       stage = uint32_t(std::stoul(name.substr(1)));
     else if (const fx::Variable* v = ast.find_variable(name); v && v->type.base == fx::BaseType::Sampler) {
-      if (const fx::Expr* t = texture_of(*v))
-        target = t->text;
+      if (const fx::Expr* t = fx::sampler_texture(*v))
+        target = fx::expr_to_hlsl(*t);
       else
         stage = sampler_stage(*v);
     }
@@ -212,7 +202,7 @@ int run(const RunArgs& a) {
         for (const fx::SamplerBinding& b : r->samplers) {
           const fx::Variable* sampler = ast.find_variable(b.name);
           if (!sampler) continue;
-          const fx::Expr* t = texture_of(*sampler);
+          const fx::Expr* t = fx::sampler_texture(*sampler);
           if (!t) {
             auto stage = sampler_stage(*sampler);
             if (stage && !renderer.texture(*stage))
@@ -221,10 +211,11 @@ int run(const RunArgs& a) {
                           b.name + "=FILE (or s" + std::to_string(*stage) + "=FILE)");
             continue;
           }
-          bool chained = i > 0 && t->text == a.chain_texture;
-          if (!chained && !effect->get_texture(effect->parameter_by_name(rt::kNoHandle, t->text)))
-            return fail("technique '" + effect->technique_name(techniques[i]) + "' samples texture '" + t->text +
-                        "' (through " + b.name + "), which has no image: give --tex " + t->text + "=FILE");
+          std::string tex = fx::expr_to_hlsl(*t);
+          bool chained = i > 0 && tex == a.chain_texture;
+          if (!chained && !effect->get_texture(effect->parameter_by_name(rt::kNoHandle, tex)))
+            return fail("technique '" + effect->technique_name(techniques[i]) + "' samples texture '" + tex +
+                        "' (through " + b.name + "), which has no image: give --tex " + tex + "=FILE");
         }
     }
   }

@@ -79,6 +79,18 @@ const Technique* Effect::find_technique(const std::string& name) const {
   return nullptr;
 }
 
+const Expr* sampler_texture(const Variable& sampler) {
+  if (!sampler.initializer || sampler.initializer->kind != Expr::Kind::SamplerState) return nullptr;
+  const Expr* found = nullptr;
+  for (const StateAssignment& s : sampler.initializer->states) {
+    if (!iequals(s.name, "Texture") || !s.value) continue;
+    const Expr* e = s.value.get();
+    if (e->kind == Expr::Kind::TextureRef) e = e->children[0].get();
+    found = e->kind == Expr::Kind::Name || e->kind == Expr::Kind::Index ? e : nullptr;
+  }
+  return found;
+}
+
 const char* texture_dim_suffix(TextureDim dim) {
   switch (dim) {
     case TextureDim::Tex1D:

@@ -286,15 +286,10 @@ class Emitter {
 
   std::string sampler_type(const Variable& v) {
     TextureDim dim = v.type.dim;
-    if (dim == TextureDim::Any && v.initializer &&
-        v.initializer->kind == Expr::Kind::SamplerState) {
-      for (const StateAssignment& s : v.initializer->states) {
-        if (!iequals(s.name, "Texture") || !s.value) continue;
-        const Expr* e = s.value.get();
-        if (e->kind == Expr::Kind::TextureRef) e = e->children[0].get();
-        if (e->kind == Expr::Kind::Name)
-          if (const Variable* t = fx_.find_variable(e->text)) dim = t->type.dim;
-      }
+    if (const Expr* e = dim == TextureDim::Any ? sampler_texture(v) : nullptr) {
+      if (e->kind == Expr::Kind::Index) e = e->children[0].get();
+      if (const Variable* t = e->kind == Expr::Kind::Name ? fx_.find_variable(e->text) : nullptr)
+        dim = t->type.dim;
     }
     if (dim == TextureDim::Any) {
       // An untyped sampler with an untyped texture: follow how the code samples it.

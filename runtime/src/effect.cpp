@@ -1067,16 +1067,7 @@ void Effect::bind_samplers() {
         for (const fx::StateAssignment& s : var->initializer->states) {
           const fx::StateInfo* info = fx::find_sampler_state(s.name);
           if (!info) continue;
-          if (info->cls == fx::StateClass::Texture) {
-            const fx::Expr* e = s.value.get();
-            if (e->kind == fx::Expr::Kind::TextureRef) e = e->children[0].get();
-            // <tex> or an element of a texture array, <textures[1]> ("textures[1]" by name).
-            if (e->kind == fx::Expr::Kind::Name || e->kind == fx::Expr::Kind::Index) {
-              Handle th = parameter_by_name(kNoHandle, fx::expr_to_hlsl(*e));
-              if (th != kNoHandle) tex = impl_->params[size_t(th)].texture;
-            }
-            continue;
-          }
+          if (info->cls == fx::StateClass::Texture) continue;  // sampler_texture below
           if (info->kind == fx::ValueKind::Color && (s.value->kind == fx::Expr::Kind::Call ||
                                                      s.value->kind == fx::Expr::Kind::InitList)) {
             for (size_t i = 0; i < 4 && i < s.value->children.size(); ++i)
@@ -1090,6 +1081,11 @@ void Effect::bind_samplers() {
           apply(info->d3d_id,
                 info->kind == fx::ValueKind::Float ? float_bits(float(*v)) : uint32_t(int64_t(*v)));
         }
+      }
+      // <tex> or an element of a texture array, <textures[1]> ("textures[1]" by name).
+      if (const fx::Expr* t = fx::sampler_texture(*var)) {
+        Handle th = parameter_by_name(kNoHandle, fx::expr_to_hlsl(*t));
+        if (th != kNoHandle) tex = impl_->params[size_t(th)].texture;
       }
       if (!tex) {
         // No texture of its own (sampler s : register(s0)): the device's SetTexture(stage).

@@ -219,6 +219,10 @@ std::string expr_to_hlsl(const Expr& e);
 // Re-spells a token range with single spaces where the source had whitespace.
 std::string spell_tokens(const Effect& effect, TokenRange range);
 
+// The texture a sampler's sampler_state names (`Texture = <t>`, `(t)`, `t` or an element
+// `<t[1]>`): a Name or Index expression, or null when it names none.
+const Expr* sampler_texture(const Variable& sampler);
+
 // "1D", "2D", "3D" or "CUBE", as D3D9 spells sampler types and tex* intrinsics (Any: "2D").
 const char* texture_dim_suffix(TextureDim dim);
 
