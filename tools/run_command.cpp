@@ -137,7 +137,7 @@ int run(const RunArgs& a) {
     const std::string& reg = sampler.register_binding;
     size_t at = reg.find_last_of("sS");
     if (at != std::string::npos && at + 1 < reg.size() && std::isdigit(static_cast<unsigned char>(reg[at + 1])))
-      return uint32_t(std::stoul(reg.substr(at + 1)));
+      if (auto n = fx::parse_bounded_uint(reg.substr(at + 1), 15)) return *n;
     for (const auto& t : effect->compiled().techniques)
       for (const auto& pass : t.passes)
         if (pass)
@@ -157,7 +157,7 @@ int run(const RunArgs& a) {
     std::optional<uint32_t> stage;
     if (name.size() >= 2 && (name[0] == 's' || name[0] == 'S') &&
         name.find_first_not_of("0123456789", 1) == std::string::npos && !ast.find_variable(name))
-      stage = uint32_t(std::stoul(name.substr(1)));
+      stage = fx::parse_bounded_uint(name.substr(1), 15);
     else if (const fx::Variable* v = ast.find_variable(name); v && v->type.base == fx::BaseType::Sampler) {
       if (const fx::Expr* t = fx::sampler_texture(*v))
         target = fx::expr_to_hlsl(*t);

@@ -189,7 +189,8 @@ class Emitter {
         t[i + 3].kind != TokenKind::IntLiteral || !t[i + 4].is("]") || !t[i + 5].is(")"))
       return 0;
     auto type = builtin_type(t[i + 1].text);
-    if (!type || !type->is_numeric()) return 0;
+    if (!type || !type->is_numeric() || !parse_bounded_uint(t[i + 3].text, 65536, 0).value_or(0))
+      return 0;
     uint32_t j = i + 6;
     auto skip_group = [&](const char* open, const char* close) {
       int depth = 0;
@@ -465,7 +466,7 @@ class Emitter {
       }
       if (uint32_t end = array_cast_end(i, f.tokens.end)) {
         // (float[4])v -> { (v)[0], (v)[1], (v)[2], (v)[3] }: glslang has no array casts.
-        uint32_t n = uint32_t(std::stoul(fx_.tokens[i + 3].text, nullptr, 0));
+        uint32_t n = parse_bounded_uint(fx_.tokens[i + 3].text, 65536, 0).value_or(0);
         std::string operand = spell_tokens(fx_, {i + 6, end});
         std::string text = "{";
         for (uint32_t k = 0; k < n; ++k) {
@@ -771,7 +772,12 @@ bool flatten(const Effect& fx, const Type& type, const std::string& path,
   std::string base = normalize_semantic(semantic);
   size_t digits = base.size();
   while (digits > 0 && std::isdigit(static_cast<unsigned char>(base[digits - 1]))) --digits;
-  uint32_t first = uint32_t(std::stoul(base.substr(digits)));
+  auto semantic_index = parse_bounded_uint(base.substr(digits), 31);
+  if (!semantic_index) {
+    diags.error(loc, "semantic '" + semantic + "' has an index past 31");
+    return false;
+  }
+  uint32_t first = *semantic_index;
   base.resize(digits);
   if (base == "POSITION" || base == "VPOS" || base == "VFACE" || base == "DEPTH" ||
       base == "PSIZE") {

@@ -1,9 +1,21 @@
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 #include "fx/token.h"
 
 namespace fx {
+
+std::optional<uint32_t> parse_bounded_uint(std::string_view text, uint32_t max, int base) {
+  std::string s(text);
+  if (s.empty() || !std::isdigit(static_cast<unsigned char>(s[0]))) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  unsigned long long v = std::strtoull(s.c_str(), &end, base);
+  if (errno != 0 || end != s.c_str() + s.size() || v > max) return std::nullopt;
+  return uint32_t(v);
+}
 
 bool iequals(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;

@@ -299,9 +299,10 @@ class Parser {
       auto dim = [&]() {
         expect(",", "in the template argument list");
         const Token& n = next();
-        if (n.kind != TokenKind::IntLiteral) fail(n, "expected a dimension");
+        auto d = n.kind == TokenKind::IntLiteral ? parse_bounded_uint(n.text, 4) : std::nullopt;
+        if (!d || *d == 0) fail(n, "expected a dimension 1..4, found " + describe(n));
         r.name += "," + n.text;
-        return uint32_t(std::stoul(n.text));
+        return *d;
       };
       if (t.text == "vector") {
         r.cols = dim();

@@ -2,6 +2,8 @@
 // identifiers here and recognised by the parser).
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +43,10 @@ std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& di
 // C's binary operators from the loosest to the tightest binding, one level per entry; shared
 // by the #if evaluator and the effect expression parser.
 const std::vector<std::vector<std::string>>& binary_operator_levels();
+
+// A decimal (or, with base 0, C-prefixed) unsigned number no larger than `max`, the whole of
+// `text`; nullopt otherwise. Never throws (std::stoul would on user input like "9999999999999").
+std::optional<uint32_t> parse_bounded_uint(std::string_view text, uint32_t max, int base = 10);
 
 // Case-insensitive ASCII comparison, as effect state and enum names are matched.
 bool iequals(std::string_view a, std::string_view b);
