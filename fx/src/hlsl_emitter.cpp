@@ -733,8 +733,8 @@ class Emitter {
   bool uses_objects_ = false;
   std::set<std::string> helpers_used_;  // kIntrinsicHelpers the reachable code calls
   std::set<std::string> size_uniforms_;
-  std::map<uint32_t, std::string> object_closes_;
-  std::map<uint32_t, std::string> inserts_;  // token index -> text written before it  // token index of a call's ')' -> its text
+  std::map<uint32_t, std::string> object_closes_;  // token index of a call's ')' -> its text
+  std::map<uint32_t, std::string> inserts_;        // token index -> text written before it
 };
 
 bool flatten(const Effect& fx, const Type& type, const std::string& path,
