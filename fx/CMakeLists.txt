@@ -14,6 +14,7 @@ add_library(fx
   src/glsl_backend.cpp
   src/translator.cpp
   src/d3d10_objects.cpp
+  src/d3d10_states.cpp
   src/effect_compiler.cpp)
 target_include_directories(fx PUBLIC include PRIVATE src)
 # glslang's headers declare the HLSL entry points only with ENABLE_HLSL.

@@ -31,11 +31,21 @@ fx::CompileOptions options_from(const EffectArgs& a) {
   return o;
 }
 
-nlohmann::json stage_json(const fx::StageProgram& s) {
+// The reflection, with the D3D9 register each uniform and sampler was declared with
+// (register(c4), register(s0)): the slots a porter's SetShaderConstantF / SetTexture calls use.
+nlohmann::json stage_json(const fx::StageProgram& s, const fx::Effect& fx) {
+  nlohmann::json reflection = s.reflection;
+  auto add_register = [&](nlohmann::json& item) {
+    const fx::Variable* v = fx.find_variable(item.value("name", ""));
+    if (v && !v->register_binding.empty()) item["register"] = v->register_binding;
+  };
+  if (reflection.contains("uniform_block"))
+    for (nlohmann::json& f : reflection["uniform_block"]["fields"]) add_register(f);
+  for (nlohmann::json& sampler : reflection["samplers"]) add_register(sampler);
   return {{"profile", s.profile},
           {"function", s.function},
           {"glsl", s.glsl},
-          {"reflection", s.reflection}};
+          {"reflection", reflection}};
 }
 
 nlohmann::json diagnostics_json(const fx::CompiledEffect& r) {
@@ -91,8 +101,8 @@ int run_translate(const TranslateArgs& a) {
                               {"index", p},
                               {"generated_vertex_shader", prog.generated_vertex},
                               {"generated_pixel_shader", prog.generated_pixel},
-                              {"vertex", stage_json(prog.vertex)},
-                              {"pixel", stage_json(prog.pixel)}});
+                              {"vertex", stage_json(prog.vertex, fx)},
+                              {"pixel", stage_json(prog.pixel, fx)}});
       std::string base = stem + "." + sanitize(t.name) + "." +
                          (pass_name.empty() ? std::to_string(p) : sanitize(pass_name));
       files.push_back({base + ".vert", prog.vertex.glsl});

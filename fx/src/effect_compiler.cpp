@@ -51,6 +51,45 @@ void compile_loaded(CompiledEffect& out, uint32_t main_file, const CompileOption
   }
 }
 
+// fxc turns the uniform parameters of a stand-alone entry point (Torque's and OGRE's
+// `uniform sampler2D map : register(s0)`, `uniform float4x4 worldViewProj`) into constants named
+// like the parameters. The generated effect declares them as globals and passes them to the
+// entry point; `args` gets the argument list. Parse errors are left to the real compile.
+std::string entry_uniform_globals(const std::string& path, const std::string& text,
+                                  const std::string& entry, const CompileOptions& options,
+                                  std::string& args) {
+  SourceManager sources;
+  Diagnostics scratch;
+  uint32_t id = sources.add(path, text);
+  std::vector<Token> tokens = preprocess(sources, id, options.preprocess, scratch);
+  if (scratch.has_errors()) return "";
+  std::unique_ptr<Effect> fx = parse(std::move(tokens), scratch);
+  if (!fx) return "";
+  const Function* fn = nullptr;
+  for (const Function& f : fx->functions)
+    if (f.name == entry && f.is_definition) fn = &f;
+  if (!fn) return "";
+  auto written = [&](TokenRange r) {
+    std::string out;
+    for (uint32_t i = r.begin; i < r.end && i < fx->tokens.size(); ++i)
+      out += (out.empty() ? "" : " ") + fx->tokens[i].text;
+    return out;
+  };
+  std::string globals;
+  for (const Param& p : fn->params) {
+    if (!p.is_uniform()) continue;
+    args += (args.empty() ? "" : ", ") + p.name;
+    if (fx->find_variable(p.name)) continue;  // a global of that name already: fxc uses it too
+    globals += "uniform " + written(p.type_tokens) + " " + p.name;
+    for (uint32_t d : p.array_dims) globals += "[" + std::to_string(d) + "]";
+    if (!p.semantic.empty()) globals += " : " + p.semantic;
+    if (!p.register_binding.empty()) globals += " : register(" + p.register_binding + ")";
+    if (p.has_default) globals += " = " + written(p.default_tokens);
+    globals += ";\n";
+  }
+  return globals;
+}
+
 // The shader file is included by a generated effect that compiles its entry point, so the
 // user's file keeps its own name, lines and relative includes in every diagnostic.
 std::unique_ptr<CompiledEffect> compile_standalone_shader(const std::string& path,
@@ -75,8 +114,11 @@ std::unique_ptr<CompiledEffect> compile_standalone_shader(const std::string& pat
     quoted += c;
   }
   const char* state = profile->stage == Stage::Vertex ? "VertexShader" : "PixelShader";
-  std::string effect = "#include \"" + quoted + "\"\ntechnique standalone { pass p0 { " + state +
-                       " = compile " + sa.profile + " " + sa.entry + "(); } }\n";
+  std::string args;
+  std::string effect = "#include \"" + quoted + "\"\n" +
+                       entry_uniform_globals(path, *text, sa.entry, options, args) +
+                       "technique standalone { pass p0 { " + state + " = compile " + sa.profile +
+                       " " + sa.entry + "(" + args + "); } }\n";
   uint32_t id = out->sources.add("<fx9 --profile " + sa.profile + " --entry " + sa.entry + ">",
                                  std::move(effect));
   compile_loaded(*out, id, options);

@@ -9,6 +9,7 @@
 #include "fx/ast.h"
 #include "fx/validate.h"
 #include "d3d10_objects.h"
+#include "d3d10_states.h"
 
 namespace fx {
 
@@ -144,6 +145,7 @@ class Parser {
     if (is_keyword(t, "technique11") || is_keyword(t, "fxgroup"))
       fail(t, "'" + t.text +
                   "' belongs to Direct3D 11 effects (fx_5_0); a Direct3D 9 effect uses 'technique'");
+    if (t.is_ident() && state_object_kind(t.text) && peek(1).is_ident()) return state_object();
     if (t.is("struct") && ((peek(1).is_ident() && peek(2).is("{")) || peek(1).is("{")))
       return struct_decl();
     if (t.is("typedef")) return typedef_decl();
@@ -187,6 +189,28 @@ class Parser {
     expect(";", "after typedef");
     fx_.raw_items.push_back({uint32_t(begin), uint32_t(pos_)});
     fx_.items.push_back({Item::Kind::Typedef, uint32_t(fx_.raw_items.size() - 1)});
+  }
+
+  static std::optional<StateObject::Kind> state_object_kind(const std::string& type) {
+    if (iequals(type, "RasterizerState")) return StateObject::Kind::Rasterizer;
+    if (iequals(type, "DepthStencilState")) return StateObject::Kind::DepthStencil;
+    if (iequals(type, "BlendState")) return StateObject::Kind::Blend;
+    return std::nullopt;
+  }
+
+  // RasterizerState name { CullMode = None; };  (also BlendState, DepthStencilState)
+  void state_object() {
+    const Token& type = next();
+    StateObject o;
+    o.kind = *state_object_kind(type.text);
+    const Token& n = expect_ident("a state object name");
+    o.name = n.text;
+    o.loc = n.loc;
+    if (check("[")) fail(peek(), "arrays of " + type.text + " objects are not supported");
+    if (check("<")) annotations();
+    if (check("{")) o.states = state_block(type.text.c_str());
+    expect(";", ("after " + type.text + " '" + o.name + "'").c_str());
+    fx_.state_objects.push_back(std::move(o));
   }
 
   void cbuffer() {
@@ -509,10 +533,13 @@ class Parser {
       p.array_dims = array_dims();
       while (accept(":")) {
         const Token& s = expect_ident("a semantic");
-        if (s.text == "register" && check("("))
+        if (s.text == "register" && check("(")) {
+          size_t b = pos_;
           skip_group();
-        else
+          for (size_t i = b + 1; i + 1 < pos_; ++i) p.register_binding += t_[i].text;
+        } else {
           p.semantic = s.text;
+        }
       }
       if (accept("=")) {
         size_t db = pos_;
@@ -636,15 +663,13 @@ class Parser {
         if (s.value->kind == Expr::Kind::Int && s.value->text == "0") s.value->kind = Expr::Kind::Null;
       }
     } else {
-      // SetBlendState / SetDepthStencilState / SetRasterizerState: recorded, decided later.
+      // SetBlendState(b, factor, mask) / SetDepthStencilState(d, ref) / SetRasterizerState(r):
+      // a Call whose arguments lower_state_objects expands into D3D9 pass states.
       s.name = n.text;
-      s.value = std::make_unique<Expr>();
-      s.value->kind = Expr::Kind::Null;
-      int depth = 1;
-      while (!at_end() && depth > 0) {
-        if (check("(")) ++depth;
-        if (check(")") && --depth == 0) break;
-        next();
+      s.value = make(Expr::Kind::Call, n, n.text);
+      while (!at_end() && !check(")")) {
+        s.value->children.push_back(expression(false));
+        if (!accept(",")) break;
       }
     }
     expect(")", "to close the state call");
@@ -872,6 +897,7 @@ std::unique_ptr<Effect> parse(std::vector<Token> tokens, Diagnostics& diags) {
   }
   Parser(*fx, diags).run();
   lower_d3d10_objects(*fx);
+  lower_state_objects(*fx, diags);
   return fx;
 }
 

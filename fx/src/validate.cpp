@@ -196,8 +196,21 @@ std::optional<double> eval_element(const Effect& fx, const Expr& e) {
 
 }  // namespace
 
+const Expr& state_value(const StateInfo& info, const Expr& e) {
+  bool takes_object = info.kind == ValueKind::Texture || info.kind == ValueKind::Sampler ||
+                      info.kind == ValueKind::VertexShader || info.kind == ValueKind::PixelShader ||
+                      info.kind == ValueKind::GeometryShader;
+  if (!takes_object && e.kind == Expr::Kind::TextureRef && !e.children.empty())
+    return *e.children[0];
+  return e;
+}
+
 std::optional<double> eval_number(const Effect& fx, const Expr& e, const StateInfo* state,
                                   const ValueLookup* values) {
+  // <param> names a parameter in a numeric state as (param) does.
+  if (e.kind == Expr::Kind::TextureRef && !e.children.empty() &&
+      (!state || &state_value(*state, e) != &e))
+    return eval_number(fx, *e.children[0], state, values);
   auto sub = [&](size_t i) { return eval_number(fx, *e.children[i], state, values); };
   switch (e.kind) {
     case Expr::Kind::Int: {
@@ -359,7 +372,7 @@ class Validator {
   }
 
   void value(const StateInfo& info, const StateAssignment& s) {
-    const Expr& e = *s.value;
+    const Expr& e = state_value(info, *s.value);
     const std::string name(info.name);
     switch (info.kind) {
       case ValueKind::VertexShader:

@@ -902,6 +902,11 @@ Status Effect::apply_pass_states() {
   for (const fx::StateAssignment& s : pass.states) {
     const fx::StateInfo* info = fx::find_pass_state(s.name);
     if (!info || info->support != fx::Support::Implemented) continue;
+    if (info->cls == fx::StateClass::ShaderConstant) {
+      Status st = apply_shader_constant(*info, s);
+      if (!st) return Status::fail("pass '" + pass.name + "': " + st.message);
+      continue;
+    }
     if (info->cls != fx::StateClass::Render && info->cls != fx::StateClass::Sampler) continue;
     uint32_t value = 0;
     if (info->kind == fx::ValueKind::Color &&
@@ -931,6 +936,81 @@ Status Effect::apply_pass_states() {
         impl_->pass_sampler_overrides[index][info->d3d_id] = value;
     }
   }
+  return Status::success();
+}
+
+// VertexShaderConstant4[0] = <World>; and friends: registers written on the device, as D3DX
+// does, after the effect's own commit, so they win over the parameters bound to those registers.
+// A parameter fills registers as its shader reads it: a column_major matrix a column per
+// register, a row_major one a row per register, each array element its own register(s).
+Status Effect::apply_shader_constant(const fx::StateInfo& info, const fx::StateAssignment& s) {
+  const fx::Effect& fx = *compiled_->effect;
+  fx::ValueLookup lookup = [this](const std::string& n) { return current_value(n); };
+  std::vector<std::array<double, 4>> regs;
+  const fx::Expr& e = fx::state_value(info, *s.value);
+  Handle h = kNoHandle;
+  if (e.kind == fx::Expr::Kind::Name || e.kind == fx::Expr::Kind::Member ||
+      e.kind == fx::Expr::Kind::Index)
+    h = parameter_by_name(kNoHandle, fx::expr_to_hlsl(e));
+  if (h != kNoHandle) {
+    const Impl::Param& p = impl_->params[size_t(h)];
+    if (!p.numeric() || p.type.base == fx::BaseType::Struct)
+      return Status::fail("state '" + s.name + "': '" + p.name + "' is not a number, vector or matrix");
+    std::vector<double> v = load(h);
+    uint32_t R = p.type.rows, C = p.type.cols, per = std::max(1u, R * C);
+    bool row_major = p.var && std::count(p.var->modifiers.begin(), p.var->modifiers.end(),
+                                         std::string("row_major"));
+    for (size_t base = 0; base + per <= v.size(); base += per) {
+      if (R > 1 && !row_major) {
+        for (uint32_t c = 0; c < C; ++c) {
+          std::array<double, 4> r{};
+          for (uint32_t i = 0; i < R && i < 4; ++i) r[i] = v[base + i * C + c];
+          regs.push_back(r);
+        }
+      } else {
+        for (uint32_t i = 0; i < std::max(1u, R); ++i) {
+          std::array<double, 4> r{};
+          for (uint32_t c = 0; c < C && c < 4; ++c) r[c] = v[base + i * C + c];
+          regs.push_back(r);
+        }
+      }
+    }
+  } else {
+    std::array<double, 4> r{};
+    if (e.kind == fx::Expr::Kind::InitList || e.kind == fx::Expr::Kind::Call) {
+      for (size_t i = 0; i < 4 && i < e.children.size(); ++i)
+        if (auto x = fx::eval_number(fx, *e.children[i], nullptr, &lookup)) r[i] = *x;
+    } else if (auto x = fx::eval_number(fx, e, &info, &lookup)) {
+      r[0] = *x;
+    } else {
+      return Status::fail("the value of state '" + s.name + "' cannot be evaluated");
+    }
+    regs.push_back(r);
+  }
+  if (uint32_t n = info.d3d_id & fx::kShaderConstantCountMask) regs.resize(n);
+  uint32_t start = 0;
+  if (s.index)
+    if (auto ix = fx::eval_number(fx, *s.index, nullptr, &lookup)) start = uint32_t(*ix);
+  ShaderStage stage =
+      info.d3d_id & fx::kShaderConstantPixel ? ShaderStage::Pixel : ShaderStage::Vertex;
+  std::string err;
+  uint32_t count = uint32_t(regs.size());
+  if (info.d3d_id & fx::kShaderConstantBool) {
+    std::unique_ptr<bool[]> b(new bool[count]);
+    for (uint32_t i = 0; i < count; ++i) b[i] = regs[i][0] != 0;
+    err = renderer_.set_shader_constant_b(stage, start, b.get(), count);
+  } else if (info.d3d_id & fx::kShaderConstantInt) {
+    std::vector<int32_t> d;
+    for (const auto& r : regs)
+      for (double x : r) d.push_back(int32_t(std::lround(x)));
+    err = renderer_.set_shader_constant_i(stage, start, d.data(), count);
+  } else {
+    std::vector<float> d;
+    for (const auto& r : regs)
+      for (double x : r) d.push_back(float(x));
+    err = renderer_.set_shader_constant_f(stage, start, d.data(), count);
+  }
+  if (!err.empty()) return Status::fail("state '" + s.name + "': " + err);
   return Status::success();
 }
 

@@ -9,6 +9,8 @@
 
 #include "fixtures.h"
 #include "fx/effect_compiler.h"
+#include "fx/states.h"
+#include "fx/validate.h"
 #include "glsl_check.h"
 
 namespace {
@@ -209,6 +211,75 @@ TEST(Compat, AnnotationsWithSeveralDeclaratorsAndModifiers) {
 }  // namespace
 
 namespace {
+
+// The value a pass state was given, as text ("" when the pass does not set it).
+std::string pass_state(const fx::CompiledEffect& r, size_t technique, size_t p,
+                       const std::string& name) {
+  std::string value;
+  for (const fx::StateAssignment& s : r.effect->techniques.at(technique).passes.at(p).states)
+    if (s.name == name) value = fx::expr_to_hlsl(*s.value);
+  return value;
+}
+
+TEST(Compat, D3D10StateObjectsBecomeD3D9States) {
+  auto r = compile(compat("d3d10_state_objects.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  EXPECT_EQ(pass_state(*r, 0, 0, "CullMode"), "1");                   // none
+  EXPECT_EQ(pass_state(*r, 0, 0, "DepthBias"), "9.53674316e-07");     // 16 / 2^24
+  EXPECT_EQ(pass_state(*r, 0, 0, "SlopeScaleDepthBias"), "1.5");
+  EXPECT_EQ(pass_state(*r, 0, 0, "ZWriteEnable"), "0");
+  EXPECT_EQ(pass_state(*r, 0, 0, "ZFunc"), "4");                      // LESSEQUAL
+  EXPECT_EQ(pass_state(*r, 0, 0, "StencilMask"), "15");
+  EXPECT_EQ(pass_state(*r, 0, 0, "AlphaBlendEnable"), "1");
+  EXPECT_EQ(pass_state(*r, 0, 0, "SrcBlend"), "5");                   // SRCALPHA
+  EXPECT_EQ(pass_state(*r, 0, 0, "DestBlend"), "6");                  // INVSRCALPHA
+  EXPECT_EQ(pass_state(*r, 0, 0, "SeparateAlphaBlendEnable"), "1");
+  EXPECT_EQ(pass_state(*r, 0, 0, "SrcBlendAlpha"), "1");              // ZERO
+  EXPECT_EQ(pass_state(*r, 0, 0, "StencilRef"), "0");
+  // NULL objects are D3D10's defaults: back faces culled, no blending, depth test LESS.
+  EXPECT_EQ(pass_state(*r, 0, 1, "CullMode"), "3");
+  EXPECT_EQ(pass_state(*r, 0, 1, "AlphaBlendEnable"), "0");
+  EXPECT_EQ(pass_state(*r, 0, 1, "ZFunc"), "2");
+  EXPECT_EQ(pass_state(*r, 0, 1, "BlendFactor"), "4294967295");
+  EXPECT_TRUE(r->effect->find_variable("gBlendState") == nullptr);  // not a uniform
+}
+
+TEST(Compat, ShaderArgumentsFromGlobalsAndRegisterStates) {
+  auto r = compile(compat("fxcomposer1_shader_args.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  for (const fx::Diagnostic& d : r->diagnostics.list())
+    EXPECT_EQ(d.message.find("not emulated"), std::string::npos) << d.message;
+  const fx::Pass& p0 = r->effect->techniques[0].passes[0];
+  for (const fx::StateAssignment& s : p0.states) {
+    if (s.name == "ZFunc") {
+      EXPECT_EQ(fx::eval_number(*r->effect, *s.value, fx::find_pass_state("ZFunc")), 4.0);
+    }
+  }
+  const fx::StateInfo* c4 = fx::find_pass_state("VertexShaderConstant4");
+  ASSERT_TRUE(c4);
+  EXPECT_EQ(c4->support, fx::Support::Implemented);
+  EXPECT_EQ(c4->d3d_id & fx::kShaderConstantCountMask, 4u);
+  EXPECT_TRUE(fx::find_pass_state("PixelShaderConstantF")->d3d_id & fx::kShaderConstantPixel);
+  // Global parameters passed as compile arguments stay parameters of the shader.
+  const std::string& vs = pass(*r, 0).vertex.hlsl;
+  EXPECT_TRUE(has(vs, "wvp")) << vs;
+}
+
+TEST(StandAlone, UniformEntryParametersBecomeRegisterBoundConstants) {
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  options.standalone = fx::CompileOptions::StandAlone{"ps_2_0", "main"};
+  auto ps = fx::compile_effect_file(
+      fx9_test::source_path("tests/fx/standalone/torque_lighting.hlsl"), options);
+  ASSERT_TRUE(ps->ok()) << ps->format_diagnostics();
+  EXPECT_EQ(variable(*ps, "diffuseMap").register_binding, "S0");
+  EXPECT_EQ(variable(*ps, "fogMap").register_binding, "S1");
+  EXPECT_EQ(variable(*ps, "ambient").register_binding, "C1");
+  EXPECT_EQ(fx::eval_number(*ps->effect, *variable(*ps, "fogDensity").initializer, nullptr), 0.5);
+  const fx::PassProgram& p = *ps->techniques[0].passes[0];
+  ASSERT_EQ(p.pixel.reflection.samplers.size(), 2u);
+  EXPECT_EQ(fx9_test::check_glsl_program(p.vertex.glsl, p.pixel.glsl), "");
+}
 
 TEST(StandAlone, ShaderFilesCompileAsFxcTakesThem) {
   fx::CompileOptions options;

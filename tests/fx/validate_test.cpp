@@ -54,7 +54,7 @@ TEST(Validate, EvaluatesConstantStateExpressions) {
 
 TEST(Validate, UnemulatedStatesWarnAndCompileAsFxcDoes) {
   for (const char* states :
-       {"PointSpriteEnable = TRUE;", "VertexShaderConstantF[0] = float4(1, 2, 3, 4);"}) {
+       {"PointSpriteEnable = TRUE;", "ClipPlane[0] = float4(1, 2, 3, 4);"}) {
     auto c = check(with_pass(states));
     EXPECT_FALSE(c->diags.has_errors()) << states;
     ASSERT_FALSE(c->diags.list().empty()) << states;

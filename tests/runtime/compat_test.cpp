@@ -143,6 +143,32 @@ technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile
   EXPECT_NEAR(again.at(0, 0, 0), 0.1f, 1e-6);  // the effect's own Tint, committed at BeginPass
 }
 
+TEST_P(Compat, PassStateShaderConstantsWriteTheDeviceRegisters) {
+  // VertexShaderConstant4[8] = <World> and friends: the pass writes the registers, after the
+  // effect's own commit, so the register(cN) parameters read the named parameters' values. A
+  // matrix fills a register per column (column_major), as the shader reads it.
+  auto e = effect(std::string(kQuadVS) + R"(float4 Tint : register(c4) = {0.1, 0.2, 0.3, 0.4};
+float4x4 M : register(c8);
+float4 Other = {0.5, 0.25, 0.125, 1};
+float4x4 World;
+bool Flags[2] = {true, false};
+float4 PS(float2 uv : TEXCOORD0) : COLOR { return Tint + mul(float4(1, 0, 0, 0), M); }
+technique T { pass P {
+  PixelShaderConstant1[4] = <Other>; PixelShaderConstant4[8] = <World>;
+  VertexShaderConstantF[0] = float4(1, 2, 3, 4); VertexShaderConstantB[2] = <Flags>;
+  VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  float world[16] = {0.01f, 0.02f, 0.03f, 0.04f, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  ASSERT_TRUE(e->set_matrix(e->parameter_by_name(rt::kNoHandle, "World"), world).ok);
+  rt::Image got = render(*e, 2, 2);
+  const float want[4] = {0.51f, 0.27f, 0.155f, 1.04f};
+  for (uint32_t c = 0; c < 4; ++c) EXPECT_NEAR(got.at(1, 1, c), want[c], 1e-6) << c;
+  const rt::ShaderConstants& vs = renderer_->constants(rt::ShaderStage::Vertex);
+  EXPECT_EQ(vs.f[0][3], 4.0f);
+  EXPECT_TRUE(vs.b[2]);
+  EXPECT_FALSE(vs.b[3]);
+}
+
 TEST_P(Compat, NullPixelShaderOutputsTheDiffuseColour) {
   auto e = effect(R"(
 void VS(float4 p : POSITION, out float4 op : POSITION, out float4 c : COLOR0) { op = p; c = float4(0.25, 0.5, 0.75, 1); }

@@ -121,7 +121,7 @@ TEST_P(States, VfaceIsPlusOneForClockwiseAndMinusOneForCounterClockwise) {
 TEST_P(States, Blending) {
   auto e = effect(kEffect);
   ASSERT_TRUE(e);
-  // dest 0xff204080 = (0.50196, 0.25098, 0.12549, 1); src (1, 0.5, 0.25, 0.5),
+  // dest 0xff204080 = (0.12549, 0.25098, 0.50196, 1); src (1, 0.5, 0.25, 0.5),
   // SRCALPHA/INVSRCALPHA.
   const float dr = 0x20 / 255.0f, dg = 0x40 / 255.0f, db = 0x80 / 255.0f;
   rt::Image img = run(*e, "Blend", 0xff204080);
@@ -136,6 +136,49 @@ TEST_P(States, Blending) {
   const float f = 0x40 / 255.0f, fa = 0x80 / 255.0f;
   img = run(*e, "BlendFactor", 0xff000000);
   expect_pixel(img, 1, 2, {f, 0.5f * f, 0.25f * f, 0.5f * fa}, 1e-5f);
+}
+
+// D3D10 state objects in a technique10 pass, lowered to D3D9 states: D3D10 blends alpha with its
+// own factors (ONE, ZERO by default), culls by facing with FrontCounterClockwise, and takes the
+// stencil reference from SetDepthStencilState.
+const char* kStateObjects = R"(
+float depth = 0.5;
+float4 colour = float4(1, 0.5, 0.25, 0.5);
+struct VSOut { float4 pos : POSITION; float2 uv : TEXCOORD0; };
+VSOut VS(float4 p : POSITION, float2 uv : TEXCOORD0) { VSOut o; o.pos = float4(p.xy, depth, 1); o.uv = uv; return o; }
+float4 PS(float2 uv : TEXCOORD0) : SV_Target { return colour; }
+float4 PSred(float2 uv : TEXCOORD0) : SV_Target { return float4(1, 0, 0, 1); }
+BlendState Alpha { BlendEnable[0] = TRUE; SrcBlend = SRC_ALPHA; DestBlend = INV_SRC_ALPHA; };
+BlendState Factor { BlendEnable[0] = TRUE; SrcBlend = BLEND_FACTOR; DestBlend = ZERO; SrcBlendAlpha = ONE; DestBlendAlpha = ONE; };
+RasterizerState CullFront { CullMode = FRONT; };
+RasterizerState CullFrontCCW { CullMode = Front; FrontCounterClockwise = TRUE; };
+DepthStencilState Mark { DepthEnable = FALSE; StencilEnable = TRUE; FrontFaceStencilFunc = ALWAYS; FrontFaceStencilPass = REPLACE; };
+DepthStencilState Equal { DepthEnable = FALSE; StencilEnable = TRUE; FrontFaceStencilFunc = EQUAL; };
+#define SHADERS(ps) SetVertexShader(CompileShader(vs_4_0, VS())); SetGeometryShader(NULL); SetPixelShader(CompileShader(ps_4_0, ps()));
+technique10 Blend10 { pass { SHADERS(PS) SetBlendState(Alpha, float4(0, 0, 0, 0), 0xFFFFFFFF); } }
+technique10 Factor10 { pass { SHADERS(PS) SetBlendState(Factor, float4(0.5, 0.25, 1, 0), 0xFFFFFFFF); } }
+technique10 Front { pass { SHADERS(PS) SetRasterizerState(CullFront); } }
+technique10 FrontCCW { pass { SHADERS(PS) SetRasterizerState(CullFrontCCW); } }
+technique10 Stencil3 { pass { SHADERS(PS) SetDepthStencilState(Mark, 3); } pass { SHADERS(PSred) SetDepthStencilState(Equal, 3); } }
+technique10 Stencil2 { pass { SHADERS(PS) SetDepthStencilState(Mark, 3); } pass { SHADERS(PSred) SetDepthStencilState(Equal, 2); } }
+)";
+
+TEST_P(States, D3D10StateObjectsBlendCullAndStencil) {
+  auto e = effect(kStateObjects);
+  ASSERT_TRUE(e);
+  const float dr = 0x20 / 255.0f, dg = 0x40 / 255.0f, db = 0x80 / 255.0f;
+  rt::Image img = run(*e, "Blend10", 0xff204080);
+  expect_pixel(img, 1, 1,
+               {0.5f * 1 + 0.5f * dr, 0.5f * 0.5f + 0.5f * dg, 0.5f * 0.25f + 0.5f * db, 0.5f},
+               1e-5f);
+  // BLEND_FACTOR from SetBlendState's second argument, quantised to a D3DCOLOR as D3D9 holds it.
+  img = run(*e, "Factor10", 0xff000000);
+  expect_pixel(img, 2, 1, {128 / 255.0f, 0.5f * 64 / 255.0f, 0.25f, 1.5f}, 1e-5f);
+  // draw_quad's triangles are clockwise: front faces unless FrontCounterClockwise.
+  expect_pixel(run(*e, "Front", 0xff000000), 2, 2, {0, 0, 0, 1});
+  expect_pixel(run(*e, "FrontCCW", 0xff000000), 2, 2, {1, 0.5f, 0.25f, 0.5f});
+  expect_pixel(run(*e, "Stencil3", 0xff000000), 3, 0, {1, 0, 0, 1});
+  expect_pixel(run(*e, "Stencil2", 0xff000000), 3, 0, {1, 0.5f, 0.25f, 0.5f});
 }
 
 TEST_P(States, ColorWriteEnableMasksChannels) {

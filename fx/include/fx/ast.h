@@ -151,6 +151,7 @@ struct Param {
   std::string name;
   std::vector<uint32_t> array_dims;
   std::string semantic;
+  std::string register_binding;  // register(...) contents of a uniform parameter, e.g. "s0"
   bool has_default = false;
   TokenRange default_tokens;
   SourceLoc loc;
@@ -193,8 +194,19 @@ struct Item {
   uint32_t index;  // into the vector of that kind (Typedef/Pragma: into raw_items)
 };
 
+// A D3D10 state object: `BlendState b { SrcBlend = SRC_ALPHA; ... };`, set in a pass with
+// SetBlendState(b, ...), SetDepthStencilState(d, ref) or SetRasterizerState(r).
+struct StateObject {
+  enum class Kind { Rasterizer, DepthStencil, Blend };
+  Kind kind = Kind::Rasterizer;
+  std::string name;
+  std::vector<StateAssignment> states;
+  SourceLoc loc;
+};
+
 struct Effect {
   std::vector<Token> tokens;  // the preprocessed token stream all ranges point into
+  std::vector<StateObject> state_objects;
   std::vector<Struct> structs;
   std::vector<Function> functions;
   std::vector<Variable> variables;

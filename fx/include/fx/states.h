@@ -68,6 +68,13 @@ struct StateInfo {
 constexpr uint32_t kD3D10FilterState = 100;     // D3D10_FILTER: Min, Mag and MipFilter at once
 constexpr uint32_t kComparisonFuncState = 101;  // SamplerComparisonState's D3DCMPFUNC
 
+// d3d_id of the ShaderConstant states: the register count (0..4, 0 = the value's own size) in
+// the low bits, plus the stage and register file.
+constexpr uint32_t kShaderConstantCountMask = 0x7;
+constexpr uint32_t kShaderConstantPixel = 0x100;
+constexpr uint32_t kShaderConstantInt = 0x200;
+constexpr uint32_t kShaderConstantBool = 0x400;
+
 std::span<const StateInfo> render_states();
 std::span<const StateInfo> sampler_states();
 // States valid in a pass: render states, sampler states (indexed by sampler stage), shaders,

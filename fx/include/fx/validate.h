@@ -29,16 +29,20 @@ std::optional<Profile> parse_profile(const std::string& name);
 // Checks every technique, pass and sampler_state. Returns false when errors were added.
 bool validate_effect(const Effect& effect, Diagnostics& diags);
 
+// The scalar intrinsics D3D9 preshaders evaluate (exp, sin, atan2, min, lerp, ...); nullopt for
+// an unknown name, a wrong argument count or a non-finite result.
+std::optional<double> eval_intrinsic(const std::string& name, const std::vector<double>& args);
+bool is_state_intrinsic(const std::string& name);
+
+// The expression a state's value stands for: <param> in a numeric state means the parameter.
+const Expr& state_value(const StateInfo& info, const Expr& e);
+
+using ValueLookup = std::function<std::optional<double>(const std::string& name)>;
 // Evaluates a constant numeric expression: literals, enum names of `state` (may be null),
 // parameters with numeric initializers, arithmetic, | & ~ ! comparisons and ?:. nullopt when
 // the expression depends on something without a known value.
 // `values`, when given, supplies parameters' current values (the runtime's); nullopt from it
 // falls back to the initializer.
-// The scalar intrinsics D3D9 preshaders evaluate (exp, sin, atan2, min, lerp, ...); nullopt for
-// an unknown name, a wrong argument count or a non-finite result.
-std::optional<double> eval_intrinsic(const std::string& name, const std::vector<double>& args);
-bool is_state_intrinsic(const std::string& name);
-using ValueLookup = std::function<std::optional<double>(const std::string& name)>;
 std::optional<double> eval_number(const Effect& effect, const Expr& e, const StateInfo* state,
                                   const ValueLookup* values = nullptr);
 

@@ -22,6 +22,10 @@
 #include "runtime/renderer.h"
 #include "runtime/texture.h"
 
+namespace fx {
+struct StateInfo;
+}
+
 namespace rt {
 
 using Handle = int32_t;  // D3DXHANDLE: parameters, techniques and passes
@@ -165,6 +169,7 @@ class Effect {
   std::optional<double> current_value(const std::string& name) const;
   Status link_pass(size_t index);
   Status apply_pass_states();
+  Status apply_shader_constant(const fx::StateInfo& info, const fx::StateAssignment& s);
   void fill_block(const fx::StageReflection& r, std::vector<uint8_t>& block) const;
   void bind_samplers();
   // Device constants (Renderer::set_shader_constant_*) set after the last commit, written over
