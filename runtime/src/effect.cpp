@@ -534,17 +534,81 @@ std::vector<double> Effect::load(Handle h) const {
   return out;
 }
 
+// D3DX's conversions, as native d3dx9 answers them (Wine's conformance tests record it):
+// SetBool/GetBool, SetInt/GetInt and SetFloat/GetFloat take scalars; SetInt/GetInt on a 3- or
+// 4-component float vector and SetVector/GetVector on an int scalar pack a D3DCOLOR
+// (0xAARRGGBB in 1/255 steps); SetVector/GetVector take scalars and vectors, not matrices;
+// arrays go through the *Array calls, which refuse more values than the parameter holds.
+namespace {
+constexpr float kColorStep = 255.0f;
+
+uint32_t pack_color(const float* rgba, bool has_alpha) {
+  auto q = [](float v) { return uint32_t(std::clamp(v, 0.0f, 1.0f) * kColorStep); };
+  return q(rgba[2]) | q(rgba[1]) << 8 | q(rgba[0]) << 16 | (has_alpha ? q(rgba[3]) << 24 : 0u);
+}
+void unpack_color(uint32_t c, float* rgba, bool has_alpha) {
+  rgba[0] = float((c >> 16) & 0xff) / kColorStep;
+  rgba[1] = float((c >> 8) & 0xff) / kColorStep;
+  rgba[2] = float(c & 0xff) / kColorStep;
+  if (has_alpha) rgba[3] = float((c >> 24) & 0xff) / kColorStep;
+}
+
+// 0: not numeric or an array; 1: a scalar; 2: a vector; 3: a matrix; 4: a struct.
+int shape(const fx::Type& type, uint32_t elements) {
+  if (elements) return 0;
+  if (type.base == fx::BaseType::Struct) return 4;
+  if (!type.is_numeric()) return 0;
+  if (type.is_matrix) return 3;
+  return type.rows * type.cols == 1 ? 1 : 2;
+}
+}  // namespace
+
+Status Effect::scalar_param(Handle h, const char* call) const {
+  Status s = check_param(h, true);
+  if (!s) return s;
+  const Impl::Param& p = impl_->params[size_t(h)];
+  if (shape(p.type, p.elements) != 1)
+    return Status::fail(std::string(call) + ": '" + p.name + "' is a " + p.type.name +
+                        (p.elements ? " array" : "") + ", not a scalar");
+  return s;
+}
+
+bool Effect::is_color_vector(Handle h) const {
+  const Impl::Param& p = impl_->params[size_t(h)];
+  return shape(p.type, p.elements) == 2 && p.type.base == fx::BaseType::Float &&
+         (p.type.cols == 3 || p.type.cols == 4);
+}
+
 Status Effect::set_bool(Handle p, bool v) {
-  return store(p, {v ? 1.0 : 0.0});
+  Status s = scalar_param(p, "SetBool");
+  return s ? store(p, {v ? 1.0 : 0.0}) : s;
 }
 Status Effect::set_int(Handle p, int v) {
-  return store(p, {double(v)});
+  Status s = check_param(p, true);
+  if (s && is_color_vector(p)) {
+    const Impl::Param& q = impl_->params[size_t(p)];
+    float rgba[4];
+    unpack_color(uint32_t(v), rgba, q.type.cols == 4);
+    return store(p, std::vector<double>(rgba, rgba + q.type.cols));
+  }
+  s = scalar_param(p, "SetInt");
+  return s ? store(p, {double(v)}) : s;
 }
 Status Effect::set_float(Handle p, float v) {
-  return store(p, {double(v)});
+  Status s = scalar_param(p, "SetFloat");
+  return s ? store(p, {double(v)}) : s;
 }
-Status Effect::set_vector(Handle p, const std::array<float, 4>& v) {
-  return store(p, {v[0], v[1], v[2], v[3]});
+Status Effect::set_vector(Handle h, const std::array<float, 4>& v) {
+  Status s = check_param(h, true);
+  if (!s) return s;
+  const Impl::Param& p = impl_->params[size_t(h)];
+  int k = shape(p.type, p.elements);
+  if (k != 1 && k != 2)
+    return Status::fail("SetVector: '" + p.name + "' is a " + p.type.name +
+                        (p.elements ? " array" : "") + ", not a scalar or vector");
+  if (k == 1 && p.is_int() && p.type.base != fx::BaseType::Bool)
+    return store(h, {double(int32_t(pack_color(v.data(), true)))});
+  return store(h, std::vector<double>(v.begin(), v.begin() + std::min(4u, p.type.cols)));
 }
 
 namespace {
@@ -575,13 +639,28 @@ Status Effect::set_matrix_transpose(Handle h, const float* m) {
   return store(h, matrix_part(m, p.type.rows, p.type.cols, true));
 }
 
+Status Effect::array_param(Handle h, size_t count, const char* call) const {
+  Status s = check_param(h, true);
+  if (!s) return s;
+  const Impl::Param& p = impl_->params[size_t(h)];
+  if (p.type.base == fx::BaseType::Struct)
+    return Status::fail(std::string(call) + ": '" + p.name + "' is a struct; set its members");
+  if (count > p.words())
+    return Status::fail(std::string(call) + ": '" + p.name + "' holds " +
+                        std::to_string(p.words()) + " values, " + std::to_string(count) + " given");
+  return s;
+}
 Status Effect::set_float_array(Handle p, const float* v, size_t count) {
-  return store(p, std::vector<double>(v, v + count));
+  Status s = array_param(p, count, "SetFloatArray");
+  return s ? store(p, std::vector<double>(v, v + count)) : s;
 }
 Status Effect::set_int_array(Handle p, const int* v, size_t count) {
-  return store(p, std::vector<double>(v, v + count));
+  Status s = array_param(p, count, "SetIntArray");
+  return s ? store(p, std::vector<double>(v, v + count)) : s;
 }
 Status Effect::set_bool_array(Handle p, const bool* v, size_t count) {
+  Status s = array_param(p, count, "SetBoolArray");
+  if (!s) return s;
   std::vector<double> d;
   for (size_t i = 0; i < count; ++i) d.push_back(v[i] ? 1.0 : 0.0);
   return store(p, d);
@@ -591,11 +670,12 @@ Status Effect::set_value(Handle h, const void* data, size_t bytes) {
   Status s = check_param(h, true);
   if (!s) return s;
   const Impl::Param& p = impl_->params[size_t(h)];
-  if (bytes != p.words() * 4)
+  // Native takes a buffer at least the parameter's size and copies the parameter's bytes.
+  if (bytes < p.words() * 4)
     return Status::fail("SetValue: '" + p.name + "' holds " + std::to_string(p.words() * 4) +
                         " bytes, " + std::to_string(bytes) + " given");
   // Struct members are contiguous in `values`, so the raw layout is the parameter's.
-  std::memcpy(&impl_->values[p.offset], data, bytes);
+  std::memcpy(&impl_->values[p.offset], data, p.words() * 4);
   return Status::success();
 }
 
@@ -631,25 +711,43 @@ Status Effect::set_texture(Handle h, Texture* texture) {
 }
 
 Status Effect::get_bool(Handle p, bool& v) const {
-  Status s = check_param(p, true);
-  if (s) v = load(p).at(0) != 0;
+  Status s = scalar_param(p, "GetBool");
+  // Non-zero bits are true: -0.0f too, as native reads the DWORD.
+  if (s) v = impl_->values[impl_->params[size_t(p)].offset] != 0;
   return s;
 }
 Status Effect::get_int(Handle p, int& v) const {
   Status s = check_param(p, true);
-  if (s) v = int(load(p).at(0));
+  if (s && is_color_vector(p)) {
+    const Impl::Param& q = impl_->params[size_t(p)];
+    auto d = load(p);
+    float rgba[4] = {float(d[0]), float(d[1]), float(d[2]), q.type.cols == 4 ? float(d[3]) : 0.0f};
+    v = int32_t(pack_color(rgba, q.type.cols == 4));
+    return s;
+  }
+  s = scalar_param(p, "GetInt");
+  if (s) v = int(load(p).at(0));  // a float truncates
   return s;
 }
 Status Effect::get_float(Handle p, float& v) const {
-  Status s = check_param(p, true);
+  Status s = scalar_param(p, "GetFloat");
   if (s) v = float(load(p).at(0));
   return s;
 }
-Status Effect::get_vector(Handle p, std::array<float, 4>& v) const {
-  Status s = check_param(p, true);
+Status Effect::get_vector(Handle h, std::array<float, 4>& v) const {
+  Status s = check_param(h, true);
   if (!s) return s;
-  auto d = load(p);
-  v = {0, 0, 0, 0};
+  const Impl::Param& p = impl_->params[size_t(h)];
+  int k = shape(p.type, p.elements);
+  if (k != 1 && k != 2)
+    return Status::fail("GetVector: '" + p.name + "' is a " + p.type.name +
+                        (p.elements ? " array" : "") + ", not a scalar or vector");
+  if (k == 1 && p.is_int() && p.type.base != fx::BaseType::Bool) {
+    unpack_color(impl_->values[p.offset], v.data(), true);
+    return s;
+  }
+  // Components past the parameter's are left as the caller had them.
+  auto d = load(h);
   for (size_t i = 0; i < 4 && i < d.size(); ++i) v[i] = float(d[i]);
   return s;
 }
@@ -673,7 +771,7 @@ Status Effect::get_matrix_transpose(Handle h, float* m) const {
   return s;
 }
 Status Effect::get_float_array(Handle p, float* v, size_t count) const {
-  Status s = check_param(p, true);
+  Status s = array_param(p, count, "GetFloatArray");
   if (!s) return s;
   auto d = load(p);
   for (size_t i = 0; i < count && i < d.size(); ++i) v[i] = float(d[i]);
@@ -683,10 +781,10 @@ Status Effect::get_value(Handle h, void* data, size_t bytes) const {
   Status s = check_param(h, true);
   if (!s) return s;
   const Impl::Param& p = impl_->params[size_t(h)];
-  if (bytes != p.words() * 4)
+  if (bytes < p.words() * 4)
     return Status::fail("GetValue: '" + p.name + "' holds " + std::to_string(p.words() * 4) +
-                        " bytes");
-  std::memcpy(data, &impl_->values[p.offset], bytes);
+                        " bytes, the buffer " + std::to_string(bytes));
+  std::memcpy(data, &impl_->values[p.offset], p.words() * 4);
   return s;
 }
 Status Effect::get_string(Handle h, std::string& str) const {

@@ -122,6 +122,70 @@ TEST_P(Parameters, DefaultsArraysBoolsIntsAndStructs) {
   EXPECT_TRUE(b);
 }
 
+// Native d3dx9's Get/Set conversions (as Wine's conformance tests record them): D3DCOLOR packing
+// between ints and 3- or 4-component float vectors, scalar-only Bool/Int/Float calls, no
+// SetVector on matrices, *Array calls that refuse more values than the parameter holds.
+TEST_P(Parameters, ConversionsFollowNativeD3DX) {
+  auto e = effect(R"(
+float4 colour4; float3 colour3; float2 pair = {1, 2}; int packed; float f; float farr[3];
+float4x4 M; struct S { float a; int b; }; S st;
+float4 PS() : COLOR { return colour4 + float4(colour3, pair.x) + packed + f + farr[0] + M[0] + st.a; }
+technique T { pass { PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  auto h = [&](const char* n) { return e->parameter_by_name(rt::kNoHandle, n); };
+  std::array<float, 4> v{};
+  // SetInt on a float4 splits 0xAARRGGBB.
+  ASSERT_TRUE(e->set_int(h("colour4"), int32_t(0x80FF4000u)).ok);
+  ASSERT_TRUE(e->get_vector(h("colour4"), v).ok);
+  EXPECT_FLOAT_EQ(v[0], 1.0f);
+  EXPECT_FLOAT_EQ(v[1], 64 / 255.0f);
+  EXPECT_FLOAT_EQ(v[2], 0.0f);
+  EXPECT_FLOAT_EQ(v[3], 128 / 255.0f);
+  ASSERT_TRUE(e->set_int(h("colour3"), 0x00FF8000).ok);
+  ASSERT_TRUE(e->get_vector(h("colour3"), v).ok);
+  EXPECT_FLOAT_EQ(v[1], 128 / 255.0f);
+  // GetInt on a float4 packs it, clamped and truncated to 255 steps.
+  ASSERT_TRUE(e->set_vector(h("colour4"), {0.5f, 0.25f, 1.5f, -1.0f}).ok);
+  int i = 0;
+  ASSERT_TRUE(e->get_int(h("colour4"), i).ok);
+  EXPECT_EQ(uint32_t(i), 0x007F3FFFu);
+  // SetVector / GetVector on an int scalar go through a D3DCOLOR too.
+  ASSERT_TRUE(e->set_vector(h("packed"), {1.0f, 0.5f, 0.25f, 1.0f}).ok);
+  ASSERT_TRUE(e->get_int(h("packed"), i).ok);
+  EXPECT_EQ(uint32_t(i), 0xFFFF7F3Fu);
+  ASSERT_TRUE(e->get_vector(h("packed"), v).ok);
+  EXPECT_FLOAT_EQ(v[1], 127 / 255.0f);
+  // GetVector writes the parameter's components only.
+  v = {9, 9, 9, 9};
+  ASSERT_TRUE(e->get_vector(h("pair"), v).ok);
+  EXPECT_EQ(v, (std::array<float, 4>{1, 2, 9, 9}));
+  // What native refuses.
+  EXPECT_FALSE(e->set_int(h("pair"), 5).ok);
+  EXPECT_FALSE(e->set_float(h("colour4"), 1.0f).ok);
+  EXPECT_FALSE(e->set_float(h("farr"), 1.0f).ok);
+  EXPECT_FALSE(e->set_bool(h("pair"), true).ok);
+  EXPECT_FALSE(e->set_vector(h("M"), {1, 2, 3, 4}).ok);
+  EXPECT_FALSE(e->get_vector(h("farr"), v).ok);
+  const float four[4] = {1, 2, 3, 4};
+  EXPECT_FALSE(e->set_float_array(h("farr"), four, 4).ok);
+  EXPECT_TRUE(e->set_float_array(h("farr"), four, 3).ok);
+  EXPECT_FALSE(e->set_float_array(h("st"), four, 2).ok);
+  EXPECT_TRUE(e->set_float(h("st.a"), 2.0f).ok);
+  // GetBool reads the bits: -0.0f is true.
+  ASSERT_TRUE(e->set_float(h("f"), -0.0f).ok);
+  bool b = false;
+  ASSERT_TRUE(e->get_bool(h("f"), b).ok);
+  EXPECT_TRUE(b);
+  // SetValue / GetValue take a buffer at least the parameter's size.
+  float big[8] = {5, 6, 7, 8, 0, 0, 0, 0};
+  EXPECT_TRUE(e->set_value(h("colour4"), big, sizeof big).ok);
+  EXPECT_FALSE(e->set_value(h("colour4"), big, 8).ok);
+  float back[8] = {};
+  ASSERT_TRUE(e->get_value(h("colour4"), back, sizeof back).ok);
+  EXPECT_EQ(back[3], 8.0f);
+  EXPECT_EQ(back[4], 0.0f);
+}
+
 TEST_P(Parameters, LookupsByNameSemanticAndAnnotation) {
   auto e = effect(kEffect);
   ASSERT_TRUE(e);

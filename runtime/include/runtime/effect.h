@@ -123,6 +123,11 @@ class Effect {
   std::optional<ParameterDesc> describe(Handle parameter) const;
   std::optional<AnnotationValue> annotation(Handle object, const std::string& name) const;
 
+  // Conversions as native d3dx9 does them: Set/GetBool, Int and Float take scalars (an int
+  // truncates a float, non-zero bits are true); Set/GetInt on a float3/float4 and
+  // Set/GetVector on an int scalar pack a D3DCOLOR (0xAARRGGBB, 1/255 steps); Set/GetVector
+  // take scalars and vectors; the *Array calls refuse more values than the parameter holds;
+  // Set/GetValue take a buffer at least the parameter's size.
   Status set_bool(Handle p, bool v);
   Status set_int(Handle p, int v);
   Status set_float(Handle p, float v);
@@ -164,6 +169,9 @@ class Effect {
   Handle add_param(const std::string& name, const fx::Type& type, const std::vector<uint32_t>& dims,
                    Handle parent, uint32_t offset);
   Status check_param(Handle p, bool numeric) const;
+  Status scalar_param(Handle p, const char* call) const;
+  Status array_param(Handle p, size_t count, const char* call) const;
+  bool is_color_vector(Handle p) const;
   Status store(Handle p, const std::vector<double>& v);
   std::vector<double> load(Handle p) const;
   std::optional<double> current_value(const std::string& name) const;
