@@ -19,7 +19,12 @@ add_library(runtime
   src/d3d9_decode.cpp
   src/texture.cpp
   src/renderer.cpp
-  src/effect.cpp)
+  src/parameter_store.cpp
+  src/parameters.cpp
+  src/sampler_binding.cpp
+  src/draw_call.cpp
+  src/effect.cpp
+  src/shader.cpp)
 target_include_directories(runtime PUBLIC include PRIVATE src)
 target_link_libraries(runtime
   PUBLIC fx fx9_image

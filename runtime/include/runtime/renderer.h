@@ -32,6 +32,12 @@ class RenderStates {
 
 enum class ShaderStage { Vertex, Pixel };
 
+// A vertex as fx9 draws them (DrawPrimitiveUP): a position (clip space for shader vertex stages,
+// XYZRHW screen pixels for generated ones) and TEXCOORD0.
+struct QuadVertex {
+  float x, y, z, w, u, v;
+};
+
 // IDirect3DDevice9's shader constant registers of one stage: c (float4), i (int4), b (bool).
 // Each register remembers when it was last set, so an effect's own commit (which in D3D9
 // overwrites the registers) and a later device call are ordered as D3D9 orders them.

@@ -1,0 +1,139 @@
+#include "draw_call.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace rt {
+
+std::string compile_and_link(const Gl& g, const std::string& vs, const std::string& ps,
+                             GLuint& program) {
+  auto compile = [&](GLenum stage, const std::string& src, GLuint& out) -> std::string {
+    out = g.CreateShader(stage);
+    const char* text = src.c_str();
+    g.ShaderSource(out, 1, &text, nullptr);
+    g.CompileShader(out);
+    GLint ok = 0;
+    g.GetShaderiv(out, GL_COMPILE_STATUS, &ok);
+    if (ok) return "";
+    char log[4096] = {};
+    g.GetShaderInfoLog(out, sizeof log, nullptr, log);
+    return std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log;
+  };
+  GLuint v = 0, f = 0;
+  std::string err = compile(GL_VERTEX_SHADER, vs, v);
+  if (err.empty()) err = compile(GL_FRAGMENT_SHADER, ps, f);
+  if (err.empty()) {
+    program = g.CreateProgram();
+    g.AttachShader(program, v);
+    g.AttachShader(program, f);
+    g.LinkProgram(program);
+    GLint ok = 0;
+    g.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[4096] = {};
+      g.GetProgramInfoLog(program, sizeof log, nullptr, log);
+      err = std::string("link: ") + log;
+      g.DeleteProgram(program);
+      program = 0;
+    }
+  }
+  if (v) g.DeleteShader(v);
+  if (f) g.DeleteShader(f);
+  return err;
+}
+
+std::array<QuadVertex, 4> quad_vertices(const Viewport& vp, bool pretransformed, bool clip_space) {
+  float W = float(std::max(1u, vp.width)), H = float(std::max(1u, vp.height));
+  std::array<QuadVertex, 4> v;
+  const float uv[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+  for (int i = 0; i < 4; ++i) {
+    float u = uv[i][0], t = uv[i][1];
+    if (pretransformed)
+      v[i] = {clip_space ? u * W : u * W - 0.5f, clip_space ? t * H : t * H - 0.5f, 0, 1, u, t};
+    else if (clip_space)
+      v[i] = {u * 2 - 1, 1 - t * 2, 0, 1, u, t};
+    else
+      v[i] = {u * 2 - 1 - 1 / W, 1 - t * 2 + 1 / H, 0, 1, u, t};
+  }
+  return v;
+}
+
+std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
+                      const StageBinding& vs, const StageBinding& ps, bool generated_vertex,
+                      const QuadVertex* vertices, size_t count, bool strip) {
+  const Gl& g = renderer.gl();
+  const Viewport& vp = renderer.viewport();
+  float W = float(std::max(1u, vp.width)), H = float(std::max(1u, vp.height));
+  renderer.apply_states();
+  g.UseProgram(program);
+  // fx9's own uniforms: the render-target size and the alpha test.
+  auto patch = [&](const fx::StageReflection& r, std::vector<uint8_t>& block, const char* name,
+                   std::array<float, 4> v) {
+    for (const fx::UniformField& f : r.globals.fields)
+      if (f.internal && f.name == name && f.offset + 16 <= block.size())
+        std::memcpy(&block[f.offset], v.data(), 16);
+  };
+  patch(vs.stage->reflection, *vs.block, "fx9_RenderTargetSize",
+        {W, H, 1.0f / W, 1.0f / H});
+  // D3D10 texture objects' GetDimensions and Load read the bound texture's size.
+  for (int stage = 0; stage < 2; ++stage) {
+    const fx::StageReflection& r =
+        stage == 0 ? vs.stage->reflection : ps.stage->reflection;
+    std::vector<uint8_t>& block = stage == 0 ? *vs.block : *ps.block;
+    for (const fx::UniformField& f : r.globals.fields) {
+      if (!f.internal || f.name.rfind(fx::kTextureSizePrefix, 0) != 0) continue;
+      const ParameterStore& params = stage == 0 ? *vs.params : *ps.params;
+      Handle h = params.by_name(kNoHandle, f.name.substr(std::strlen(fx::kTextureSizePrefix)));
+      const Texture* t = h == kNoHandle ? nullptr : params.at(h).texture;
+      std::array<float, 4> size = {0, 0, 0, 0};
+      if (t) size = {float(t->width()), float(t->height()), float(t->depth()), float(t->levels())};
+      patch(r, block, f.name.c_str(), size);
+    }
+  }
+  const RenderStates& rs = renderer.states();
+  patch(ps.stage->reflection, *ps.block, "fx9_AlphaTest",
+        {rs.get(15) ? float(rs.get(25)) : 0.0f, float(rs.get(24) & 0xff) / 255.0f, 0, 0});
+  vs.params->overlay_device_constants(vs.stage->reflection, *vs.block,
+                                      renderer.constants(ShaderStage::Vertex), ShaderStage::Vertex,
+                                      vs.since);
+  ps.params->overlay_device_constants(ps.stage->reflection, *ps.block,
+                                      renderer.constants(ShaderStage::Pixel), ShaderStage::Pixel,
+                                      ps.since);
+  for (int stage = 0; stage < 2; ++stage) {
+    const auto& block = stage == 0 ? *vs.block : *ps.block;
+    if (block.empty()) continue;
+    g.BindBuffer(GL_UNIFORM_BUFFER, ubo[stage]);
+    g.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size()), block.data(), GL_STREAM_DRAW);
+    g.BindBufferBase(GL_UNIFORM_BUFFER, GLuint(stage), ubo[stage]);
+  }
+  vs.samplers->bind(*vs.effect, *vs.params, renderer, {&vs.stage->reflection}, vs.overrides);
+  ps.samplers->bind(*ps.effect, *ps.params, renderer, {&ps.stage->reflection}, ps.overrides);
+  g.BindVertexArray(renderer.quad_vao());
+  g.BindBuffer(GL_ARRAY_BUFFER, renderer.quad_vbo());
+  g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * sizeof(QuadVertex)), vertices, GL_STREAM_DRAW);
+  for (const fx::StageInput& in : vs.stage->reflection.inputs) {
+    GLuint loc = in.location;
+    if (in.semantic == "POSITION0" || in.semantic == "TEXCOORD0") {
+      g.EnableVertexAttribArray(loc);
+      bool pos = in.semantic == "POSITION0";
+      g.VertexAttribPointer(loc, pos ? 4 : 2, GL_FLOAT, GL_FALSE, sizeof(QuadVertex),
+                            reinterpret_cast<const void*>(pos ? 0 : 4 * sizeof(float)));
+    } else if (in.semantic == "COLOR0" && generated_vertex) {
+      // A pre-transformed quad without a diffuse colour is opaque white in D3D9 (the FVF
+      // default), as SpriteBatch-style pixel shaders multiplying by COLOR0 expect.
+      g.DisableVertexAttribArray(loc);
+      g.VertexAttrib4f(loc, 1, 1, 1, 1);
+    } else {
+      // Streams the quad does not carry read D3D9's default (0, 0, 0, 1).
+      g.DisableVertexAttribArray(loc);
+      g.VertexAttrib4f(loc, 0, 0, 0, 1);
+    }
+  }
+  g.DrawArrays(strip ? GL_TRIANGLE_STRIP : GL_TRIANGLES, 0, GLsizei(count));
+  for (const fx::StageInput& in : vs.stage->reflection.inputs)
+    g.DisableVertexAttribArray(in.location);
+  g.BindVertexArray(0);
+  return take_gl_errors(g);
+}
+
+}  // namespace rt
