@@ -42,7 +42,8 @@ add_executable(runtime_tests
   runtime/formats_test.cpp
   runtime/thesis_effects_test.cpp
   runtime/memory_test.cpp
-  runtime/compat_test.cpp)
+  runtime/compat_test.cpp
+  runtime/shader_test.cpp)
 target_link_libraries(runtime_tests PRIVATE runtime fx9_render_support fx9_test_support fx9_warnings GTest::gtest_main)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime
   ENVIRONMENT "LP_NUM_THREADS=2;FX9_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
