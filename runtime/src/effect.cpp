@@ -65,11 +65,12 @@ Effect::~Effect() {
 
 // Shared by both constructors: takes the compile result, sets up GL objects; false with
 // `errors` when the effect cannot be used.
-bool Effect::adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& errors) {
+bool Effect::adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& errors,
+                   EffectPool* pool) {
   compiled_ = std::move(compiled);
   errors = compiled_->format_diagnostics();
   if (!compiled_->ok()) return false;
-  std::string why = init_impl();
+  std::string why = init_impl(pool);
   if (why.empty()) return true;
   errors += "fx9: error: " + why + "\n";
   return false;
@@ -77,23 +78,28 @@ bool Effect::adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& er
 
 std::unique_ptr<Effect> Effect::create_from_file(Renderer& renderer, const std::string& path,
                                                  const fx::CompileOptions& options,
-                                                 std::string& errors) {
+                                                 std::string& errors, EffectPool* pool) {
   auto e = std::unique_ptr<Effect>(new Effect(renderer));
-  return e->adopt(fx::compile_effect_file(path, options), errors) ? std::move(e) : nullptr;
+  return e->adopt(fx::compile_effect_file(path, options), errors, pool) ? std::move(e) : nullptr;
 }
 
 std::unique_ptr<Effect> Effect::create_from_memory(Renderer& renderer, const std::string& name,
                                                    const std::string& text,
                                                    const fx::CompileOptions& options,
-                                                   std::string& errors) {
+                                                   std::string& errors, EffectPool* pool) {
   auto e = std::unique_ptr<Effect>(new Effect(renderer));
-  return e->adopt(fx::compile_effect_source(name, text, options), errors) ? std::move(e) : nullptr;
+  return e->adopt(fx::compile_effect_source(name, text, options), errors, pool) ? std::move(e)
+                                                                                : nullptr;
 }
 
-std::string Effect::init_impl() {
+std::string Effect::init_impl(EffectPool* pool) {
   const fx::Effect& fx = *compiled_->effect;
   const Gl& g = renderer_.gl();
   build_parameters(fx);
+  if (pool) {
+    std::string why = join_pool(*pool);
+    if (!why.empty()) return why;
+  }
   impl_->samplers = std::make_unique<SamplerBinder>(g);
   impl_->samplers->create(fx);
   g.GenBuffers(2, impl_->ubo);

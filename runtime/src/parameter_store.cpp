@@ -338,4 +338,52 @@ void ParameterStore::overlay_device_constants(const fx::StageReflection& r,
   }
 }
 
+std::string ParameterStore::join(EffectPool::Impl& pool) {
+  pool_ = &pool;
+  for (Handle h : top_level) {
+    const Param& p = params[size_t(h)];
+    if (!p.var || !p.var->has_storage("shared")) continue;
+    std::string signature = p.type.name;
+    for (uint32_t d : p.var->array_dims) signature += "[" + std::to_string(d) + "]";
+    signature += "/" + std::to_string(p.words());
+    auto [it, created] = pool.entries.try_emplace(p.name);
+    if (created) {
+      it->second.signature = signature;
+      it->second.words.assign(values.begin() + p.offset, values.begin() + p.offset + p.words());
+      it->second.string_value = p.string_value;
+    } else if (it->second.signature != signature) {
+      return "shared parameter '" + p.name + "' is " + signature + " here but " +
+             it->second.signature + " in the effect pool";
+    }
+    shared_.push_back(h);
+  }
+  pulled_ = ~uint64_t(0);  // take the pool's values
+  pull();
+  return "";
+}
+
+void ParameterStore::push() {
+  if (!pool_ || shared_.empty()) return;
+  for (Handle h : shared_) {
+    const Param& p = params[size_t(h)];
+    PoolEntry& e = pool_->entries[p.name];
+    std::copy(values.begin() + p.offset, values.begin() + p.offset + p.words(), e.words.begin());
+    e.texture = p.texture;
+    e.string_value = p.string_value;
+  }
+  pulled_ = ++pool_->version;
+}
+
+void ParameterStore::pull() {
+  if (!pool_ || pulled_ == pool_->version) return;
+  for (Handle h : shared_) {
+    Param& p = params[size_t(h)];
+    const PoolEntry& e = pool_->entries.at(p.name);
+    std::copy(e.words.begin(), e.words.end(), values.begin() + p.offset);
+    p.texture = e.texture;
+    p.string_value = e.string_value;
+  }
+  pulled_ = pool_->version;
+}
+
 }  // namespace rt

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,6 +33,25 @@ void flatten_initializer(const fx::Effect& fx, const fx::Expr& e, std::vector<do
 
 // An annotation's type, string and numbers.
 AnnotationValue annotation_value(const fx::Effect& fx, const fx::Annotation& a);
+
+// What an EffectPool holds per shared parameter: its type and the current value.
+struct PoolEntry {
+  std::string signature;  // type, array sizes and size in words, for the match check
+  std::vector<uint32_t> words;
+  Texture* texture = nullptr;
+  std::string string_value;
+};
+
+class ParameterStore;
+
+}  // namespace rt
+
+struct rt::EffectPool::Impl {
+  std::map<std::string, rt::PoolEntry> entries;
+  uint64_t version = 0;  // bumped by every write of a shared parameter
+};
+
+namespace rt {
 
 class ParameterStore {
  public:
@@ -84,10 +104,19 @@ class ParameterStore {
                                 const ShaderConstants& dc, ShaderStage stage,
                                 uint64_t since) const;
 
+  // Effect pools: join links the shared parameters to the pool's entries (the pool's value
+  // wins when it has one); push after a write, pull before a read.
+  std::string join(EffectPool::Impl& pool);
+  void push();
+  void pull();
+
  private:
   Handle add(const std::string& name, const fx::Type& type, const std::vector<uint32_t>& dims,
              Handle parent, uint32_t offset);
   const fx::Effect* fx_ = nullptr;
+  EffectPool::Impl* pool_ = nullptr;
+  uint64_t pulled_ = 0;
+  std::vector<Handle> shared_;
 };
 
 }  // namespace rt

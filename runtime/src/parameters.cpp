@@ -14,58 +14,70 @@ Parameters::~Parameters() = default;
 
 void Parameters::build_parameters(const fx::Effect& effect) { store_->build(effect); }
 
-size_t Parameters::parameter_count() const { return store_->top_level.size(); }
+ParameterStore& Parameters::store() const {
+  store_->pull();
+  return *store_;
+}
+
+std::string Parameters::join_pool(EffectPool& pool) { return store_->join(*pool.impl); }
+
+EffectPool::EffectPool() : impl(std::make_unique<Impl>()) {}
+EffectPool::~EffectPool() = default;
+size_t EffectPool::shared_count() const { return impl->entries.size(); }
+
+size_t Parameters::parameter_count() const { return store().top_level.size(); }
 
 Status Parameters::put(Handle h, const std::vector<double>& v) {
   Status s = check_param(h, true);
   if (!s) return s;
-  store_->store(h, v);
+  store().store(h, v);
+  store_->push();
   values_changed();
   return s;
 }
 
 Status Parameters::check_param(Handle p, bool numeric) const {
-  if (p < 0 || size_t(p) >= store_->params.size()) return Status::fail("not a parameter handle");
-  if (numeric && !store_->params[size_t(p)].numeric())
-    return Status::fail("parameter '" + store_->params[size_t(p)].name + "' is a " +
-                        store_->params[size_t(p)].type.name + ", not a numeric value");
+  if (p < 0 || size_t(p) >= store().params.size()) return Status::fail("not a parameter handle");
+  if (numeric && !store().params[size_t(p)].numeric())
+    return Status::fail("parameter '" + store().params[size_t(p)].name + "' is a " +
+                        store().params[size_t(p)].type.name + ", not a numeric value");
   return Status::success();
 }
 
 Handle Parameters::parameter(Handle parent, uint32_t index) const {
-  if (parent == kNoHandle) return index < store_->top_level.size() ? store_->top_level[index] : kNoHandle;
+  if (parent == kNoHandle) return index < store().top_level.size() ? store().top_level[index] : kNoHandle;
   if (!check_param(parent, false)) return kNoHandle;
-  const auto& c = store_->params[size_t(parent)].children;
-  const auto& par = store_->params[size_t(parent)];
+  const auto& c = store().params[size_t(parent)].children;
+  const auto& par = store().params[size_t(parent)];
   if (par.elements > 0) return kNoHandle;  // members only; elements through parameter_element
   return index < c.size() ? c[index] : kNoHandle;
 }
 
 Handle Parameters::parameter_element(Handle p, uint32_t index) const {
   if (!check_param(p, false)) return kNoHandle;
-  const ParameterStore::Param& par = store_->params[size_t(p)];
+  const ParameterStore::Param& par = store().params[size_t(p)];
   if (par.elements == 0 || index >= par.elements) return kNoHandle;
   return par.children[index];
 }
 
 Handle Parameters::parameter_by_name(Handle parent, const std::string& name) const {
   if (parent != kNoHandle && !check_param(parent, false)) return kNoHandle;
-  return store_->by_name(parent, name);
+  return store().by_name(parent, name);
 }
 
 Handle Parameters::parameter_by_semantic(Handle parent, const std::string& semantic) const {
-  const std::vector<Handle>* list = &store_->top_level;
+  const std::vector<Handle>* list = &store().top_level;
   if (parent != kNoHandle) {
     if (!check_param(parent, false)) return kNoHandle;
-    list = &store_->params[size_t(parent)].children;
+    list = &store().params[size_t(parent)].children;
   }
   for (Handle h : *list)
-    if (fx::iequals(store_->params[size_t(h)].semantic, semantic)) return h;
+    if (fx::iequals(store().params[size_t(h)].semantic, semantic)) return h;
   return kNoHandle;
 }
 
 Handle Parameters::parameter_by_annotation(const std::string& name, const std::string& value) const {
-  for (Handle h : store_->top_level)
+  for (Handle h : store().top_level)
     if (auto a = annotation(h, name))
       if (a->string == value) return h;
   return kNoHandle;
@@ -73,7 +85,7 @@ Handle Parameters::parameter_by_annotation(const std::string& name, const std::s
 
 std::optional<ParameterDesc> Parameters::describe(Handle h) const {
   if (!check_param(h, false)) return std::nullopt;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   ParameterDesc d;
   d.name = p.name;
   d.semantic = p.semantic;
@@ -101,10 +113,10 @@ std::optional<ParameterDesc> Parameters::describe(Handle h) const {
 
 std::optional<AnnotationValue> Parameters::annotation(Handle object,
                                                      const std::string& name) const {
-  if (!check_param(object, false) || !store_->params[size_t(object)].annotations)
+  if (!check_param(object, false) || !store().params[size_t(object)].annotations)
     return std::nullopt;
-  for (const fx::Annotation& a : *store_->params[size_t(object)].annotations)
-    if (a.name == name) return annotation_value(*store_->effect(), a);
+  for (const fx::Annotation& a : *store().params[size_t(object)].annotations)
+    if (a.name == name) return annotation_value(*store().effect(), a);
   return std::nullopt;
 }
 
@@ -140,7 +152,7 @@ int shape(const fx::Type& type, uint32_t elements) {
 Status Parameters::scalar_param(Handle h, const char* call) const {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   if (shape(p.type, p.elements) != 1)
     return Status::fail(std::string(call) + ": '" + p.name + "' is a " + p.type.name +
                         (p.elements ? " array" : "") + ", not a scalar");
@@ -148,7 +160,7 @@ Status Parameters::scalar_param(Handle h, const char* call) const {
 }
 
 bool Parameters::is_color_vector(Handle h) const {
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   return shape(p.type, p.elements) == 2 && p.type.base == fx::BaseType::Float &&
          (p.type.cols == 3 || p.type.cols == 4);
 }
@@ -160,7 +172,7 @@ Status Parameters::set_bool(Handle p, bool v) {
 Status Parameters::set_int(Handle p, int v) {
   Status s = check_param(p, true);
   if (s && is_color_vector(p)) {
-    const ParameterStore::Param& q = store_->params[size_t(p)];
+    const ParameterStore::Param& q = store().params[size_t(p)];
     float rgba[4];
     unpack_color(uint32_t(v), rgba, q.type.cols == 4);
     return put(p, std::vector<double>(rgba, rgba + q.type.cols));
@@ -175,7 +187,7 @@ Status Parameters::set_float(Handle p, float v) {
 Status Parameters::set_vector(Handle h, const std::array<float, 4>& v) {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   int k = shape(p.type, p.elements);
   if (k != 1 && k != 2)
     return Status::fail("SetVector: '" + p.name + "' is a " + p.type.name +
@@ -198,7 +210,7 @@ std::vector<double> matrix_part(const float* m, uint32_t rows, uint32_t cols, bo
 Status Parameters::set_matrix(Handle h, const float* m) {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   if (!p.type.is_matrix || p.elements)
     return Status::fail("SetMatrix: '" + p.name + "' is not a matrix");
   return put(h, matrix_part(m, p.type.rows, p.type.cols, false));
@@ -207,7 +219,7 @@ Status Parameters::set_matrix(Handle h, const float* m) {
 Status Parameters::set_matrix_transpose(Handle h, const float* m) {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   if (!p.type.is_matrix || p.elements)
     return Status::fail("SetMatrixTranspose: '" + p.name + "' is not a matrix");
   return put(h, matrix_part(m, p.type.rows, p.type.cols, true));
@@ -216,7 +228,7 @@ Status Parameters::set_matrix_transpose(Handle h, const float* m) {
 Status Parameters::array_param(Handle h, size_t count, const char* call) const {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   if (p.type.base == fx::BaseType::Struct)
     return Status::fail(std::string(call) + ": '" + p.name + "' is a struct; set its members");
   if (count > p.words())
@@ -243,13 +255,14 @@ Status Parameters::set_bool_array(Handle p, const bool* v, size_t count) {
 Status Parameters::set_value(Handle h, const void* data, size_t bytes) {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   // Native takes a buffer at least the parameter's size and copies the parameter's bytes.
   if (bytes < p.words() * 4)
     return Status::fail("SetValue: '" + p.name + "' holds " + std::to_string(p.words() * 4) +
                         " bytes, " + std::to_string(bytes) + " given");
   // Struct members are contiguous in `values`, so the raw layout is the parameter's.
-  std::memcpy(&store_->values[p.offset], data, p.words() * 4);
+  std::memcpy(&store().values[p.offset], data, p.words() * 4);
+  store_->push();
   values_changed();
   return Status::success();
 }
@@ -257,17 +270,18 @@ Status Parameters::set_value(Handle h, const void* data, size_t bytes) {
 Status Parameters::set_string(Handle h, const std::string& str) {
   Status s = check_param(h, false);
   if (!s) return s;
-  ParameterStore::Param& p = store_->params[size_t(h)];
+  ParameterStore::Param& p = store().params[size_t(h)];
   if (p.type.base != fx::BaseType::String)
     return Status::fail("SetString: '" + p.name + "' is not a string");
   p.string_value = str;
+  store_->push();
   return Status::success();
 }
 
 Status Parameters::set_texture(Handle h, Texture* texture) {
   Status s = check_param(h, false);
   if (!s) return s;
-  ParameterStore::Param& p = store_->params[size_t(h)];
+  ParameterStore::Param& p = store().params[size_t(h)];
   if (p.type.base != fx::BaseType::Texture)
     return Status::fail("SetTexture: '" + p.name + "' is not a texture");
   if (texture) {
@@ -282,56 +296,57 @@ Status Parameters::set_texture(Handle h, Texture* texture) {
                           "; the texture has another dimension");
   }
   p.texture = texture;
+  store_->push();
   return Status::success();
 }
 
 Status Parameters::get_bool(Handle p, bool& v) const {
   Status s = scalar_param(p, "GetBool");
   // Non-zero bits are true: -0.0f too, as native reads the DWORD.
-  if (s) v = store_->values[store_->params[size_t(p)].offset] != 0;
+  if (s) v = store().values[store().params[size_t(p)].offset] != 0;
   return s;
 }
 Status Parameters::get_int(Handle p, int& v) const {
   Status s = check_param(p, true);
   if (s && is_color_vector(p)) {
-    const ParameterStore::Param& q = store_->params[size_t(p)];
-    auto d = store_->load(p);
+    const ParameterStore::Param& q = store().params[size_t(p)];
+    auto d = store().load(p);
     float rgba[4] = {float(d[0]), float(d[1]), float(d[2]), q.type.cols == 4 ? float(d[3]) : 0.0f};
     v = int32_t(pack_color(rgba, q.type.cols == 4));
     return s;
   }
   s = scalar_param(p, "GetInt");
-  if (s) v = int(store_->load(p).at(0));  // a float truncates
+  if (s) v = int(store().load(p).at(0));  // a float truncates
   return s;
 }
 Status Parameters::get_float(Handle p, float& v) const {
   Status s = scalar_param(p, "GetFloat");
-  if (s) v = float(store_->load(p).at(0));
+  if (s) v = float(store().load(p).at(0));
   return s;
 }
 Status Parameters::get_vector(Handle h, std::array<float, 4>& v) const {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   int k = shape(p.type, p.elements);
   if (k != 1 && k != 2)
     return Status::fail("GetVector: '" + p.name + "' is a " + p.type.name +
                         (p.elements ? " array" : "") + ", not a scalar or vector");
   if (k == 1 && p.is_int() && p.type.base != fx::BaseType::Bool) {
-    unpack_color(store_->values[p.offset], v.data(), true);
+    unpack_color(store().values[p.offset], v.data(), true);
     return s;
   }
   // Components past the parameter's are left as the caller had them.
-  auto d = store_->load(h);
+  auto d = store().load(h);
   for (size_t i = 0; i < 4 && i < d.size(); ++i) v[i] = float(d[i]);
   return s;
 }
 Status Parameters::get_matrix(Handle h, float* m) const {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   if (!p.type.is_matrix) return Status::fail("GetMatrix: '" + p.name + "' is not a matrix");
-  auto d = store_->load(h);
+  auto d = store().load(h);
   for (int i = 0; i < 16; ++i) m[i] = (i % 5 == 0) ? 1.0f : 0.0f;
   for (uint32_t r = 0; r < p.type.rows; ++r)
     for (uint32_t c = 0; c < p.type.cols; ++c) m[r * 4 + c] = float(d[r * p.type.cols + c]);
@@ -348,24 +363,24 @@ Status Parameters::get_matrix_transpose(Handle h, float* m) const {
 Status Parameters::get_float_array(Handle p, float* v, size_t count) const {
   Status s = array_param(p, count, "GetFloatArray");
   if (!s) return s;
-  auto d = store_->load(p);
+  auto d = store().load(p);
   for (size_t i = 0; i < count && i < d.size(); ++i) v[i] = float(d[i]);
   return s;
 }
 Status Parameters::get_value(Handle h, void* data, size_t bytes) const {
   Status s = check_param(h, true);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   if (bytes < p.words() * 4)
     return Status::fail("GetValue: '" + p.name + "' holds " + std::to_string(p.words() * 4) +
                         " bytes, the buffer " + std::to_string(bytes));
-  std::memcpy(data, &store_->values[p.offset], p.words() * 4);
+  std::memcpy(data, &store().values[p.offset], p.words() * 4);
   return s;
 }
 Status Parameters::get_string(Handle h, std::string& str) const {
   Status s = check_param(h, false);
   if (!s) return s;
-  const ParameterStore::Param& p = store_->params[size_t(h)];
+  const ParameterStore::Param& p = store().params[size_t(h)];
   if (p.type.base != fx::BaseType::String)
     return Status::fail("GetString: '" + p.name + "' is not a string");
   str = p.string_value;
@@ -373,7 +388,7 @@ Status Parameters::get_string(Handle h, std::string& str) const {
 }
 Texture* Parameters::get_texture(Handle h) const {
   if (!check_param(h, false)) return nullptr;
-  return store_->params[size_t(h)].texture;
+  return store().params[size_t(h)].texture;
 }
 
 }  // namespace rt

@@ -186,6 +186,42 @@ technique T { pass { PixelShader = compile ps_3_0 PS(); } })");
   EXPECT_EQ(back[4], 0.0f);
 }
 
+// ID3DXEffectPool: `shared` parameters of effects created with one pool are one value.
+TEST_P(Parameters, EffectPoolSharesSharedParameters) {
+  auto make = [&](const std::string& src, rt::EffectPool& pool, std::string& errors) {
+    return rt::Effect::create_from_memory(*renderer_, "pooled.fx", src, fx::CompileOptions{},
+                                          errors, &pool);
+  };
+  const std::string tail = R"(
+float4 PS() : COLOR { return tint * gain; }
+technique T { pass { PixelShader = compile ps_3_0 PS(); } })";
+  rt::EffectPool pool;
+  std::string errors;
+  auto a = make("shared float4 tint = {1, 0, 0, 1}; float gain = 1;" + tail, pool, errors);
+  ASSERT_TRUE(a) << errors;
+  auto b = make("shared float4 tint = {0, 1, 0, 1}; float gain = 2;" + tail, pool, errors);
+  ASSERT_TRUE(b) << errors;
+  EXPECT_EQ(pool.shared_count(), 1u);
+  rt::Handle ta = a->parameter_by_name(rt::kNoHandle, "tint");
+  rt::Handle tb = b->parameter_by_name(rt::kNoHandle, "tint");
+  EXPECT_EQ(b->describe(tb)->flags & rt::kParameterShared, rt::kParameterShared);
+  EXPECT_EQ(b->describe(b->parameter_by_name(rt::kNoHandle, "gain"))->flags, 0u);
+  std::array<float, 4> v{};
+  ASSERT_TRUE(b->get_vector(tb, v).ok);
+  EXPECT_EQ(v, (std::array<float, 4>{1, 0, 0, 1}));  // the pool's value, from the first effect
+  ASSERT_TRUE(a->set_vector(ta, {0.5f, 0.25f, 0.125f, 0.25f}).ok);
+  ASSERT_TRUE(b->get_vector(tb, v).ok);
+  EXPECT_EQ(v, (std::array<float, 4>{0.5f, 0.25f, 0.125f, 0.25f}));
+  // b draws with the shared value and its own gain.
+  rt::Image img = render(*b, 1, 1);
+  EXPECT_NEAR(img.at(0, 0, 0), 1.0f, 1e-6);
+  EXPECT_NEAR(img.at(0, 0, 2), 0.25f, 1e-6);
+  // A shared parameter whose type differs from the pool's is an error.
+  auto c = make("shared float tint; float gain;" + tail, pool, errors);
+  EXPECT_FALSE(c);
+  EXPECT_NE(errors.find("shared parameter 'tint'"), std::string::npos) << errors;
+}
+
 TEST_P(Parameters, LookupsByNameSemanticAndAnnotation) {
   auto e = effect(kEffect);
   ASSERT_TRUE(e);

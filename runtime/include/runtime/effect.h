@@ -39,13 +39,16 @@ struct PassTiming {
 
 class Effect : public Parameters {
  public:
+  // With a pool, the effect's `shared` parameters are the pool's (D3DXCreateEffect's pool).
   static std::unique_ptr<Effect> create_from_file(Renderer& renderer, const std::string& path,
                                                   const fx::CompileOptions& options,
-                                                  std::string& errors);
+                                                  std::string& errors,
+                                                  EffectPool* pool = nullptr);
   static std::unique_ptr<Effect> create_from_memory(Renderer& renderer, const std::string& name,
                                                     const std::string& text,
                                                     const fx::CompileOptions& options,
-                                                    std::string& errors);
+                                                    std::string& errors,
+                                                    EffectPool* pool = nullptr);
   ~Effect();
   Effect(const Effect&) = delete;
   Effect& operator=(const Effect&) = delete;
@@ -97,8 +100,9 @@ class Effect : public Parameters {
 
  private:
   explicit Effect(Renderer& renderer);
-  bool adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& errors);
-  std::string init_impl();
+  bool adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& errors,
+             EffectPool* pool);
+  std::string init_impl(EffectPool* pool);
   std::optional<double> current_value(const std::string& name) const;
   Status link_pass(size_t index);
   Status apply_pass_states();

@@ -52,6 +52,21 @@ struct AnnotationValue {
   std::vector<float> numbers;
 };
 
+// ID3DXEffectPool: effects created with the same pool share their `shared` parameters (by
+// name; the types must agree). A value set through one effect is what the others read and
+// draw with. The pool must outlive its effects.
+class EffectPool {
+ public:
+  EffectPool();
+  ~EffectPool();
+  EffectPool(const EffectPool&) = delete;
+  EffectPool& operator=(const EffectPool&) = delete;
+  size_t shared_count() const;  // distinct shared parameters joined so far
+
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+
 class Parameters {
  public:
   Parameters();
@@ -104,8 +119,10 @@ class Parameters {
  protected:
   // Builds the parameters of `effect`'s non-static globals (it must outlive this object).
   void build_parameters(const fx::Effect& effect);
-  const ParameterStore& store() const { return *store_; }
-  ParameterStore& store() { return *store_; }
+  // The values, brought up to date with the effect pool's shared parameters first.
+  ParameterStore& store() const;
+  // Joins `pool`: "" or why a shared parameter does not match the pool's.
+  std::string join_pool(EffectPool& pool);
   Status check_param(Handle p, bool numeric) const;
   // Called after every change of a numeric value (rt::Shader orders its constant-table writes
   // against the device's register calls with it).
