@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <set>
 
 #include "d3d9_decode.h"
 #include "draw_call.h"
@@ -354,6 +355,106 @@ std::vector<PassTiming> Effect::take_timings() {
   return out;
 }
 
+// A render or sampler state's value with the parameters' current values, as D3D9 holds it: a
+// DWORD (floats as their bits, float4 colours as a D3DCOLOR).
+std::optional<uint32_t> Effect::state_dword(const fx::StateInfo& info,
+                                            const fx::StateAssignment& s) const {
+  const fx::Effect& fx = *compiled_->effect;
+  fx::ValueLookup lookup = [this](const std::string& n) { return current_value(n); };
+  if (info.kind == fx::ValueKind::Color &&
+      (s.value->kind == fx::Expr::Kind::Call || s.value->kind == fx::Expr::Kind::InitList)) {
+    uint32_t c = 0;
+    const int shift[4] = {16, 8, 0, 24};
+    for (size_t i = 0; i < 4 && i < s.value->children.size(); ++i) {
+      auto v = fx::eval_number(fx, *s.value->children[i], nullptr, &lookup);
+      c |= uint32_t(std::lround(std::clamp(v.value_or(0.0), 0.0, 1.0) * 255.0)) << shift[i];
+    }
+    return c;
+  }
+  auto v = fx::eval_number(fx, *s.value, &info, &lookup);
+  if (!v) return std::nullopt;
+  return info.kind == fx::ValueKind::Float ? float_bits(float(*v)) : uint32_t(int64_t(*v));
+}
+
+std::optional<uint32_t> Effect::pass_state(Handle pass, const std::string& state,
+                                           uint32_t index) const {
+  if (pass < kPassBase) return std::nullopt;
+  const fx::Effect& fx = *compiled_->effect;
+  size_t t = size_t(pass - kPassBase) / 1024, p = size_t(pass - kPassBase) % 1024;
+  if (t >= fx.techniques.size() || p >= fx.techniques[t].passes.size()) return std::nullopt;
+  std::optional<uint32_t> value;
+  for (const fx::StateAssignment& s : fx.techniques[t].passes[p].states) {
+    const fx::StateInfo* info = fx::find_pass_state(s.name);
+    if (!info || !fx::iequals(s.name, state)) continue;
+    if (info->cls != fx::StateClass::Render && info->cls != fx::StateClass::Sampler) continue;
+    uint32_t at = 0;
+    if (s.index)
+      if (auto ix = fx::eval_number(fx, *s.index, nullptr)) at = uint32_t(*ix);
+    if (at == index) value = state_dword(*info, s);  // the last assignment wins
+  }
+  return value;
+}
+
+namespace {
+// Whether `e` names parameter `name` (directly, as an array or struct base, or as <name>).
+bool mentions(const fx::Expr& e, const std::string& name) {
+  if ((e.kind == fx::Expr::Kind::Name || e.kind == fx::Expr::Kind::Call) && e.text == name)
+    return true;
+  for (const auto& c : e.children)
+    if (c && mentions(*c, name)) return true;
+  return false;
+}
+}  // namespace
+
+bool Effect::is_parameter_used(Handle p, Handle technique) const {
+  if (!check_param(p, false) || technique < kTechniqueBase || technique >= kPassBase) return false;
+  size_t t = size_t(technique - kTechniqueBase);
+  const fx::Effect& fx = *compiled_->effect;
+  if (t >= fx.techniques.size()) return false;
+  while (store().at(p).parent != kNoHandle) p = store().at(p).parent;
+  const std::string& name = store().at(p).name;
+  // The identifiers the technique's shaders can reach: every function reachable from a compile
+  // (through shader variables too), and what the static globals and samplers they read name.
+  std::vector<const fx::Expr*> compiles;
+  std::function<void(const fx::Expr&)> find_compiles = [&](const fx::Expr& e) {
+    if (e.kind == fx::Expr::Kind::Compile) compiles.push_back(&e);
+    if (e.kind == fx::Expr::Kind::Name)
+      if (const fx::Variable* v = fx.find_variable(e.text))
+        if (v->initializer && (v->type.base == fx::BaseType::VertexShader ||
+                               v->type.base == fx::BaseType::PixelShader))
+          find_compiles(*v->initializer);
+    for (const auto& c : e.children)
+      if (c) find_compiles(*c);
+  };
+  for (const fx::Pass& pass : fx.techniques[t].passes)
+    for (const fx::StateAssignment& s : pass.states) {
+      if (!s.value) continue;
+      if (s.value->kind != fx::Expr::Kind::Compile && mentions(*s.value, name)) return true;
+      find_compiles(*s.value);
+    }
+  std::set<std::string> seen;
+  std::vector<std::string> todo;
+  for (const fx::Expr* c : compiles) {
+    if (mentions(*c, name)) return true;  // a compile argument
+    todo.push_back(c->name);
+  }
+  while (!todo.empty()) {
+    std::string id = todo.back();
+    todo.pop_back();
+    if (!seen.insert(id).second) continue;
+    if (id == name) return true;
+    for (const fx::Function* f : fx.find_functions(id))
+      for (const std::string& r : f->referenced) todo.push_back(r);
+    if (const fx::Variable* v = fx.find_variable(id)) {
+      if (v->is_static() && v->initializer && mentions(*v->initializer, name)) return true;
+      if (v->type.base == fx::BaseType::Sampler)
+        if (const fx::Expr* tex = fx::sampler_texture(*v))
+          if (mentions(*tex, name)) return true;
+    }
+  }
+  return false;
+}
+
 // Evaluates one state value with the parameters' current values.
 Status Effect::apply_pass_states() {
   const fx::Effect& fx = *compiled_->effect;
@@ -370,24 +471,11 @@ Status Effect::apply_pass_states() {
       continue;
     }
     if (info->cls != fx::StateClass::Render && info->cls != fx::StateClass::Sampler) continue;
-    uint32_t value = 0;
-    if (info->kind == fx::ValueKind::Color &&
-        (s.value->kind == fx::Expr::Kind::Call || s.value->kind == fx::Expr::Kind::InitList)) {
-      // float4(r, g, b, a) -> D3DCOLOR
-      uint32_t c = 0;
-      const int shift[4] = {16, 8, 0, 24};
-      for (size_t i = 0; i < 4 && i < s.value->children.size(); ++i) {
-        auto v = fx::eval_number(fx, *s.value->children[i], nullptr, &lookup);
-        c |= uint32_t(std::lround(std::clamp(v.value_or(0.0), 0.0, 1.0) * 255.0)) << shift[i];
-      }
-      value = c;
-    } else {
-      auto v = fx::eval_number(fx, *s.value, info, &lookup);
-      if (!v)
-        return Status::fail("pass '" + pass.name + "': the value of state '" + s.name +
-                            "' cannot be evaluated");
-      value = info->kind == fx::ValueKind::Float ? float_bits(float(*v)) : uint32_t(int64_t(*v));
-    }
+    std::optional<uint32_t> evaluated = state_dword(*info, s);
+    if (!evaluated)
+      return Status::fail("pass '" + pass.name + "': the value of state '" + s.name +
+                          "' cannot be evaluated");
+    uint32_t value = *evaluated;
     if (info->cls == fx::StateClass::Render) {
       renderer_.states().set(info->d3d_id, value);
     } else {

@@ -1,6 +1,8 @@
 // The parameter API: matrices through SetMatrix / SetMatrixTranspose on column_major and
 // row_major declarations land as D3D9 uses them; arrays, bools, ints, structs, defaults;
 // lookups by name, semantic and annotation; D3DX's call-order rules.
+#include <cstring>
+
 #include "render_fixture.h"
 
 namespace {
@@ -220,6 +222,43 @@ technique T { pass { PixelShader = compile ps_3_0 PS(); } })";
   auto c = make("shared float tint; float gain;" + tail, pool, errors);
   EXPECT_FALSE(c);
   EXPECT_NE(errors.find("shared parameter 'tint'"), std::string::npos) << errors;
+}
+
+TEST_P(Parameters, PassStatesQueriedBackAndIsParameterUsed) {
+  auto e = effect(R"(
+float4 tint = {1, 1, 1, 1}; float unused_value; bool blend = true; float bias = 0.5;
+texture tex; sampler s = sampler_state { Texture = <tex>; }; texture other;
+float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv) * tint; }
+float4 PS2() : COLOR { return 1; }
+technique A { pass P { AlphaBlendEnable = (blend); DepthBias = bias * 2; SrcBlend = SrcAlpha;
+  BlendFactor = float4(1, 0, 0, 1); MinFilter[1] = Linear; PixelShader = compile ps_3_0 PS(); } }
+technique B { pass P { PixelShader = compile ps_3_0 PS2(); } })");
+  ASSERT_TRUE(e);
+  rt::Handle a = e->technique_by_name("A"), b = e->technique_by_name("B");
+  rt::Handle pass = e->pass(a, 0);
+  EXPECT_EQ(e->pass_state(pass, "AlphaBlendEnable"), 1u);
+  ASSERT_TRUE(e->set_bool(e->parameter_by_name(rt::kNoHandle, "blend"), false).ok);
+  EXPECT_EQ(e->pass_state(pass, "alphablendenable"), 0u);  // the parameters' current values
+  float one = 1.0f;
+  uint32_t one_bits = 0;
+  std::memcpy(&one_bits, &one, 4);
+  EXPECT_EQ(e->pass_state(pass, "DepthBias"), one_bits);
+  EXPECT_EQ(e->pass_state(pass, "SrcBlend"), 5u);            // D3DBLEND_SRCALPHA
+  EXPECT_EQ(e->pass_state(pass, "BlendFactor"), 0xFFFF0000u);  // a D3DCOLOR
+  EXPECT_EQ(e->pass_state(pass, "MinFilter", 1), 2u);         // D3DTEXF_LINEAR on stage 1
+  EXPECT_EQ(e->pass_state(pass, "MinFilter", 0), std::nullopt);
+  EXPECT_EQ(e->pass_state(pass, "ZEnable"), std::nullopt);
+  auto used = [&](const char* n, rt::Handle t) {
+    return e->is_parameter_used(e->parameter_by_name(rt::kNoHandle, n), t);
+  };
+  EXPECT_TRUE(used("tint", a));
+  EXPECT_FALSE(used("tint", b));
+  EXPECT_TRUE(used("tex", a));  // through the sampler PS reads
+  EXPECT_TRUE(used("s", a));
+  EXPECT_FALSE(used("other", a));
+  EXPECT_TRUE(used("blend", a));  // a state expression
+  EXPECT_TRUE(used("bias", a));
+  EXPECT_FALSE(used("unused_value", a));
 }
 
 TEST_P(Parameters, LookupsByNameSemanticAndAnnotation) {

@@ -66,6 +66,13 @@ class Effect : public Parameters {
   Handle find_next_valid_technique(Handle after = kNoHandle);
   Handle pass(Handle technique, uint32_t index) const;
   Handle pass_by_name(Handle technique, const std::string& name) const;
+  // A pass's render or sampler state (sampler states by stage index) with the parameters'
+  // current values, as D3D9 holds it (floats as their bits); nullopt when the pass sets none.
+  std::optional<uint32_t> pass_state(Handle pass, const std::string& state,
+                                     uint32_t index = 0) const;
+  // IsParameterUsed: whether the technique's shaders or states read the parameter (or, for a
+  // texture, a sampler its shaders read names it).
+  bool is_parameter_used(Handle parameter, Handle technique) const;
 
   // ---- passes ----
   Status begin(uint32_t* passes, uint32_t flags = 0);
@@ -106,6 +113,8 @@ class Effect : public Parameters {
   std::optional<double> current_value(const std::string& name) const;
   Status link_pass(size_t index);
   Status apply_pass_states();
+  std::optional<uint32_t> state_dword(const fx::StateInfo& info,
+                                      const fx::StateAssignment& s) const;
   Status apply_shader_constant(const fx::StateInfo& info, const fx::StateAssignment& s);
   Status draw(bool clip_space);
   bool pass_has_generated_vertex_stage() const;
