@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   fx9_tools::register_check(app, exit_code);
   fx9_tools::register_run(app, exit_code);
   fx9_tools::register_calibrate(app, exit_code);
+  fx9_tools::register_corners(app, exit_code);
   try {
     std::vector<std::string> args = fx9_tools::translate_fxc_arguments(argc, argv);
     app.parse(args);

@@ -36,6 +36,7 @@ struct Effect::Impl {
     std::vector<std::unique_ptr<fx::PassProgram>>
         translations;  // retranslated for shader-array indices
     bool shader_depends_on_parameters = false;
+    std::map<std::string, Program*> by_choice;  // shader-array elements chosen -> program
     std::string error;
   };
 
@@ -220,23 +221,46 @@ std::optional<double> Effect::current_value(const std::string& name) const {
 
 Status Effect::link_pass(size_t index) {
   Impl::GlPass& gp = impl_->passes.at(index);
-  const fx::PassProgram* source = nullptr;
   const std::string where = "technique '" + compiled_->techniques[gp.technique].name + "', pass " +
                             std::to_string(gp.pass);
   if (gp.shader_depends_on_parameters) {
     // VertexShader = (vs[NumBones - 1]): the element follows the parameters' current values.
-    fx::TranslateOptions opts;
-    opts.parameter_value = [this](const std::string& n) { return current_value(n); };
-    fx::Diagnostics diags;
-    auto prog = fx::translate_pass(*compiled_->effect, gp.technique, gp.pass, opts, diags);
-    if (!prog) return Status::fail(where + ": " + diags.format(&compiled_->sources, false));
-    gp.translations.push_back(std::make_unique<fx::PassProgram>(std::move(*prog)));
-    source = gp.translations.back().get();
-  } else {
-    const auto& slot = compiled_->techniques[gp.technique].passes[gp.pass];
-    if (!slot) return Status::fail(where + " was not translated");
-    source = &*slot;
+    // The elements chosen are the key: a choice seen before reuses its program untranslated.
+    std::string choice;
+    fx::ValueLookup lookup = [this](const std::string& n) { return current_value(n); };
+    for (const fx::StateAssignment& s : compiled_->effect->techniques[gp.technique].passes[gp.pass].states)
+      if ((fx::iequals(s.name, "VertexShader") || fx::iequals(s.name, "PixelShader")) &&
+          s.value->kind == fx::Expr::Kind::Index && s.value->children.size() == 2) {
+        auto ix = fx::eval_number(*compiled_->effect, *s.value->children[1], nullptr, &lookup);
+        choice += (ix ? std::to_string(int64_t(*ix)) : std::string("?")) + ",";
+      }
+    if (auto known = gp.by_choice.find(choice); known != gp.by_choice.end()) {
+      gp.current = known->second;
+      return Status::success();
+    }
+    Status linked = link_translated(index, where);
+    if (linked) gp.by_choice[choice] = gp.current;
+    return linked;
   }
+  const auto& slot = compiled_->techniques[gp.technique].passes[gp.pass];
+  if (!slot) return Status::fail(where + " was not translated");
+  return link_program(index, &*slot, where);
+}
+
+Status Effect::link_translated(size_t index, const std::string& where) {
+  Impl::GlPass& gp = impl_->passes.at(index);
+  fx::TranslateOptions opts;
+  opts.parameter_value = [this](const std::string& n) { return current_value(n); };
+  fx::Diagnostics diags;
+  auto prog = fx::translate_pass(*compiled_->effect, gp.technique, gp.pass, opts, diags);
+  if (!prog) return Status::fail(where + ": " + diags.format(&compiled_->sources, false));
+  gp.translations.push_back(std::make_unique<fx::PassProgram>(std::move(*prog)));
+  return link_program(index, gp.translations.back().get(), where);
+}
+
+Status Effect::link_program(size_t index, const fx::PassProgram* source,
+                            const std::string& where) {
+  Impl::GlPass& gp = impl_->passes.at(index);
   std::string key = source->vertex.glsl + "\x1f" + source->pixel.glsl;
   auto it = gp.programs.find(key);
   if (it == gp.programs.end()) {

@@ -160,5 +160,33 @@ check "calibrate: a bad corner file is a located error" grep -q "bad.txt:5: erro
 check "calibrate: odd image count is an error" grep -q "images come in pairs" "$tmp/err"
 check "calibrate: nothing written on failure" test ! -e "$tmp/c1.xml" -a ! -e "$tmp/c2.xml" -a ! -e "$tmp/c3.xml"
 
+# corners: a white square on black has its four corners near (15.5, 15.5) .. (47.5, 47.5).
+zeros() { head -c "$1" /dev/zero; }
+ones() { head -c "$1" /dev/zero | tr '\0' '\377'; }
+{
+  printf 'P5\n64 64\n255\n'
+  zeros $((16 * 64))
+  for _ in $(seq 16 47); do zeros 16; ones 32; zeros 16; done
+  zeros $((16 * 64))
+} >"$tmp/square.pgm"
+"$fx9" corners "$tmp/square.pgm" --subpixel --threshold 1e-4 -o "$tmp/corners.txt" --overlay "$tmp/overlay.png" 2>"$tmp/err"
+check "corners exits 0" test $? -eq 0
+check "corners finds the square's four corners" test "$(grep -vc '^#' "$tmp/corners.txt")" -eq 4
+check "each corner is within 1.5 px of the square's" awk '!/^#/ {
+  ok = 0
+  for (cx = 15.5; cx <= 47.5; cx += 32) for (cy = 15.5; cy <= 47.5; cy += 32)
+    if (($1 - cx) ^ 2 + ($2 - cy) ^ 2 <= 2.25) ok = 1
+  if (!ok) bad = 1
+} END { exit bad }' "$tmp/corners.txt"
+check "corners writes the overlay" test -s "$tmp/overlay.png"
+check "corners reports the count" grep -q "fx9: 4 corners" "$tmp/err"
+"$fx9" corners "$tmp/square.pgm" --nms rect --radius 3 -o "$tmp/rect.txt" 2>/dev/null
+check "corners --nms rect runs" test -s "$tmp/rect.txt"
+"$fx9" corners "$tmp/missing.png" -o "$tmp/none.txt" 2>"$tmp/err"
+check "corners: a missing image exits 1" test $? -eq 1
+"$fx9" corners "$tmp/square.pgm" --nms diamond -o "$tmp/none.txt" 2>"$tmp/err"
+check "corners: a bad --nms is an error" grep -q "takes circle or rect" "$tmp/err"
+check "corners: nothing written on failure" test ! -e "$tmp/none.txt"
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0

@@ -137,6 +137,56 @@ TEST_P(Thesis, PrewittProductsAndHarrisCornerness) {
   EXPECT_EQ(fx9_test::compare_images(corners, response, 1e-7f, 0, "thesis_harris"), "");
 }
 
+// Non-maximal suppression (aLive_CornerSelection) in the thesis's square window and in the
+// circle it recommended, radius 2 and 3, against the same rule on the CPU: a corner is above
+// the threshold and no neighbour in the window beats it (ties go to the top-left), with the
+// sampler's clamped borders. The result is binary, so it must match exactly.
+TEST_P(Thesis, NonMaximalSuppressionInSquareAndCircularWindows) {
+  auto harris = load("harris.fx");
+  ASSERT_TRUE(harris);
+  rt::Image c(23, 19, 4);
+  uint32_t state = 12345;
+  for (uint32_t y = 0; y < c.height; ++y)
+    for (uint32_t x = 0; x < c.width; ++x) {
+      state = state * 1664525u + 1013904223u;
+      float v = float(state >> 8) / float(1 << 24) * 1e-4f;  // 0..1e-4, threshold 5e-6
+      for (uint32_t ch = 0; ch < 3; ++ch) c.at(x, y, ch) = v;
+      c.at(x, y, 3) = 1;
+    }
+  for (int radius : {2, 3})
+    for (bool circle : {true, false}) {
+      ASSERT_TRUE(harris->set_float(harris->parameter_by_name(rt::kNoHandle, "nmsRadius"),
+                                    float(radius)).ok);
+      ASSERT_TRUE(
+          harris->set_bool(harris->parameter_by_name(rt::kNoHandle, "nmsCircle"), circle).ok);
+      rt::Image got = apply(*harris, "aLive_CornerSelection", c);
+      rt::Image want(c.width, c.height, 4);
+      size_t corners = 0;
+      for (uint32_t y = 0; y < c.height; ++y)
+        for (uint32_t x = 0; x < c.width; ++x) {
+          float centre = c.at(x, y, 0);
+          bool corner = centre > 5e-6f;
+          for (int dy = -radius; dy <= radius; ++dy)
+            for (int dx = -radius; dx <= radius; ++dx) {
+              if ((dx == 0 && dy == 0) ||
+                  (circle && dx * dx + dy * dy > radius * (radius + 0.5)))
+                continue;
+              float n = clamped(c, int(x) + dx, int(y) + dy, 0);
+              bool beats = (dy < 0 || (dy == 0 && dx < 0)) ? n >= centre : n > centre;
+              corner = corner && !beats;
+            }
+          for (uint32_t ch = 0; ch < 3; ++ch) want.at(x, y, ch) = corner ? 1.0f : 0.0f;
+          want.at(x, y, 3) = 1;
+          corners += corner;
+        }
+      EXPECT_GT(corners, 3u);
+      EXPECT_EQ(fx9_test::compare_images(got, want, 0.0f, 0,
+                                         "thesis_nms_r" + std::to_string(radius) +
+                                             (circle ? "_circle" : "_square")),
+                "");
+    }
+}
+
 TEST_P(Thesis, DistortionCorrectionMatchesTheReverseMapping) {
   auto e = load("undistort.fx");
   ASSERT_TRUE(e);

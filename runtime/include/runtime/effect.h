@@ -112,6 +112,8 @@ class Effect : public Parameters {
   std::string init_impl(EffectPool* pool);
   std::optional<double> current_value(const std::string& name) const;
   Status link_pass(size_t index);
+  Status link_translated(size_t index, const std::string& where);
+  Status link_program(size_t index, const fx::PassProgram* source, const std::string& where);
   Status apply_pass_states();
   std::optional<uint32_t> state_dword(const fx::StateInfo& info,
                                       const fx::StateAssignment& s) const;

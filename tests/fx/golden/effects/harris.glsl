@@ -8,7 +8,9 @@ layout(binding = 0, std140) uniform fx9_VSGlobals
     vec2 texelSize;
     float harrisK;
     float cornerThreshold;
-} _75;
+    int nmsRadius;
+    uint nmsCircle;
+} _76;
 
 layout(location = 0) in vec4 a_POSITION0;
 layout(location = 1) in vec2 a_TEXCOORD0;
@@ -17,7 +19,7 @@ out vec4 v_TEXCOORD0;
 void main()
 {
     vec4 _104 = a_POSITION0;
-    vec2 _161 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec2 _161 = _104.xy + (vec2(_76.fx9_RenderTargetSize.z, _76.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
     vec4 _201 = _104;
     _201.x = _161.x;
     _201.y = _161.y;
@@ -35,7 +37,9 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec2 texelSize;
     float harrisK;
     float cornerThreshold;
-} _39;
+    int nmsRadius;
+    uint nmsCircle;
+} _40;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -47,9 +51,9 @@ void main()
     vec4 _186 = dFdy(v_TEXCOORD0);
     vec4 _215 = texture(clampSampler0, (v_TEXCOORD0 - (_186 * 0.0078125)).xy);
     float _232 = _215.x + _215.y;
-    float _238 = fma(-(_39.harrisK * _232), _232, fma(_215.x, _215.y, -(_215.z * _215.z)));
-    int _256 = int(_39.fx9_AlphaTest.x);
-    if (!((_256 == 0) || (((_256 - 1) & ((1.0 < _39.fx9_AlphaTest.y) ? 1 : ((1.0 == _39.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    float _238 = fma(-(_40.harrisK * _232), _232, fma(_215.x, _215.y, -(_215.z * _215.z)));
+    int _256 = int(_40.fx9_AlphaTest.x);
+    if (!((_256 == 0) || (((_256 - 1) & ((1.0 < _40.fx9_AlphaTest.y) ? 1 : ((1.0 == _40.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
@@ -66,7 +70,9 @@ layout(binding = 0, std140) uniform fx9_VSGlobals
     vec2 texelSize;
     float harrisK;
     float cornerThreshold;
-} _75;
+    int nmsRadius;
+    uint nmsCircle;
+} _76;
 
 layout(location = 0) in vec4 a_POSITION0;
 layout(location = 1) in vec2 a_TEXCOORD0;
@@ -75,7 +81,7 @@ out vec4 v_TEXCOORD0;
 void main()
 {
     vec4 _104 = a_POSITION0;
-    vec2 _161 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec2 _161 = _104.xy + (vec2(_76.fx9_RenderTargetSize.z, _76.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
     vec4 _201 = _104;
     _201.x = _161.x;
     _201.y = _161.y;
@@ -93,7 +99,9 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec2 texelSize;
     float harrisK;
     float cornerThreshold;
-} _39;
+    int nmsRadius;
+    uint nmsCircle;
+} _42;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -102,38 +110,38 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _239 = dFdy(v_TEXCOORD0);
-    vec2 _242 = (v_TEXCOORD0 - (_239 * 0.0078125)).xy;
-    vec4 _272 = texture(clampSampler0, _242);
-    float _273 = _272.x;
-    bool _395;
-    _395 = _273 > _39.cornerThreshold;
-    bool _398;
-    for (int _394 = -2; _394 <= 2; _395 = _398, _394++)
+    vec4 _250 = dFdy(v_TEXCOORD0);
+    vec2 _253 = (v_TEXCOORD0 - (_250 * 0.0078125)).xy;
+    vec4 _283 = texture(clampSampler0, _253);
+    float _284 = _283.x;
+    bool _420;
+    _420 = _284 > _42.cornerThreshold;
+    bool _423;
+    for (int _419 = -2; _419 <= 2; _420 = _423, _419++)
     {
-        _398 = _395;
-        bool _401;
-        for (int _396 = -2; _396 <= 2; _398 = _401, _396++)
+        _423 = _420;
+        bool _426;
+        for (int _421 = -2; _421 <= 2; _423 = _426, _421++)
         {
-            if (((_396 != 0) || (_394 != 0)) && (((_396 * _396) + (_394 * _394)) <= 5))
+            if (((_421 != 0) || (_419 != 0)) && (false || (float((_421 * _421) + (_419 * _419)) <= 5.0)))
             {
-                vec4 _312 = texture(clampSampler0, fma(vec2(float(_396), float(_394)), _39.texelSize, _242));
-                float _313 = _312.x;
-                _401 = _398 && (!(((_394 < 0) || ((_394 == 0) && (_396 < 0))) ? (_313 >= _273) : (_313 > _273)));
+                vec4 _332 = texture(clampSampler0, fma(vec2(float(_421), float(_419)), _42.texelSize, _253));
+                float _333 = _332.x;
+                _426 = _423 && (!(((_419 < 0) || ((_419 == 0) && (_421 < 0))) ? (_333 >= _284) : (_333 > _284)));
             }
             else
             {
-                _401 = _398;
+                _426 = _423;
             }
         }
     }
-    vec4 _344 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_395));
-    float _252 = _344.w;
-    int _357 = int(_39.fx9_AlphaTest.x);
-    if (!((_357 == 0) || (((_357 - 1) & ((_252 < _39.fx9_AlphaTest.y) ? 1 : ((_252 == _39.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _364 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_420));
+    float _263 = _364.w;
+    int _377 = int(_42.fx9_AlphaTest.x);
+    if (!((_377 == 0) || (((_377 - 1) & ((_263 < _42.fx9_AlphaTest.y) ? 1 : ((_263 == _42.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _344;
+    fx9_Color0 = _364;
 }
 

@@ -14,6 +14,8 @@ layout(binding = 0, std140) uniform fx9_VSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _79;
 
 layout(location = 0) in vec4 a_POSITION0;
@@ -47,6 +49,8 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _42;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
@@ -83,6 +87,8 @@ layout(binding = 0, std140) uniform fx9_VSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _79;
 
 layout(location = 0) in vec4 a_POSITION0;
@@ -116,6 +122,8 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _49;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
@@ -165,6 +173,8 @@ layout(binding = 0, std140) uniform fx9_VSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _113;
 
 layout(location = 0) in vec4 a_POSITION0;
@@ -203,6 +213,8 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _54;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
@@ -250,6 +262,8 @@ layout(binding = 0, std140) uniform fx9_VSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _113;
 
 layout(location = 0) in vec4 a_POSITION0;
@@ -288,6 +302,8 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _54;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
@@ -335,6 +351,8 @@ layout(binding = 0, std140) uniform fx9_VSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _79;
 
 layout(location = 0) in vec4 a_POSITION0;
@@ -368,6 +386,8 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _43;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
@@ -405,6 +425,8 @@ layout(binding = 0, std140) uniform fx9_VSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
+    int nmsRadius;
+    uint nmsCircle;
 } _79;
 
 layout(location = 0) in vec4 a_POSITION0;
@@ -438,7 +460,9 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_verTexelStride;
     float harrisK;
     float cornerThreshold;
-} _43;
+    int nmsRadius;
+    uint nmsCircle;
+} _45;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -447,38 +471,38 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _244 = dFdy(v_TEXCOORD0);
-    vec2 _247 = (v_TEXCOORD0 - (_244 * 0.0078125)).xy;
-    vec4 _277 = texture(clampSampler0, _247);
-    float _278 = _277.x;
-    bool _400;
-    _400 = _278 > _43.cornerThreshold;
-    bool _403;
-    for (int _399 = -2; _399 <= 2; _400 = _403, _399++)
+    vec4 _255 = dFdy(v_TEXCOORD0);
+    vec2 _258 = (v_TEXCOORD0 - (_255 * 0.0078125)).xy;
+    vec4 _288 = texture(clampSampler0, _258);
+    float _289 = _288.x;
+    bool _425;
+    _425 = _289 > _45.cornerThreshold;
+    bool _428;
+    for (int _424 = -2; _424 <= 2; _425 = _428, _424++)
     {
-        _403 = _400;
-        bool _406;
-        for (int _401 = -2; _401 <= 2; _403 = _406, _401++)
+        _428 = _425;
+        bool _431;
+        for (int _426 = -2; _426 <= 2; _428 = _431, _426++)
         {
-            if (((_401 != 0) || (_399 != 0)) && (((_401 * _401) + (_399 * _399)) <= 5))
+            if (((_426 != 0) || (_424 != 0)) && (false || (float((_426 * _426) + (_424 * _424)) <= 5.0)))
             {
-                vec4 _317 = texture(clampSampler0, fma(vec2(float(_401), float(_399)), _43.texelSize, _247));
-                float _318 = _317.x;
-                _406 = _403 && (!(((_399 < 0) || ((_399 == 0) && (_401 < 0))) ? (_318 >= _278) : (_318 > _278)));
+                vec4 _337 = texture(clampSampler0, fma(vec2(float(_426), float(_424)), _45.texelSize, _258));
+                float _338 = _337.x;
+                _431 = _428 && (!(((_424 < 0) || ((_424 == 0) && (_426 < 0))) ? (_338 >= _289) : (_338 > _289)));
             }
             else
             {
-                _406 = _403;
+                _431 = _428;
             }
         }
     }
-    vec4 _349 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_400));
-    float _257 = _349.w;
-    int _362 = int(_43.fx9_AlphaTest.x);
-    if (!((_362 == 0) || (((_362 - 1) & ((_257 < _43.fx9_AlphaTest.y) ? 1 : ((_257 == _43.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _369 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_425));
+    float _268 = _369.w;
+    int _382 = int(_45.fx9_AlphaTest.x);
+    if (!((_382 == 0) || (((_382 - 1) & ((_268 < _45.fx9_AlphaTest.y) ? 1 : ((_268 == _45.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = _349;
+    fx9_Color0 = _369;
 }
 

@@ -1,0 +1,248 @@
+// fx9 corners: the thesis's GPU Harris detector (effects/harris_pipeline.fx) on one image, with
+// the corner list and a picture of them.
+//   fx9 corners data/aloeL.jpg --size 450x375 -o corners.txt --overlay corners.png
+// grey -> Prewitt products -> Gaussian H -> Gaussian V -> cornerness -> non-maximal suppression
+// run on the GPU; the corners are read back with their response, optionally refined to
+// sub-pixel positions by a quadratic fit of the response, and drawn as circles over the image.
+#include <algorithm>
+#include <chrono>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "commands.h"
+#include "fx9/atomic_file.h"
+#include "runtime/chain.h"
+#include "runtime/effect.h"
+#include "runtime/image.h"
+
+namespace fx9_tools {
+
+namespace {
+
+struct CornersArgs {
+  std::string image;
+  std::string size;
+  std::string output;
+  std::string overlay;
+  std::string effects_dir = FX9_EFFECTS_DIR;
+  std::string nms = "circle";
+  std::string device = "osmesa";
+  float k = 0.04f;
+  float threshold = 5e-6f;
+  float radius = 2;
+  bool subpixel = false;
+  bool time = false;
+};
+
+struct Corner {
+  double x, y, response;
+};
+
+int fail(const std::string& message) {
+  std::cerr << "fx9: error: " << message << "\n";
+  return 1;
+}
+
+// The peak of the parabola through three samples at -1, 0, 1 (0 when they are flat).
+double parabola_peak(double left, double centre, double right) {
+  double curvature = left - 2 * centre + right;
+  if (curvature >= 0) return 0;  // not a maximum: keep the pixel
+  return std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
+}
+
+// A circle of radius r around (cx, cy) in `img` (RGB), and the centre pixel.
+void draw_circle(rt::Image& img, double cx, double cy, double r, const float rgb[3]) {
+  auto plot = [&](long x, long y) {
+    if (x < 0 || y < 0 || x >= long(img.width) || y >= long(img.height)) return;
+    for (uint32_t c = 0; c < 3; ++c) img.at(uint32_t(x), uint32_t(y), c) = rgb[c];
+  };
+  int steps = std::max(16, int(8 * r));
+  for (int i = 0; i < steps; ++i) {
+    double a = 2 * M_PI * i / steps;
+    plot(std::lround(cx + r * std::cos(a)), std::lround(cy + r * std::sin(a)));
+  }
+  plot(std::lround(cx), std::lround(cy));
+}
+
+int corners(const CornersArgs& a) {
+  rt::DeviceKind kind;
+  if (!rt::parse_device_kind(a.device, kind))
+    return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
+  if (a.nms != "circle" && a.nms != "rect")
+    return fail("--nms takes circle or rect, got '" + a.nms + "'");
+  if (!(a.radius >= 1 && a.radius <= 8)) return fail("--radius takes 1..8 pixels");
+  if (a.output.empty() && a.overlay.empty())
+    return fail("give -o corners.txt and/or --overlay picture.png");
+  rt::Image input;
+  std::string err = rt::read_image(a.image, input);
+  if (!err.empty()) return fail(err);
+  uint32_t width = input.width, height = input.height;
+  if (!a.size.empty()) {
+    unsigned w = 0, h = 0;
+    char x = 0;
+    std::istringstream ss(a.size);
+    if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || w == 0 || h == 0 || w > 16384 ||
+        h > 16384)
+      return fail("--size takes WxH with sides of 1..16384, got '" + a.size + "'");
+    width = w;
+    height = h;
+  }
+  std::string error;
+  auto device = rt::create_device(kind, error);
+  if (!device) return fail("cannot create the " + a.device + " device: " + error);
+  rt::Renderer renderer(*device);
+  fx::CompileOptions options;
+  options.preprocess.include_dirs = {a.effects_dir};
+  std::string diagnostics;
+  auto effect = rt::Effect::create_from_file(renderer, a.effects_dir + "/harris_pipeline.fx",
+                                             options, diagnostics);
+  std::cerr << diagnostics;
+  if (!effect) return 1;
+  auto param = [&](const char* n) { return effect->parameter_by_name(rt::kNoHandle, n); };
+  // The effects' sizes default to the thesis's 450x375: set them for this one.
+  const float texel[2] = {1.0f / float(width), 1.0f / float(height)};
+  const float size[2] = {float(width), float(height)};
+  rt::Status s = effect->set_float_array(param("texelSize"), texel, 2);
+  if (s) s = effect->set_float_array(param("imageSize"), size, 2);
+  if (s) s = effect->set_float(param("horConv_horTexelStride"), texel[0]);
+  if (s) s = effect->set_float(param("verConv_verTexelStride"), texel[1]);
+  if (s) s = effect->set_float(param("harrisK"), a.k);
+  if (s) s = effect->set_float(param("cornerThreshold"), a.threshold);
+  if (s) s = effect->set_float(param("nmsRadius"), a.radius);
+  if (s) s = effect->set_bool(param("nmsCircle"), a.nms == "circle");
+  if (!s) return fail("harris_pipeline.fx: " + s.message);
+  rt::Texture source(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, input.width,
+                     input.height);
+  err = source.upload(input.with_channels(4));
+  if (!err.empty()) return fail(a.image + ": " + err);
+  rt::Handle chain = param("inputImage");
+  const char* steps[] = {"aLive_GreyConversion",      "aLive_PrewittProducts",
+                         "aLive_HorizontalConvolution", "aLive_VerticalConvolution",
+                         "aLive_Cornerness",          "aLive_CornerSelection"};
+  rt::PingPong targets(*device, rt::Format::A32B32G32R32F, width, height);
+  rt::Image response, selected;
+  // One run of the six techniques; the cornerness and the selection are read back when asked.
+  auto run_pipeline = [&](bool read_back) -> std::string {
+    for (size_t i = 0; i < std::size(steps); ++i) {
+      rt::Handle t = effect->technique_by_name(steps[i]);
+      if (t == rt::kNoHandle) return "harris_pipeline.fx has no technique " + std::string(steps[i]);
+      if (i > 0) targets.swap();
+      rt::Status st = effect->set_texture(chain, i == 0 ? &source : &targets.read());
+      if (!st) return st.message;
+      std::string e = targets.bind(renderer);
+      if (!e.empty()) return e;
+      renderer.clear(rt::kClearTarget, 0, 1.0f, 0);
+      st = effect->set_technique(t);
+      uint32_t passes = 0;
+      if (st) st = effect->begin(&passes);
+      for (uint32_t p = 0; st && p < passes; ++p) {
+        st = effect->begin_pass(p);
+        if (st) st = effect->draw_quad();
+        if (st) st = effect->end_pass();
+      }
+      if (st) st = effect->end();
+      if (!st) return std::string(steps[i]) + ": " + st.message;
+      if (read_back && i + 2 == std::size(steps)) response = renderer.read_target(0);
+    }
+    if (read_back) selected = renderer.read_target(0);
+    return "";
+  };
+  err = run_pipeline(true);
+  if (!err.empty()) return fail(err);
+  if (a.time) {
+    // Warm (the first run compiled the shaders); then frames with the GPU finished after each.
+    constexpr int kFrames = 20;
+    effect->set_timing(true);
+    std::vector<double> frame_ms;
+    std::map<std::string, double> gpu_ms;
+    for (int f = 0; f < kFrames; ++f) {
+      auto t0 = std::chrono::steady_clock::now();
+      err = run_pipeline(false);
+      if (!err.empty()) return fail(err);
+      device->gl().Finish();
+      frame_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      for (const rt::PassTiming& t : effect->take_timings()) gpu_ms[t.technique] += t.milliseconds;
+    }
+    effect->set_timing(false);
+    std::sort(frame_ms.begin(), frame_ms.end());
+    double median = frame_ms[kFrames / 2];
+    std::cerr << "fx9: " << device->description() << "\n";
+    for (const char* step : steps)
+      std::cerr << "  " << step << ": " << gpu_ms[step] / kFrames << " ms (GPU timer query, mean)\n";
+    std::cerr << "  pipeline: " << median << " ms per frame, " << 1000.0 / median
+              << " fps (median wall clock of " << kFrames << " frames, GPU finished, " << width
+              << "x" << height << "; on llvmpipe the timer queries see flushes, the wall clock the "
+              << "work)\n";
+  }
+
+  // Corners in the input image's pixel coordinates (pixel centres at integers).
+  double sx = double(input.width) / width, sy = double(input.height) / height;
+  std::vector<Corner> found;
+  for (uint32_t y = 0; y < height; ++y)
+    for (uint32_t x = 0; x < width; ++x) {
+      if (selected.at(x, y, 0) < 0.5f) continue;
+      double c = response.at(x, y, 0), dx = 0, dy = 0;
+      if (a.subpixel && x > 0 && y > 0 && x + 1 < width && y + 1 < height) {
+        dx = parabola_peak(response.at(x - 1, y, 0), c, response.at(x + 1, y, 0));
+        dy = parabola_peak(response.at(x, y - 1, 0), c, response.at(x, y + 1, 0));
+      }
+      found.push_back({(x + 0.5 + dx) * sx - 0.5, (y + 0.5 + dy) * sy - 0.5, c});
+    }
+  std::sort(found.begin(), found.end(),
+            [](const Corner& l, const Corner& r) { return l.response > r.response; });
+  std::cerr << "fx9: " << found.size() << " corners in " << a.image << " (processed at "
+            << width << "x" << height << ", " << a.nms << " suppression radius " << a.radius
+            << ", k " << a.k << ", threshold " << a.threshold << ")";
+  std::cerr << "\n";
+
+  if (!a.output.empty()) {
+    std::ostringstream text;
+    text << "# fx9 corners: x y response, in pixels of " << a.image << " (" << input.width << "x"
+         << input.height << "), strongest first\n";
+    text.precision(9);
+    for (const Corner& c : found) text << c.x << " " << c.y << " " << c.response << "\n";
+    if (!fx9::write_file_atomically(a.output, text.str()))
+      return fail("cannot write " + a.output + ": " + std::strerror(errno));
+  }
+  if (!a.overlay.empty()) {
+    rt::Image pic = input.with_channels(3);
+    // The 50 strongest in yellow, the rest in red.
+    const float red[3] = {1, 0.1f, 0.1f}, yellow[3] = {1, 1, 0};
+    double r = std::max(3.0, 4.0 * std::max(sx, sy));
+    for (size_t i = 0; i < found.size(); ++i)
+      for (double ring : {r, r + 1})  // two pixels wide, to be seen on large images
+        draw_circle(pic, found[i].x, found[i].y, ring, i < 50 ? yellow : red);
+    err = rt::write_image(a.overlay, pic);
+    if (!err.empty()) return fail(err);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_corners(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<CornersArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "corners", "Harris corners of an image on the GPU (the thesis's pipeline): a list and a picture");
+  cmd->add_option("image", args->image, "input image (.png, .jpg, .pgm, .ppm, .pfm)")->required();
+  cmd->add_option("-o,--output", args->output, "corner list: x y response per line");
+  cmd->add_option("--overlay", args->overlay, "the image with the corners drawn (.png)");
+  cmd->add_option("--size", args->size, "process at WxH (default: the image's size)");
+  cmd->add_option("--k", args->k, "Harris k in det - k trace^2 (default 0.04)");
+  cmd->add_option("--threshold", args->threshold, "minimum response (default 5e-6)");
+  cmd->add_option("--radius", args->radius, "non-maximal suppression radius, 1..8 (default 2)");
+  cmd->add_option("--nms", args->nms, "suppression window: circle (default) or rect (the thesis)");
+  cmd->add_flag("--subpixel", args->subpixel, "refine positions by a quadratic fit of the response");
+  cmd->add_option("--effects", args->effects_dir, "folder holding harris_pipeline.fx");
+  cmd->add_option("--device", args->device, "osmesa (default) or egl");
+  cmd->add_flag("--time", args->time, "print per-technique GPU times and the frame rate");
+  cmd->callback([args, &exit_code] { exit_code = corners(*args); });
+}
+
+}  // namespace fx9_tools
