@@ -54,7 +54,8 @@ constexpr std::string_view kPuncts[] = {
 
 class Lexer {
  public:
-  Lexer(const SourceFile& f, uint32_t id, Diagnostics& d) : file_(f), id_(id), diags_(d) {}
+  Lexer(const SourceFile& f, uint32_t id, Diagnostics& d, bool defer)
+      : file_(f), id_(id), diags_(d), defer_(defer) {}
 
   std::vector<Token> run() {
     std::vector<Token> out;
@@ -135,7 +136,7 @@ class Lexer {
           }
           advance();
         }
-        if (!closed) diags_.error(t.loc, "unterminated string literal");
+        if (!closed) report(out, t.loc, "unterminated string literal", t.line_start);
         t.kind = TokenKind::StringLiteral;
       } else {
         std::string_view rest(s.data() + pos_, s.size() - pos_);
@@ -146,11 +147,13 @@ class Lexer {
             break;
           }
         if (match.empty()) {
-          diags_.error(t.loc, std::string("unexpected character '") +
-                                  (std::isprint(static_cast<unsigned char>(c))
-                                       ? std::string(1, c)
-                                       : "\\x" + hex(static_cast<unsigned char>(c))) +
-                                  "'");
+          report(out, t.loc,
+                 std::string("unexpected character '") +
+                     (std::isprint(static_cast<unsigned char>(c))
+                          ? std::string(1, c)
+                          : "\\x" + hex(static_cast<unsigned char>(c))) +
+                     "'",
+                 t.line_start);
           advance();
           continue;
         }
@@ -170,6 +173,20 @@ class Lexer {
   }
 
  private:
+  // A lexical error: reported now, or held back as an Invalid token for the preprocessor.
+  void report(std::vector<Token>& out, SourceLoc at, std::string message, bool line_start) {
+    if (!defer_) {
+      diags_.error(at, message);
+      return;
+    }
+    Token e;
+    e.kind = TokenKind::Invalid;
+    e.text = std::move(message);
+    e.loc = at;
+    e.line_start = line_start;
+    out.push_back(std::move(e));
+  }
+
   static std::string hex(unsigned v) {
     const char* d = "0123456789abcdef";
     return {d[v >> 4], d[v & 15]};
@@ -230,14 +247,16 @@ class Lexer {
   const SourceFile& file_;
   uint32_t id_;
   Diagnostics& diags_;
+  bool defer_ = false;  // lexical errors become Invalid tokens
   size_t pos_ = 0;
   uint32_t line_ = 1, col_ = 1;
 };
 
 }  // namespace
 
-std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& diags) {
-  return Lexer(file, file_id, diags).run();
+std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& diags,
+                       bool defer_errors) {
+  return Lexer(file, file_id, diags, defer_errors).run();
 }
 
 }  // namespace fx

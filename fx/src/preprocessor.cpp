@@ -146,7 +146,7 @@ class Preprocessor {
       return;
     }
     include_stack_.push_back(file.path);
-    std::vector<Token> toks = lex(file, file_id, diags_);
+    std::vector<Token> toks = lex(file, file_id, diags_, /*defer_errors=*/true);
     if (include_stack_.size() == 1) end_loc_ = toks.back().loc;  // "end of file" is the main file's
     std::vector<Cond> conds;
     std::vector<PPToken> pending;
@@ -156,13 +156,26 @@ class Preprocessor {
       if (toks[i].kind == TokenKind::Hash && toks[i].line_start) {
         size_t j = i + 1;
         while (toks[j].kind != TokenKind::End && !toks[j].line_start) ++j;
-        std::vector<Token> line(toks.begin() + i + 1, toks.begin() + j);
+        std::vector<Token> line;
+        for (size_t k = i + 1; k < j; ++k) {
+          // A directive's lexical errors count in active groups only, and not in the free
+          // text of #error and #warning ("#error don't build this").
+          if (toks[k].kind != TokenKind::Invalid) {
+            line.push_back(toks[k]);
+          } else if (active() && toks[i + 1].text != "error" && toks[i + 1].text != "warning") {
+            diags_.error(toks[k].loc, toks[k].text);
+          }
+        }
         flush(pending);
         directive(toks[i], line, conds, file_id);
         i = j;
         continue;
       }
-      if (active()) pending.push_back({toks[i], nullptr});
+      if (toks[i].kind == TokenKind::Invalid) {
+        if (active()) diags_.error(toks[i].loc, toks[i].text);  // skipped groups hold any text
+      } else if (active()) {
+        pending.push_back({toks[i], nullptr});
+      }
       ++i;
     }
     flush(pending);

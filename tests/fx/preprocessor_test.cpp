@@ -56,6 +56,21 @@ TEST(Preprocessor, ConditionalsWithDefinedAndArithmetic) {
   EXPECT_EQ(r->text, "yes yes2");
 }
 
+TEST(Preprocessor, SkippedGroupsMayHoldAnyText) {
+  // As in C: a skipped group is not HLSL (notes with apostrophes, half a string, a missing
+  // include); the same text in an active group is an error where it stands.
+  auto r = pp("#if 0\nit's a note: don't \"parse\n#include \"missing.fxh\"\n#endif\nkept\n"
+              "#error don't build with this\n");
+  EXPECT_EQ(r->text, "kept");
+  ASSERT_EQ(r->diags.list().size(), 1u) << r->diags.format(&r->sources);
+  EXPECT_EQ(r->diags.list()[0].message.rfind("#error don", 0), 0u) << r->diags.list()[0].message;
+  auto active = pp("#if 1\nit's\n#endif\n");
+  ASSERT_EQ(active->diags.list().size(), 1u);
+  EXPECT_EQ(active->diags.list()[0].message, "unexpected character '''");
+  EXPECT_EQ(active->diags.list()[0].loc.line, 2u);
+  EXPECT_EQ(active->diags.list()[0].loc.col, 3u);
+}
+
 TEST(Preprocessor, CommandLineDefines) {
   auto r = pp("#if QUALITY > 1\nhigh\n#else\nlow\n#endif PROFILE", {},
               {{"QUALITY", "2"}, {"PROFILE", "ps_3_0"}});

@@ -20,6 +20,7 @@ enum class TokenKind {
   Punct,          // operators and punctuation, spelling says which
   Hash,           // '#' at the start of a line (directives; consumed by the preprocessor)
   Pragma,         // a whole '#pragma ...' line, passed through to HLSL (spelling is the full line)
+  Invalid,        // a lexical error held back (lex with defer_errors): the spelling is the message
   End,
 };
 
@@ -37,8 +38,12 @@ struct Token {
 };
 
 // Splits one file into tokens. Comments vanish; malformed input (an unterminated string or
-// comment, a stray character) is reported and skipped, so lexing always finishes.
-std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& diags);
+// comment, a stray character) is reported and skipped, so lexing always finishes. With
+// `defer_errors`, a stray character or an unterminated string becomes an Invalid token instead,
+// so the preprocessor reports it only outside skipped #if blocks (which may hold any text, as
+// in C: "#if 0 / it's a note / #endif").
+std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& diags,
+                       bool defer_errors = false);
 
 // C's binary operators from the loosest to the tightest binding, one level per entry; shared
 // by the #if evaluator and the effect expression parser.
