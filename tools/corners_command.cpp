@@ -5,8 +5,8 @@
 // run on the GPU; the corners are read back with their response, optionally refined to
 // sub-pixel positions by a quadratic fit of the response, and drawn as circles over the image.
 #include <algorithm>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -121,9 +121,9 @@ int corners(const CornersArgs& a) {
   err = source.upload(input.with_channels(4));
   if (!err.empty()) return fail(a.image + ": " + err);
   rt::Handle chain = param("inputImage");
-  const char* steps[] = {"aLive_GreyConversion",      "aLive_PrewittProducts",
-                         "aLive_HorizontalConvolution", "aLive_VerticalConvolution",
-                         "aLive_Cornerness",          "aLive_CornerSelection"};
+  const char* steps[] = {
+      "aLive_GreyConversion",      "aLive_PrewittProducts", "aLive_HorizontalConvolution",
+      "aLive_VerticalConvolution", "aLive_Cornerness",      "aLive_CornerSelection"};
   rt::PingPong targets(*device, rt::Format::A32B32G32R32F, width, height);
   rt::Image response, selected;
   // One run of the six techniques; the cornerness and the selection are read back when asked.
@@ -174,7 +174,8 @@ int corners(const CornersArgs& a) {
     double median = frame_ms[kFrames / 2];
     std::cerr << "fx9: " << device->description() << "\n";
     for (const char* step : steps)
-      std::cerr << "  " << step << ": " << gpu_ms[step] / kFrames << " ms (GPU timer query, mean)\n";
+      std::cerr << "  " << step << ": " << gpu_ms[step] / kFrames
+                << " ms (GPU timer query, mean)\n";
     std::cerr << "  pipeline: " << median << " ms per frame, " << 1000.0 / median
               << " fps (median wall clock of " << kFrames << " frames, GPU finished, " << width
               << "x" << height << "; on llvmpipe the timer queries see flushes, the wall clock the "
@@ -196,9 +197,9 @@ int corners(const CornersArgs& a) {
     }
   std::sort(found.begin(), found.end(),
             [](const Corner& l, const Corner& r) { return l.response > r.response; });
-  std::cerr << "fx9: " << found.size() << " corners in " << a.image << " (processed at "
-            << width << "x" << height << ", " << a.nms << " suppression radius " << a.radius
-            << ", k " << a.k << ", threshold " << a.threshold << ")";
+  std::cerr << "fx9: " << found.size() << " corners in " << a.image << " (processed at " << width
+            << "x" << height << ", " << a.nms << " suppression radius " << a.radius << ", k " << a.k
+            << ", threshold " << a.threshold << ")";
   std::cerr << "\n";
 
   if (!a.output.empty()) {
@@ -229,7 +230,8 @@ int corners(const CornersArgs& a) {
 void register_corners(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CornersArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "corners", "Harris corners of an image on the GPU (the thesis's pipeline): a list and a picture");
+      "corners",
+      "Harris corners of an image on the GPU (the thesis's pipeline): a list and a picture");
   cmd->add_option("image", args->image, "input image (.png, .jpg, .pgm, .ppm, .pfm)")->required();
   cmd->add_option("-o,--output", args->output, "corner list: x y response per line");
   cmd->add_option("--overlay", args->overlay, "the image with the corners drawn (.png)");
@@ -238,7 +240,8 @@ void register_corners(CLI::App& app, int& exit_code) {
   cmd->add_option("--threshold", args->threshold, "minimum response (default 5e-6)");
   cmd->add_option("--radius", args->radius, "non-maximal suppression radius, 1..8 (default 2)");
   cmd->add_option("--nms", args->nms, "suppression window: circle (default) or rect (the thesis)");
-  cmd->add_flag("--subpixel", args->subpixel, "refine positions by a quadratic fit of the response");
+  cmd->add_flag("--subpixel", args->subpixel,
+                "refine positions by a quadratic fit of the response");
   cmd->add_option("--effects", args->effects_dir, "folder holding harris_pipeline.fx");
   cmd->add_option("--device", args->device, "osmesa (default) or egl");
   cmd->add_flag("--time", args->time, "print per-technique GPU times and the frame rate");

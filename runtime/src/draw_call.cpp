@@ -73,12 +73,10 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
       if (f.internal && f.name == name && f.offset + 16 <= block.size())
         std::memcpy(&block[f.offset], v.data(), 16);
   };
-  patch(vs.stage->reflection, *vs.block, "fx9_RenderTargetSize",
-        {W, H, 1.0f / W, 1.0f / H});
+  patch(vs.stage->reflection, *vs.block, "fx9_RenderTargetSize", {W, H, 1.0f / W, 1.0f / H});
   // D3D10 texture objects' GetDimensions and Load read the bound texture's size.
   for (int stage = 0; stage < 2; ++stage) {
-    const fx::StageReflection& r =
-        stage == 0 ? vs.stage->reflection : ps.stage->reflection;
+    const fx::StageReflection& r = stage == 0 ? vs.stage->reflection : ps.stage->reflection;
     std::vector<uint8_t>& block = stage == 0 ? *vs.block : *ps.block;
     for (const fx::UniformField& f : r.globals.fields) {
       if (!f.internal || f.name.rfind(fx::kTextureSizePrefix, 0) != 0) continue;

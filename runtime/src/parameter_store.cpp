@@ -55,7 +55,7 @@ AnnotationValue annotation_value(const fx::Effect& fx, const fx::Annotation& a) 
 }
 
 Handle ParameterStore::add(const std::string& name, const fx::Type& type,
-                         const std::vector<uint32_t>& dims, Handle parent, uint32_t offset) {
+                           const std::vector<uint32_t>& dims, Handle parent, uint32_t offset) {
   Handle h = Handle(params.size());
   params.emplace_back();
   {
@@ -69,8 +69,7 @@ Handle ParameterStore::add(const std::string& name, const fx::Type& type,
     if (dims.empty()) p.elements = 0;
   }
   uint32_t elem_size = 0;
-  const fx::Struct* st =
-      type.base == fx::BaseType::Struct ? fx_->find_struct(type.name) : nullptr;
+  const fx::Struct* st = type.base == fx::BaseType::Struct ? fx_->find_struct(type.name) : nullptr;
   if (type.is_numeric()) elem_size = type.rows * type.cols;
   uint32_t elements = params[size_t(h)].elements;
   std::vector<Handle> children;
@@ -87,8 +86,7 @@ Handle ParameterStore::add(const std::string& name, const fx::Type& type,
       one = elem_size;
     elem_size = one;
     for (uint32_t i = 0; i < elements; ++i)
-      children.push_back(
-          add(name + "[" + std::to_string(i) + "]", type, {}, h, offset + i * one));
+      children.push_back(add(name + "[" + std::to_string(i) + "]", type, {}, h, offset + i * one));
   } else if (st) {
     uint32_t at = offset;
     for (const fx::StructMember& m : st->members) {

@@ -101,8 +101,7 @@ class ParameterStore {
   // Device registers set after `since` (a renderer stamp) written over the parameters declared
   // with register(cN), (iN) or (bN).
   void overlay_device_constants(const fx::StageReflection& r, std::vector<uint8_t>& block,
-                                const ShaderConstants& dc, ShaderStage stage,
-                                uint64_t since) const;
+                                const ShaderConstants& dc, ShaderStage stage, uint64_t since) const;
 
   // Effect pools: join links the shared parameters to the pool's entries (the pool's value
   // wins when it has one); push after a write, pull before a read.

@@ -12,20 +12,28 @@ namespace rt {
 Parameters::Parameters() : store_(std::make_unique<ParameterStore>()) {}
 Parameters::~Parameters() = default;
 
-void Parameters::build_parameters(const fx::Effect& effect) { store_->build(effect); }
+void Parameters::build_parameters(const fx::Effect& effect) {
+  store_->build(effect);
+}
 
 ParameterStore& Parameters::store() const {
   store_->pull();
   return *store_;
 }
 
-std::string Parameters::join_pool(EffectPool& pool) { return store_->join(*pool.impl); }
+std::string Parameters::join_pool(EffectPool& pool) {
+  return store_->join(*pool.impl);
+}
 
 EffectPool::EffectPool() : impl(std::make_unique<Impl>()) {}
 EffectPool::~EffectPool() = default;
-size_t EffectPool::shared_count() const { return impl->entries.size(); }
+size_t EffectPool::shared_count() const {
+  return impl->entries.size();
+}
 
-size_t Parameters::parameter_count() const { return store().top_level.size(); }
+size_t Parameters::parameter_count() const {
+  return store().top_level.size();
+}
 
 Status Parameters::put(Handle h, const std::vector<double>& v) {
   Status s = check_param(h, true);
@@ -45,7 +53,8 @@ Status Parameters::check_param(Handle p, bool numeric) const {
 }
 
 Handle Parameters::parameter(Handle parent, uint32_t index) const {
-  if (parent == kNoHandle) return index < store().top_level.size() ? store().top_level[index] : kNoHandle;
+  if (parent == kNoHandle)
+    return index < store().top_level.size() ? store().top_level[index] : kNoHandle;
   if (!check_param(parent, false)) return kNoHandle;
   const auto& c = store().params[size_t(parent)].children;
   const auto& par = store().params[size_t(parent)];
@@ -76,7 +85,8 @@ Handle Parameters::parameter_by_semantic(Handle parent, const std::string& seman
   return kNoHandle;
 }
 
-Handle Parameters::parameter_by_annotation(const std::string& name, const std::string& value) const {
+Handle Parameters::parameter_by_annotation(const std::string& name,
+                                           const std::string& value) const {
   for (Handle h : store().top_level)
     if (auto a = annotation(h, name))
       if (a->string == value) return h;
@@ -112,7 +122,7 @@ std::optional<ParameterDesc> Parameters::describe(Handle h) const {
 }
 
 std::optional<AnnotationValue> Parameters::annotation(Handle object,
-                                                     const std::string& name) const {
+                                                      const std::string& name) const {
   if (!check_param(object, false) || !store().params[size_t(object)].annotations)
     return std::nullopt;
   for (const fx::Annotation& a : *store().params[size_t(object)].annotations)

@@ -92,17 +92,18 @@ void SamplerBinder::bind(const fx::Effect& fx, const ParameterStore& params, Ren
         std::array<float, 4> border =
             sv.v[SAMP_BORDERCOLOR] == 0xfffffffeu ? sv.border : DecodeColor(sv.v[SAMP_BORDERCOLOR]);
         g_.SamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border.data());
-        g_.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GLint(DecodeMagFilter(sv.v[SAMP_MAGFILTER])));
+        g_.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER,
+                             GLint(DecodeMagFilter(sv.v[SAMP_MAGFILTER])));
         g_.SamplerParameteri(s, GL_TEXTURE_MIN_FILTER,
-                            GLint(DecodeMinFilter(sv.v[SAMP_MINFILTER], sv.v[SAMP_MIPFILTER])));
+                             GLint(DecodeMinFilter(sv.v[SAMP_MINFILTER], sv.v[SAMP_MIPFILTER])));
         g_.SamplerParameterf(s, GL_TEXTURE_LOD_BIAS, bits_float(sv.v[SAMP_MIPMAPLODBIAS]));
         // MaxMipLevel is the largest (most detailed) level used: a minimum LOD.
         g_.SamplerParameterf(s, GL_TEXTURE_MIN_LOD, float(sv.v[SAMP_MAXMIPLEVEL]));
         bool aniso = sv.v[SAMP_MINFILTER] == 3;
         g_.SamplerParameterf(s, kTextureMaxAnisotropy,
-                            aniso ? float(std::max(1u, sv.v[SAMP_MAXANISOTROPY])) : 1.0f);
+                             aniso ? float(std::max(1u, sv.v[SAMP_MAXANISOTROPY])) : 1.0f);
         g_.SamplerParameteri(s, kTextureSrgbDecode,
-                            GLint(sv.v[SAMP_SRGBTEXTURE] ? kDecode : kSkipDecode));
+                             GLint(sv.v[SAMP_SRGBTEXTURE] ? kDecode : kSkipDecode));
       }
       g_.ActiveTexture(GL_TEXTURE0 + b.unit);
       GLenum target = b.glsl_type == "samplerCube" ? GL_TEXTURE_CUBE_MAP

@@ -75,7 +75,8 @@ std::unique_ptr<Shader> Shader::create(Renderer& renderer, const Source& vertex,
   // A missing stage is the generated one of the other file's compile.
   for (int i = 0; i < 2; ++i) {
     StageState& st = sh->impl_->stages[i];
-    const fx::CompiledEffect& from = st.compiled ? *st.compiled : *sh->impl_->stages[1 - i].compiled;
+    const fx::CompiledEffect& from =
+        st.compiled ? *st.compiled : *sh->impl_->stages[1 - i].compiled;
     const fx::PassProgram& pass = *from.techniques.at(0).passes.at(0);
     st.program = i == 0 ? &pass.vertex : &pass.pixel;
     if (i == 0) sh->impl_->generated_vertex = pass.generated_vertex;
@@ -123,9 +124,8 @@ Status Shader::draw_vertices(const QuadVertex* vertices, size_t count, bool stri
     StageState& st = impl_->stages[i];
     st.constants->data().fill_block(st.program->reflection, st.block);
     const fx::CompiledEffect& from = compiled(i == 0 ? ShaderStage::Vertex : ShaderStage::Pixel);
-    binding[i] = {st.program,          from.effect.get(), &st.constants->data(),
-                  st.samplers.get(),   nullptr,           &st.block,
-                  st.constants->stamp};
+    binding[i] = {st.program, from.effect.get(), &st.constants->data(), st.samplers.get(),
+                  nullptr,    &st.block,         st.constants->stamp};
   }
   std::string err = draw_with(renderer_, impl_->program, impl_->ubo, binding[0], binding[1],
                               impl_->generated_vertex, vertices, count, strip);

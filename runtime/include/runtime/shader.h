@@ -5,8 +5,8 @@
 // renderer for register(cN)/(iN)/(bN) constants, Renderer::set_texture(stage) for
 // `sampler s : register(sN)`. Render states are the renderer's.
 //
-//   auto sh = rt::Shader::create(renderer, {"blur.vsh", "vs_2_0"}, {"blur.psh", "ps_2_0"}, {}, errors);
-//   rt::Parameters& ps = sh->constants(rt::ShaderStage::Pixel);
+//   auto sh = rt::Shader::create(renderer, {"blur.vsh", "vs_2_0"}, {"blur.psh", "ps_2_0"}, {},
+//   errors); rt::Parameters& ps = sh->constants(rt::ShaderStage::Pixel);
 //   ps.set_float(ps.parameter_by_name(rt::kNoHandle, "radius"), 2.0f);
 //   renderer.set_texture(0, &image);
 //   sh->draw_quad();
