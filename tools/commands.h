@@ -1,6 +1,7 @@
 // The fx9 command line, one file per subcommand.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ void add_standalone_args(CLI::App& cmd, EffectArgs& args);
 std::vector<std::string> translate_fxc_arguments(int argc, char** argv);
 
 void add_effect_args(CLI::App& cmd, EffectArgs& args);
+
+// --size WxH: sides of 1..kMaxSide; false (and `error` says why) otherwise.
+constexpr unsigned kMaxSide = 16384;
+bool parse_size(const std::string& text, uint32_t& width, uint32_t& height, std::string& error);
 
 // Each returns the process exit code: 0 success, 1 the effect has errors, 2 bad usage or I/O.
 void register_translate(CLI::App& app, int& exit_code);

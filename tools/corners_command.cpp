@@ -83,14 +83,8 @@ int corners(const CornersArgs& a) {
   if (!err.empty()) return fail(err);
   uint32_t width = input.width, height = input.height;
   if (!a.size.empty()) {
-    unsigned w = 0, h = 0;
-    char x = 0;
-    std::istringstream ss(a.size);
-    if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || w == 0 || h == 0 || w > 16384 ||
-        h > 16384)
-      return fail("--size takes WxH with sides of 1..16384, got '" + a.size + "'");
-    width = w;
-    height = h;
+    std::string why;
+    if (!parse_size(a.size, width, height, why)) return fail(why);
   }
   std::string error;
   auto device = rt::create_device(kind, error);

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "commands.h"
 
@@ -13,6 +14,20 @@ void add_effect_args(CLI::App& cmd, EffectArgs& args) {
   cmd.add_option("-t,--technique", args.technique, "only this technique");
   cmd.add_option("-p,--pass", args.pass, "only this pass (with or without -t)");
   add_standalone_args(cmd, args);
+}
+
+bool parse_size(const std::string& text, uint32_t& width, uint32_t& height, std::string& error) {
+  unsigned w = 0, h = 0;
+  char x = 0;
+  std::istringstream ss(text);
+  if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || w == 0 || h == 0 || w > kMaxSide ||
+      h > kMaxSide || !ss.eof()) {
+    error = "--size takes WxH with sides of 1.." + std::to_string(kMaxSide) + ", got '" + text + "'";
+    return false;
+  }
+  width = w;
+  height = h;
+  return true;
 }
 
 void add_standalone_args(CLI::App& cmd, EffectArgs& args) {

@@ -89,14 +89,8 @@ int run(const RunArgs& a) {
   }
   uint32_t width = 0, height = 0;
   if (!a.size.empty()) {
-    unsigned w = 0, h = 0;
-    char x = 0;
-    std::istringstream ss(a.size);
-    if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || w == 0 || h == 0 || w > 16384 ||
-        h > 16384)
-      return fail("--size takes WxH, got '" + a.size + "'");
-    width = w;
-    height = h;
+    std::string why;
+    if (!parse_size(a.size, width, height, why)) return fail(why);
   } else if (!images.empty()) {
     width = images[0].second.width;
     height = images[0].second.height;

@@ -186,6 +186,8 @@ check "corners --nms rect runs" test -s "$tmp/rect.txt"
 check "corners: a missing image exits 1" test $? -eq 1
 "$fx9" corners "$tmp/square.pgm" --nms diamond -o "$tmp/none.txt" 2>"$tmp/err"
 check "corners: a bad --nms is an error" grep -q "takes circle or rect" "$tmp/err"
+"$fx9" corners "$tmp/square.pgm" --size 99999x64 -o "$tmp/none.txt" 2>"$tmp/err"
+check "corners: an oversized --size says the limit" grep -q "sides of 1..16384" "$tmp/err"
 check "corners: nothing written on failure" test ! -e "$tmp/none.txt"
 
 echo "$passed passed, $failed failed"
