@@ -1,6 +1,7 @@
 #include "d3d10_objects.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "fx/states.h"
@@ -42,6 +43,239 @@ StateAssignment state(const std::string& name, std::unique_ptr<Expr> value, Sour
   s.loc = s.value_loc = loc;
   return s;
 }
+
+// A D3D10 object parameter (Texture2D t, SamplerState s): D3D9 samplers pass through glslang.
+bool is_object_param(const Param& p) {
+  if (p.type.base == BaseType::Texture) return true;
+  return p.type.base == BaseType::Sampler && (iequals(p.type.name, "SamplerState") ||
+                                              iequals(p.type.name, "SamplerComparisonState"));
+}
+
+bool has_object_params(const Function& f) {
+  return f.is_definition && std::any_of(f.params.begin(), f.params.end(), is_object_param);
+}
+
+// A global texture or sampler object an argument names, or "".
+std::string global_object(const Effect& fx, const std::string& name) {
+  const Variable* v = fx.find_variable(name);
+  if (!v || !v->array_dims.empty()) return "";
+  return v->type.base == BaseType::Texture || v->type.base == BaseType::Sampler ? v->name : "";
+}
+
+// Top-level comma-separated token spans between the '(' at `open` and its ')'.
+std::vector<std::pair<uint32_t, uint32_t>> argument_spans(const std::vector<Token>& t,
+                                                          uint32_t open, uint32_t& close) {
+  std::vector<std::pair<uint32_t, uint32_t>> spans;
+  int depth = 0;
+  uint32_t start = open + 1;
+  for (uint32_t j = open; j < t.size() && t[j].kind != TokenKind::End; ++j) {
+    if (t[j].is("(") || t[j].is("[") || t[j].is("{")) ++depth;
+    if (t[j].is(")") || t[j].is("]") || t[j].is("}")) {
+      if (--depth == 0) {
+        if (j > start) spans.push_back({start, j});
+        close = j;
+        return spans;
+      }
+    }
+    if (depth == 1 && t[j].is(",")) {
+      spans.push_back({start, j});
+      start = j + 1;
+    }
+  }
+  close = uint32_t(t.size());
+  return {};
+}
+
+// The tokens of an argument (or parameter) list to drop so that the `dropped` entries go and the
+// rest keep one comma between each: the comma after a kept entry stays unless it is the last
+// kept one. Indices are into the list's tokens; the parentheses stay.
+std::set<uint32_t> dropped_tokens(const std::vector<std::pair<uint32_t, uint32_t>>& spans,
+                                  const std::vector<bool>& dropped, uint32_t close) {
+  std::set<uint32_t> out;
+  size_t last_kept = spans.size();
+  for (size_t k = 0; k < spans.size(); ++k)
+    if (!dropped[k]) last_kept = k;
+  for (size_t k = 0; k < spans.size(); ++k) {
+    if (dropped[k])
+      for (uint32_t j = spans[k].first; j < spans[k].second; ++j) out.insert(j);
+    uint32_t comma = spans[k].second;  // the ',' after entry k, or the ')'
+    if (comma < close && (dropped[k] || k == last_kept || last_kept == spans.size()))
+      out.insert(comma);
+  }
+  return out;
+}
+
+// Functions that take D3D10 objects (`float4 f(Texture2D t, SamplerState s, float2 uv)`, or an
+// entry point's `uniform Texture2D t` bound by its compile arguments) are specialised for the
+// global objects each call passes: a clone without those parameters, the objects named in its
+// body, so the lowering below sees global texture-object calls as everywhere else. Calls inside
+// a function that is itself specialised are resolved on the next round.
+class ObjectSpecialiser {
+ public:
+  explicit ObjectSpecialiser(Effect& fx) : fx_(fx) {}
+
+  void run() {
+    for (int round = 0; round < 8; ++round) {
+      bool changed = false;
+      for (size_t g = 0; g < fx_.functions.size(); ++g) changed |= calls_in(g);
+      for (Technique& t : fx_.techniques)
+        for (Pass& p : t.passes)
+          for (StateAssignment& s : p.states)
+            if (s.value) changed |= compiles_in(*s.value);
+      for (Variable& v : fx_.variables)
+        if (v.initializer) changed |= compiles_in(*v.initializer);
+      if (!changed) return;
+    }
+  }
+
+ private:
+  // The overload of `name` that a call with `args` arguments reaches and that takes objects.
+  const Function* callee(const std::string& name, size_t args, bool uniform_only) {
+    for (const Function* f : fx_.find_functions(name)) {
+      if (!has_object_params(*f)) continue;
+      size_t n = 0;
+      for (const Param& p : f->params) n += !uniform_only || p.is_uniform();
+      if (n == args) return f;
+    }
+    return nullptr;
+  }
+
+  bool calls_in(size_t g) {
+    if (!fx_.functions[g].is_definition) return false;
+    bool changed = false;
+    auto& t = fx_.tokens;
+    for (uint32_t i = fx_.functions[g].tokens.begin; i + 1 < fx_.functions[g].tokens.end; ++i) {
+      if (!t[i].is_ident() || !t[i + 1].is("(") || (i > 0 && t[i - 1].is("."))) continue;
+      if (i == name_token(fx_.functions[g])) continue;  // the function's own declaration
+      uint32_t close = 0;
+      auto spans = argument_spans(t, i + 1, close);
+      const Function* f = callee(t[i].text, spans.size(), false);
+      if (!f) continue;
+      std::vector<std::string> objects(f->params.size());
+      bool all_global = true;
+      for (size_t k = 0; k < f->params.size(); ++k) {
+        if (!is_object_param(f->params[k])) continue;
+        auto [b, e] = spans[k];
+        objects[k] = e == b + 1 ? global_object(fx_, t[b].text) : "";
+        all_global = all_global && !objects[k].empty();
+      }
+      if (!all_global) continue;
+      std::string clone = clone_for(*f, objects);
+      t[i].text = clone;
+      // Drop the object arguments: blank tokens spell as nothing.
+      std::vector<bool> dropped(spans.size());
+      for (size_t k = 0; k < spans.size(); ++k) dropped[k] = !objects[k].empty();
+      for (uint32_t j : dropped_tokens(spans, dropped, close)) blank(t[j]);
+      changed = true;
+    }
+    if (changed) {
+      // What the body reaches now: the clones, no longer the functions they replace.
+      Function& fn = fx_.functions[g];
+      std::set<std::string> seen;
+      fn.referenced.clear();
+      for (uint32_t i = fn.tokens.begin; i < fn.tokens.end; ++i)
+        if (t[i].is_ident() && seen.insert(t[i].text).second) fn.referenced.push_back(t[i].text);
+    }
+    return changed;
+  }
+
+  bool compiles_in(Expr& e) {
+    bool changed = false;
+    if (e.kind == Expr::Kind::Compile) {
+      if (const Function* f = callee(e.name, e.children.size(), true)) {
+        std::vector<std::string> objects(f->params.size());
+        std::vector<size_t> drop;
+        bool all_global = true;
+        size_t u = 0;
+        for (size_t k = 0; k < f->params.size(); ++k) {
+          if (!f->params[k].is_uniform()) continue;
+          if (is_object_param(f->params[k])) {
+            const Expr& a = *e.children[u];
+            objects[k] = a.kind == Expr::Kind::Name ? global_object(fx_, a.text) : "";
+            all_global = all_global && !objects[k].empty();
+            drop.push_back(u);
+          }
+          ++u;
+        }
+        if (all_global) {
+          e.name = clone_for(*f, objects);
+          for (auto it = drop.rbegin(); it != drop.rend(); ++it)
+            e.children.erase(e.children.begin() + long(*it));
+          changed = true;
+        }
+      }
+    }
+    for (auto& c : e.children)
+      if (c) changed |= compiles_in(*c);
+    return changed;
+  }
+
+  // The token naming the function in its definition.
+  uint32_t name_token(const Function& f) const {
+    for (uint32_t i = f.tokens.begin; i + 1 < f.tokens.end; ++i)
+      if (fx_.tokens[i].is_ident() && fx_.tokens[i].text == f.name && fx_.tokens[i + 1].is("("))
+        return i;
+    return f.tokens.begin;
+  }
+
+  static void blank(Token& t) {
+    t.kind = TokenKind::Punct;
+    t.text.clear();
+  }
+
+  std::string clone_for(const Function& f, const std::vector<std::string>& objects) {
+    std::string name = f.name + "_fx9";
+    for (const std::string& o : objects)
+      if (!o.empty()) name += "_" + o;
+    for (const Function& existing : fx_.functions)
+      if (existing.name == name) return name;
+    // Copy what is needed before fx_.functions grows.
+    Function c;
+    c.name = name;
+    c.return_type = f.return_type;
+    c.return_type_tokens = f.return_type_tokens;
+    c.return_semantic = f.return_semantic;
+    c.loc = f.loc;
+    std::map<std::string, std::string> rename;
+    for (size_t k = 0; k < f.params.size(); ++k) {
+      if (objects[k].empty())
+        c.params.push_back(f.params[k]);
+      else
+        rename[f.params[k].name] = objects[k];
+    }
+    uint32_t at_name = name_token(f);
+    uint32_t close = 0;
+    auto spans = argument_spans(fx_.tokens, at_name + 1, close);
+    std::vector<bool> dropped(spans.size());
+    for (size_t k = 0; k < spans.size() && k < objects.size(); ++k) dropped[k] = !objects[k].empty();
+    std::set<uint32_t> drop = dropped_tokens(spans, dropped, close);
+    std::vector<Token> body;
+    for (uint32_t i = f.tokens.begin; i < f.tokens.end; ++i) {
+      if (drop.count(i)) continue;
+      Token tok = fx_.tokens[i];
+      if (i == at_name) tok.text = name;
+      if (i > close && tok.is_ident() && rename.count(tok.text) && !fx_.tokens[i - 1].is("."))
+        tok.text = rename[tok.text];
+      body.push_back(std::move(tok));
+    }
+    uint32_t begin = uint32_t(fx_.tokens.size() - 1);  // before the End token
+    fx_.tokens.insert(fx_.tokens.end() - 1, body.begin(), body.end());
+    c.tokens = {begin, begin + uint32_t(body.size())};
+    std::set<std::string> seen;
+    for (const Token& tok : body)
+      if (tok.is_ident() && seen.insert(tok.text).second) c.referenced.push_back(tok.text);
+    size_t original = size_t(&f - fx_.functions.data());
+    fx_.functions.push_back(std::move(c));
+    uint32_t index = uint32_t(fx_.functions.size() - 1);
+    auto it = std::find_if(fx_.items.begin(), fx_.items.end(), [&](const Item& item) {
+      return item.kind == Item::Kind::Function && item.index == original;
+    });
+    fx_.items.insert(it == fx_.items.end() ? it : it + 1, {Item::Kind::Function, index});
+    return name;
+  }
+
+  Effect& fx_;
+};
 
 }  // namespace
 
@@ -107,6 +341,7 @@ ObjectCallRewrite rewrite_object_call(const Effect& fx, const ObjectCall& c) {
 }
 
 void lower_d3d10_objects(Effect& fx) {
+  ObjectSpecialiser(fx).run();
   std::set<std::string> added;
   std::vector<Variable> samplers;
   for (const Function& f : fx.functions) {

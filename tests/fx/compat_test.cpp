@@ -244,6 +244,19 @@ TEST(Compat, D3D10StateObjectsBecomeD3D9States) {
   EXPECT_TRUE(r->effect->find_variable("gBlendState") == nullptr);  // not a uniform
 }
 
+TEST(Compat, FunctionsTakingD3D10ObjectsAreSpecialisedPerObject) {
+  auto r = compile(compat("d3d10_object_parameters.fx"));
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  const fx::PassProgram& p = pass(*r, 0);
+  EXPECT_EQ(p.pixel.function, "PS_fx9_DiffuseMap_LinearWrap");
+  const std::string& hlsl = p.pixel.hlsl;
+  // One clone per (texture, sampler) pair a call passes, nested calls included.
+  EXPECT_TRUE(has(hlsl, "SampleTinted_fx9_DetailMap_LinearWrap( float2 uv, float4 tint)")) << hlsl;
+  EXPECT_TRUE(has(hlsl, "tex2D(fx9_DiffuseMap_PointClamp, uv)")) << hlsl;
+  // The originals, with their object parameters, are no longer reached.
+  EXPECT_FALSE(has(hlsl, "Texture2D")) << hlsl;
+}
+
 TEST(Compat, ShaderArgumentsFromGlobalsAndRegisterStates) {
   auto r = compile(compat("fxcomposer1_shader_args.fx"));
   ASSERT_TRUE(r->ok()) << r->format_diagnostics();

@@ -48,14 +48,22 @@ technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile
 SamplerState s { Filter = MIN_MAG_MIP_LINEAR; AddressU = Clamp; AddressV = Clamp; };
 float4 PS(float2 uv : TEXCOORD0) : SV_Target { return t.Sample(s, uv * 1.3 - 0.1); }
 technique T { pass P { VertexShader = compile vs_4_0_level_9_3 VS(); PixelShader = compile ps_4_0_level_9_3 PS(); } })");
-  ASSERT_TRUE(d3d9 && d3d10);
-  for (rt::Effect* e : {d3d9.get(), d3d10.get()})
+  // The objects passed to a helper function and, as uniform compile arguments, to the entry.
+  auto params = effect(std::string(kQuadVS) + R"(Texture2D t;
+SamplerState s { Filter = MIN_MAG_MIP_LINEAR; AddressU = Clamp; AddressV = Clamp; };
+float4 fetch(Texture2D tex, float2 uv, SamplerState smp) { return tex.Sample(smp, uv); }
+float4 PS(float2 uv : TEXCOORD0, uniform Texture2D map, uniform SamplerState how) : SV_Target {
+  return fetch(map, uv * 1.3 - 0.1, how);
+}
+technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(t, s); } })");
+  ASSERT_TRUE(d3d9 && d3d10 && params);
+  for (rt::Effect* e : {d3d9.get(), d3d10.get(), params.get()})
     ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "t"), &tex).ok);
-  rt::Image a = render(*d3d9, 12, 12), b = render(*d3d10, 12, 12);
+  rt::Image a = render(*d3d9, 12, 12), b = render(*d3d10, 12, 12), c = render(*params, 12, 12);
   // Same GL sampling path, so bit-identical.
-  EXPECT_EQ(fx9_test::compare_images(b, a, 0.0f, 0.0f,
-                                     "compat_texture2d_sample_" + fx9_test::device_name({GetParam(), 0})),
-            "");
+  const std::string device = fx9_test::device_name({GetParam(), 0});
+  EXPECT_EQ(fx9_test::compare_images(b, a, 0.0f, 0.0f, "compat_texture2d_sample_" + device), "");
+  EXPECT_EQ(fx9_test::compare_images(c, a, 0.0f, 0.0f, "compat_texture2d_params_" + device), "");
 }
 
 TEST_P(Compat, LoadReadsTexelsAndGetDimensionsTheBoundSize) {

@@ -11,8 +11,10 @@ namespace {
 
 class ShaderTest : public fx9_test::RenderTest {
  protected:
+  // ctest runs the OSMesa and EGL instances as separate processes at once: a file per instance.
   std::string write(const std::string& name, const std::string& text) {
-    std::string path = ::testing::TempDir() + "fx9_shader_test_" + name;
+    std::string path = ::testing::TempDir() + "fx9_shader_test_" +
+                       fx9_test::device_name({GetParam(), 0}) + "_" + name;
     std::ofstream(path) << text;
     return path;
   }
