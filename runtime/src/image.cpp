@@ -1,6 +1,7 @@
 #include "runtime/image.h"
 
 #include <jpeglib.h>
+#include <jerror.h>
 #include <png.h>
 #include <unistd.h>
 
@@ -128,6 +129,12 @@ std::string read_jpeg(const std::string& path, Image& img) {
     JpegError* e = reinterpret_cast<JpegError*>(c->err);
     (*c->err->format_message)(c, e->message);
     std::longjmp(e->jump, 1);
+  };
+  // libjpeg only warns about a file that ends early and fills the rest with grey: that is an
+  // error here (a truncated download must not render). Other warnings (stray bytes before a
+  // marker) leave a decodable image and are not printed bare on stderr.
+  err.mgr.emit_message = [](j_common_ptr c, int level) {
+    if (level < 0 && c->err->msg_code == JWRN_JPEG_EOF) c->err->error_exit(c);
   };
   std::vector<uint8_t> row;
   if (setjmp(err.jump)) {

@@ -190,5 +190,12 @@ check "corners: a bad --nms is an error" grep -q "takes circle or rect" "$tmp/er
 check "corners: an oversized --size says the limit" grep -q "sides of 1..16384" "$tmp/err"
 check "corners: nothing written on failure" test ! -e "$tmp/none.txt"
 
+# A truncated JPEG is an error naming the file, and nothing is written.
+head -c 20000 data/left01.jpg >"$tmp/cut.jpg"
+"$fx9" run effects/grey.fx --tex inputImage="$tmp/cut.jpg" -o "$tmp/cut.png" 2>"$tmp/err"
+check "run: a truncated JPEG exits 1" test $? -eq 1
+check "run: a truncated JPEG names the file" grep -q "cut.jpg' is not a readable JPEG: Premature end of JPEG file" "$tmp/err"
+check "run: nothing written for a truncated JPEG" test ! -e "$tmp/cut.png"
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0

@@ -153,6 +153,14 @@ TEST(ImageFiles, BadInputIsAClearErrorAndWritesNothing) {
   std::string junk = (dir / "junk.png").string();
   fx9_test::write_file(junk, "not a png at all");
   EXPECT_NE(rt::read_image(junk, img).find("not a readable PNG"), std::string::npos);
+  // A JPEG cut short (a broken download) is an error naming the file, not a grey-filled image.
+  std::string jpeg = fx9_test::read_file(fx9_test::source_path("data/left01.jpg"));
+  std::string cut = (dir / "cut.jpg").string();
+  fx9_test::write_file(cut, jpeg.substr(0, jpeg.size() / 2));
+  std::string why = rt::read_image(cut, img);
+  EXPECT_NE(why.find("cut.jpg' is not a readable JPEG: Premature end of JPEG file"),
+            std::string::npos)
+      << why;
   std::string trunc = (dir / "t.pgm").string();
   fx9_test::write_file(trunc, "P5\n4 4\n255\nab");
   EXPECT_NE(rt::read_image(trunc, img).find("truncated"), std::string::npos);
@@ -162,7 +170,7 @@ TEST(ImageFiles, BadInputIsAClearErrorAndWritesNothing) {
   size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     files += e.is_regular_file() ? 1 : 0;
-  EXPECT_EQ(files, 2u) << "a failed write leaves no file behind";
+  EXPECT_EQ(files, 3u) << "a failed write leaves no file behind";
   std::filesystem::remove_all(dir);
 }
 
