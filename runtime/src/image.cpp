@@ -50,6 +50,25 @@ std::string extension(const std::string& path) {
 
 using FilePtr = std::unique_ptr<FILE, int (*)(FILE*)>;
 
+// Images fx9 reads are textures: a side longer than GL's usual limit is refused before anything
+// is allocated, so a corrupt or hostile header cannot ask for gigabytes.
+std::string check_size(const std::string& path, uint64_t width, uint64_t height) {
+  if (width == 0 || height == 0) return "'" + path + "': the image is empty";
+  if (width > kMaxImageSide || height > kMaxImageSide)
+    return "'" + path + "' is " + std::to_string(width) + "x" + std::to_string(height) +
+           "; fx9 reads images up to " + std::to_string(kMaxImageSide) + " pixels a side";
+  return "";
+}
+
+// Bytes left in `in` from here (the pixel data must fit before it is allocated).
+uint64_t remaining(std::istream& in) {
+  std::streampos here = in.tellg();
+  in.seekg(0, std::ios::end);
+  std::streampos end = in.tellg();
+  in.seekg(here);
+  return end > here ? uint64_t(end - here) : 0;
+}
+
 // ---- PNG ----
 std::string read_png(const std::string& path, Image& img) {
   FilePtr f(std::fopen(path.c_str(), "rb"), std::fclose);
@@ -68,19 +87,20 @@ std::string read_png(const std::string& path, Image& img) {
                                     : PNG_FORMAT_RGBA;
   if (sixteen) fmt |= PNG_FORMAT_FLAG_LINEAR;
   p.format = fmt;
-  size_t n = size_t(p.width) * p.height * channels;
-  img = Image(p.width, p.height, channels);
-  if (sixteen) {
-    std::vector<uint16_t> buf(n);
-    if (!png_image_finish_read(&p, nullptr, buf.data(), 0, nullptr))
-      return "'" + path + "': " + p.message;
-    for (size_t i = 0; i < n; ++i) img.data[i] = buf[i] / 65535.0f;
-  } else {
-    std::vector<uint8_t> buf(n);
-    if (!png_image_finish_read(&p, nullptr, buf.data(), 0, nullptr))
-      return "'" + path + "': " + p.message;
-    for (size_t i = 0; i < n; ++i) img.data[i] = buf[i] / 255.0f;
+  if (std::string why = check_size(path, p.width, p.height); !why.empty()) {
+    png_image_free(&p);
+    return why;
   }
+  // Decode first, then make the float image: a corrupt file fails before the large allocation.
+  size_t n = size_t(p.width) * p.height * channels;
+  std::vector<uint16_t> wide(sixteen ? n : 0);
+  std::vector<uint8_t> narrow(sixteen ? 0 : n);
+  void* buffer = sixteen ? static_cast<void*>(wide.data()) : static_cast<void*>(narrow.data());
+  if (!png_image_finish_read(&p, nullptr, buffer, 0, nullptr))
+    return "'" + path + "': " + p.message;
+  Image out(p.width, p.height, channels);
+  for (size_t i = 0; i < n; ++i) out.data[i] = sixteen ? wide[i] / 65535.0f : narrow[i] / 255.0f;
+  img = std::move(out);
   return "";
 }
 
@@ -136,7 +156,8 @@ std::string read_jpeg(const std::string& path, Image& img) {
   err.mgr.emit_message = [](j_common_ptr c, int level) {
     if (level < 0 && c->err->msg_code == JWRN_JPEG_EOF) c->err->error_exit(c);
   };
-  std::vector<uint8_t> row;
+  // Everything that owns memory lives outside the setjmp region: libjpeg's errors longjmp here.
+  std::vector<uint8_t> row, pixels;
   if (setjmp(err.jump)) {
     jpeg_destroy_decompress(&cinfo);
     return "'" + path + "' is not a readable JPEG: " + err.message;
@@ -144,19 +165,26 @@ std::string read_jpeg(const std::string& path, Image& img) {
   jpeg_create_decompress(&cinfo);
   jpeg_stdio_src(&cinfo, f.get());
   jpeg_read_header(&cinfo, TRUE);
+  if (std::string why = check_size(path, cinfo.image_width, cinfo.image_height); !why.empty()) {
+    jpeg_destroy_decompress(&cinfo);
+    return why;
+  }
   if (cinfo.num_components != 1) cinfo.out_color_space = JCS_RGB;
   jpeg_start_decompress(&cinfo);
   uint32_t c = uint32_t(cinfo.output_components);
-  Image out(cinfo.output_width, cinfo.output_height, c);
-  row.resize(size_t(cinfo.output_width) * c);
-  while (cinfo.output_scanline < cinfo.output_height) {
-    uint32_t y = cinfo.output_scanline;
+  uint32_t width = cinfo.output_width, height = cinfo.output_height;
+  row.resize(size_t(width) * c);
+  // Rows accumulate as they decode, so a file cut short fails having allocated what it held.
+  pixels.reserve(std::min<size_t>(row.size() * height, size_t(16) << 20));
+  while (cinfo.output_scanline < height) {
     JSAMPROW r = row.data();
     jpeg_read_scanlines(&cinfo, &r, 1);
-    for (size_t i = 0; i < row.size(); ++i) out.data[size_t(y) * row.size() + i] = row[i] / 255.0f;
+    pixels.insert(pixels.end(), row.begin(), row.end());
   }
   jpeg_finish_decompress(&cinfo);
   jpeg_destroy_decompress(&cinfo);
+  Image out(width, height, c);
+  for (size_t i = 0; i < pixels.size() && i < out.data.size(); ++i) out.data[i] = pixels[i] / 255.0f;
   img = std::move(out);
   return "";
 }
@@ -190,23 +218,21 @@ std::string read_pnm(const std::string& path, Image& img) {
     return "'" + path + "': truncated header";
   long width = std::strtol(w.c_str(), nullptr, 10), height = std::strtol(h.c_str(), nullptr, 10);
   long maxval = std::strtol(maxv.c_str(), nullptr, 10);
-  if (width <= 0 || height <= 0 || width > 65536 || height > 65536 || maxval <= 0 || maxval > 65535)
+  if (width <= 0 || height <= 0 || maxval <= 0 || maxval > 65535)
     return "'" + path + "': bad size or maximum value";
+  if (std::string why = check_size(path, uint64_t(width), uint64_t(height)); !why.empty())
+    return why;
   uint32_t c = magic == "P5" ? 1 : 3;
-  img = Image(uint32_t(width), uint32_t(height), c);
-  size_t n = img.data.size();
-  if (maxval < 256) {
-    std::vector<uint8_t> buf(n);
-    if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(n)))
-      return "'" + path + "': truncated pixel data";
-    for (size_t i = 0; i < n; ++i) img.data[i] = buf[i] / float(maxval);
-  } else {
-    std::vector<uint8_t> buf(n * 2);
-    if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(n * 2)))
-      return "'" + path + "': truncated pixel data";
-    for (size_t i = 0; i < n; ++i)
-      img.data[i] = float((buf[2 * i] << 8) | buf[2 * i + 1]) / float(maxval);
-  }
+  size_t n = size_t(width) * size_t(height) * c, bytes = maxval < 256 ? n : n * 2;
+  if (remaining(in) < bytes) return "'" + path + "': truncated pixel data";
+  Image out(uint32_t(width), uint32_t(height), c);
+  std::vector<uint8_t> buf(bytes);
+  if (!in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(bytes)))
+    return "'" + path + "': truncated pixel data";
+  for (size_t i = 0; i < n; ++i)
+    out.data[i] = maxval < 256 ? buf[i] / float(maxval)
+                               : float((buf[2 * i] << 8) | buf[2 * i + 1]) / float(maxval);
+  img = std::move(out);
   return "";
 }
 
@@ -236,10 +262,13 @@ std::string read_pfm(const std::string& path, Image& img) {
   if (!read_token(in, w) || !read_token(in, h) || !read_token(in, scale))
     return "'" + path + "': truncated header";
   long width = std::strtol(w.c_str(), nullptr, 10), height = std::strtol(h.c_str(), nullptr, 10);
-  if (width <= 0 || height <= 0 || width > 65536 || height > 65536)
-    return "'" + path + "': bad size";
+  if (width <= 0 || height <= 0) return "'" + path + "': bad size";
+  if (std::string why = check_size(path, uint64_t(width), uint64_t(height)); !why.empty())
+    return why;
   bool little = std::strtod(scale.c_str(), nullptr) < 0;
   uint32_t c = magic == "Pf" ? 1 : 3;
+  if (remaining(in) < uint64_t(width) * uint64_t(height) * c * 4)
+    return "'" + path + "': truncated pixel data";
   img = Image(uint32_t(width), uint32_t(height), c);
   size_t row = size_t(width) * c;
   std::vector<uint8_t> buf(row * 4);

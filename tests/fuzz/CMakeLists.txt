@@ -4,3 +4,8 @@ add_executable(fx_fuzzer fx_fuzzer.cpp)
 target_link_libraries(fx_fuzzer PRIVATE fx fx9_warnings)
 target_compile_definitions(fx_fuzzer PRIVATE FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_options(fx_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The image readers: PNG, JPEG, PGM/PPM, PFM headers and payloads.
+add_executable(image_fuzzer image_fuzzer.cpp)
+target_link_libraries(image_fuzzer PRIVATE fx9_image fx9_warnings)
+target_link_options(image_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -161,6 +161,13 @@ TEST(ImageFiles, BadInputIsAClearErrorAndWritesNothing) {
   EXPECT_NE(why.find("cut.jpg' is not a readable JPEG: Premature end of JPEG file"),
             std::string::npos)
       << why;
+  // Sizes are checked before anything is allocated: too large a side, and data that cannot hold
+  // what the header claims.
+  std::string huge = (dir / "huge.pgm").string();
+  fx9_test::write_file(huge, "P5\n100000 100000\n255\nab");
+  EXPECT_NE(rt::read_image(huge, img).find("up to 16384 pixels a side"), std::string::npos);
+  fx9_test::write_file(huge, "P5\n16000 16000\n255\nab");
+  EXPECT_NE(rt::read_image(huge, img).find("truncated pixel data"), std::string::npos);
   std::string trunc = (dir / "t.pgm").string();
   fx9_test::write_file(trunc, "P5\n4 4\n255\nab");
   EXPECT_NE(rt::read_image(trunc, img).find("truncated"), std::string::npos);
@@ -170,7 +177,7 @@ TEST(ImageFiles, BadInputIsAClearErrorAndWritesNothing) {
   size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     files += e.is_regular_file() ? 1 : 0;
-  EXPECT_EQ(files, 3u) << "a failed write leaves no file behind";
+  EXPECT_EQ(files, 4u) << "a failed write leaves no file behind";
   std::filesystem::remove_all(dir);
 }
 

@@ -27,6 +27,9 @@ struct Image {
   Image with_channels(uint32_t n) const;
 };
 
+// The longest side read_image accepts (a larger header is an error before any allocation).
+constexpr uint32_t kMaxImageSide = 16384;
+
 // Returns "" on success, else a message naming the file and the problem.
 std::string read_image(const std::string& path, Image& image);
 // The format follows the extension (.png .pgm .ppm .pfm); bits is 8 or 16 for PNG/PGM/PPM.
