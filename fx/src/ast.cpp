@@ -1,6 +1,7 @@
 #include <cctype>
 #include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "fx/ast.h"
@@ -233,6 +234,38 @@ std::string spell_tokens(const Effect& effect, TokenRange range) {
     s += t.text;
   }
   return s;
+}
+
+std::vector<TokenRange> call_arguments(const std::vector<Token>& tokens, uint32_t open,
+                                       uint32_t end, uint32_t& close) {
+  std::vector<TokenRange> args;
+  close = 0;
+  int depth = 0;
+  uint32_t start = open + 1;
+  for (uint32_t j = open; j < end && j < tokens.size(); ++j) {
+    const Token& t = tokens[j];
+    if (t.is("(") || t.is("[") || t.is("{")) {
+      ++depth;
+    } else if (t.is(")") || t.is("]") || t.is("}")) {
+      if (--depth == 0) {
+        if (j > start || !args.empty()) args.push_back({start, j});
+        close = j;
+        return args;
+      }
+    } else if (depth == 1 && t.is(",")) {
+      args.push_back({start, j});
+      start = j + 1;
+    }
+  }
+  return {};
+}
+
+std::vector<std::string> identifiers_in(const std::vector<Token>& tokens, TokenRange range) {
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  for (uint32_t i = range.begin; i < range.end && i < tokens.size(); ++i)
+    if (tokens[i].is_ident() && seen.insert(tokens[i].text).second) out.push_back(tokens[i].text);
+  return out;
 }
 
 namespace {

@@ -47,8 +47,8 @@ StateAssignment state(const std::string& name, std::unique_ptr<Expr> value, Sour
 // A D3D10 object parameter (Texture2D t, SamplerState s): D3D9 samplers pass through glslang.
 bool is_object_param(const Param& p) {
   if (p.type.base == BaseType::Texture) return true;
-  return p.type.base == BaseType::Sampler && (iequals(p.type.name, "SamplerState") ||
-                                              iequals(p.type.name, "SamplerComparisonState"));
+  return p.type.base == BaseType::Sampler &&
+         (iequals(p.type.name, "SamplerState") || iequals(p.type.name, "SamplerComparisonState"));
 }
 
 bool has_object_params(const Function& f) {
@@ -62,44 +62,21 @@ std::string global_object(const Effect& fx, const std::string& name) {
   return v->type.base == BaseType::Texture || v->type.base == BaseType::Sampler ? v->name : "";
 }
 
-// Top-level comma-separated token spans between the '(' at `open` and its ')'.
-std::vector<std::pair<uint32_t, uint32_t>> argument_spans(const std::vector<Token>& t,
-                                                          uint32_t open, uint32_t& close) {
-  std::vector<std::pair<uint32_t, uint32_t>> spans;
-  int depth = 0;
-  uint32_t start = open + 1;
-  for (uint32_t j = open; j < t.size() && t[j].kind != TokenKind::End; ++j) {
-    if (t[j].is("(") || t[j].is("[") || t[j].is("{")) ++depth;
-    if (t[j].is(")") || t[j].is("]") || t[j].is("}")) {
-      if (--depth == 0) {
-        if (j > start) spans.push_back({start, j});
-        close = j;
-        return spans;
-      }
-    }
-    if (depth == 1 && t[j].is(",")) {
-      spans.push_back({start, j});
-      start = j + 1;
-    }
-  }
-  close = uint32_t(t.size());
-  return {};
-}
-
-// The tokens of an argument (or parameter) list to drop so that the `dropped` entries go and the
-// rest keep one comma between each: the comma after a kept entry stays unless it is the last
-// kept one. Indices are into the list's tokens; the parentheses stay.
-std::set<uint32_t> dropped_tokens(const std::vector<std::pair<uint32_t, uint32_t>>& spans,
-                                  const std::vector<bool>& dropped, uint32_t close) {
+// The tokens of an argument (or parameter) list to drop so that the entries `objects` names go
+// and the rest keep one comma between each: the comma after a kept entry stays unless it is the
+// last kept one. The parentheses stay.
+std::set<uint32_t> dropped_tokens(const std::vector<TokenRange>& entries,
+                                  const std::vector<std::string>& objects, uint32_t close) {
+  auto dropped = [&](size_t k) { return k < objects.size() && !objects[k].empty(); };
   std::set<uint32_t> out;
-  size_t last_kept = spans.size();
-  for (size_t k = 0; k < spans.size(); ++k)
-    if (!dropped[k]) last_kept = k;
-  for (size_t k = 0; k < spans.size(); ++k) {
-    if (dropped[k])
-      for (uint32_t j = spans[k].first; j < spans[k].second; ++j) out.insert(j);
-    uint32_t comma = spans[k].second;  // the ',' after entry k, or the ')'
-    if (comma < close && (dropped[k] || k == last_kept || last_kept == spans.size()))
+  size_t last_kept = entries.size();
+  for (size_t k = 0; k < entries.size(); ++k)
+    if (!dropped(k)) last_kept = k;
+  for (size_t k = 0; k < entries.size(); ++k) {
+    if (dropped(k))
+      for (uint32_t j = entries[k].begin; j < entries[k].end; ++j) out.insert(j);
+    uint32_t comma = entries[k].end;  // the ',' after entry k, or the ')'
+    if (comma < close && (dropped(k) || k == last_kept || last_kept == entries.size()))
       out.insert(comma);
   }
   return out;
@@ -144,38 +121,31 @@ class ObjectSpecialiser {
     if (!fx_.functions[g].is_definition) return false;
     bool changed = false;
     auto& t = fx_.tokens;
-    for (uint32_t i = fx_.functions[g].tokens.begin; i + 1 < fx_.functions[g].tokens.end; ++i) {
-      if (!t[i].is_ident() || !t[i + 1].is("(") || (i > 0 && t[i - 1].is("."))) continue;
-      if (i == name_token(fx_.functions[g])) continue;  // the function's own declaration
+    const TokenRange range = fx_.functions[g].tokens;  // clones go after it, not into it
+    const uint32_t own_name = name_token(fx_.functions[g]);
+    for (uint32_t i = range.begin; i + 1 < range.end; ++i) {
+      if (i == own_name || !t[i].is_ident() || !t[i + 1].is("(") || (i > 0 && t[i - 1].is(".")))
+        continue;
       uint32_t close = 0;
-      auto spans = argument_spans(t, i + 1, close);
-      const Function* f = callee(t[i].text, spans.size(), false);
+      std::vector<TokenRange> args = call_arguments(t, i + 1, uint32_t(t.size()), close);
+      const Function* f = callee(t[i].text, args.size(), false);
       if (!f) continue;
       std::vector<std::string> objects(f->params.size());
       bool all_global = true;
       for (size_t k = 0; k < f->params.size(); ++k) {
         if (!is_object_param(f->params[k])) continue;
-        auto [b, e] = spans[k];
-        objects[k] = e == b + 1 ? global_object(fx_, t[b].text) : "";
+        objects[k] =
+            args[k].end == args[k].begin + 1 ? global_object(fx_, t[args[k].begin].text) : "";
         all_global = all_global && !objects[k].empty();
       }
       if (!all_global) continue;
-      std::string clone = clone_for(*f, objects);
-      t[i].text = clone;
+      t[i].text = clone_for(*f, objects);
       // Drop the object arguments: blank tokens spell as nothing.
-      std::vector<bool> dropped(spans.size());
-      for (size_t k = 0; k < spans.size(); ++k) dropped[k] = !objects[k].empty();
-      for (uint32_t j : dropped_tokens(spans, dropped, close)) blank(t[j]);
+      for (uint32_t j : dropped_tokens(args, objects, close)) blank(t[j]);
       changed = true;
     }
-    if (changed) {
-      // What the body reaches now: the clones, no longer the functions they replace.
-      Function& fn = fx_.functions[g];
-      std::set<std::string> seen;
-      fn.referenced.clear();
-      for (uint32_t i = fn.tokens.begin; i < fn.tokens.end; ++i)
-        if (t[i].is_ident() && seen.insert(t[i].text).second) fn.referenced.push_back(t[i].text);
-    }
+    // What the body reaches now: the clones, no longer the functions they replace.
+    if (changed) fx_.functions[g].referenced = identifiers_in(t, range);
     return changed;
   }
 
@@ -245,10 +215,8 @@ class ObjectSpecialiser {
     }
     uint32_t at_name = name_token(f);
     uint32_t close = 0;
-    auto spans = argument_spans(fx_.tokens, at_name + 1, close);
-    std::vector<bool> dropped(spans.size());
-    for (size_t k = 0; k < spans.size() && k < objects.size(); ++k) dropped[k] = !objects[k].empty();
-    std::set<uint32_t> drop = dropped_tokens(spans, dropped, close);
+    std::vector<TokenRange> params = call_arguments(fx_.tokens, at_name + 1, f.tokens.end, close);
+    std::set<uint32_t> drop = dropped_tokens(params, objects, close);
     std::vector<Token> body;
     for (uint32_t i = f.tokens.begin; i < f.tokens.end; ++i) {
       if (drop.count(i)) continue;
@@ -261,9 +229,7 @@ class ObjectSpecialiser {
     uint32_t begin = uint32_t(fx_.tokens.size() - 1);  // before the End token
     fx_.tokens.insert(fx_.tokens.end() - 1, body.begin(), body.end());
     c.tokens = {begin, begin + uint32_t(body.size())};
-    std::set<std::string> seen;
-    for (const Token& tok : body)
-      if (tok.is_ident() && seen.insert(tok.text).second) c.referenced.push_back(tok.text);
+    c.referenced = identifiers_in(fx_.tokens, c.tokens);
     size_t original = size_t(&f - fx_.functions.data());
     fx_.functions.push_back(std::move(c));
     uint32_t index = uint32_t(fx_.functions.size() - 1);
@@ -302,8 +268,8 @@ std::optional<ObjectCall> match_object_call(const Effect& fx, uint32_t i, uint32
   uint32_t args = i + 4;
   if (is_sampling_method(call.method)) {
     const Variable* s = args < end ? fx.find_variable(t[args].text) : nullptr;
-    if (!s || s->type.base != BaseType::Sampler || !s->array_dims.empty() ||
-        args + 1 >= end || !t[args + 1].is(","))
+    if (!s || s->type.base != BaseType::Sampler || !s->array_dims.empty() || args + 1 >= end ||
+        !t[args + 1].is(","))
       return std::nullopt;
     call.sampler = s->name;
     call.first_kept = args + 2;
@@ -336,7 +302,8 @@ ObjectCallRewrite rewrite_object_call(const Effect& fx, const ObjectCall& c) {
     return {std::string(m == "SampleCmp" ? "fx9_sample_cmp(" : "fx9_sample_cmp0(") + combined + ",",
             ", " + func + ")"};
   }
-  if (m == "Load") return {"fx9_load(" + combined + ",", ", " + texture_size_uniform(c.texture) + ")"};
+  if (m == "Load")
+    return {"fx9_load(" + combined + ",", ", " + texture_size_uniform(c.texture) + ")"};
   return {"fx9_dims(" + texture_size_uniform(c.texture) + ",", ")"};  // GetDimensions
 }
 
@@ -386,8 +353,9 @@ void lower_d3d10_objects(Effect& fx) {
   }
   if (samplers.empty()) return;
   // Declared before the first function, so every use sees them.
-  auto first_function = std::find_if(fx.items.begin(), fx.items.end(),
-                                     [](const Item& it) { return it.kind == Item::Kind::Function; });
+  auto first_function = std::find_if(fx.items.begin(), fx.items.end(), [](const Item& it) {
+    return it.kind == Item::Kind::Function;
+  });
   std::vector<Item> items;
   for (Variable& v : samplers) {
     fx.variables.push_back(std::move(v));

@@ -282,11 +282,12 @@ std::optional<StateObject::Kind> call_kind(const std::string& name) {
 }  // namespace
 
 void lower_state_objects(Effect& effect, Diagnostics& diags) {
+  // Each object is read once, its errors reported where it is declared; passes use the values.
+  std::vector<FieldValues> objects;
   for (const StateObject& o : effect.state_objects) {
-    FieldValues check(effect, o.kind, diags);
-    check.set_all(o);  // errors in an object are reported once, where it is declared
+    objects.emplace_back(effect, o.kind, diags);
+    objects.back().set_all(o);
   }
-  Diagnostics quiet;
   for (Technique& t : effect.techniques)
     for (Pass& p : t.passes) {
       std::vector<StateAssignment> states;
@@ -297,12 +298,16 @@ void lower_state_objects(Effect& effect, Diagnostics& diags) {
           continue;
         }
         const Expr& args = *s.value;
-        FieldValues values(effect, *kind, quiet);
+        const FieldValues defaults(effect, *kind, diags);  // NULL: D3D10's defaults
+        const FieldValues* values = &defaults;
         const Expr* object = args.children.empty() ? nullptr : args.children[0].get();
         if (object && object->kind == Expr::Kind::Name) {
           const StateObject* found = nullptr;
-          for (const StateObject& o : effect.state_objects)
-            if (o.name == object->text) found = &o;
+          for (size_t i = 0; i < effect.state_objects.size(); ++i)
+            if (effect.state_objects[i].name == object->text) {
+              found = &effect.state_objects[i];
+              values = &objects[i];
+            }
           if (!found) {
             diags.error(object->loc,
                         "unknown " + std::string(kind_name(*kind)) + " '" + object->text + "'");
@@ -313,7 +318,6 @@ void lower_state_objects(Effect& effect, Diagnostics& diags) {
                                          ", not a " + kind_name(*kind));
             continue;
           }
-          values.set_all(*found);
         } else if (object && object->kind != Expr::Kind::Null &&
                    !(object->kind == Expr::Kind::Int && object->text == "0")) {
           diags.error(object->loc, std::string(s.name) + " expects a " + kind_name(*kind) +
@@ -322,13 +326,13 @@ void lower_state_objects(Effect& effect, Diagnostics& diags) {
         }
         switch (*kind) {
           case StateObject::Kind::Rasterizer:
-            emit_rasterizer(values, s, states);
+            emit_rasterizer(*values, s, states);
             break;
           case StateObject::Kind::DepthStencil:
-            emit_depth_stencil(values, s, states, effect);
+            emit_depth_stencil(*values, s, states, effect);
             break;
           case StateObject::Kind::Blend:
-            emit_blend(values, s, states, effect, diags);
+            emit_blend(*values, s, states, effect, diags);
             break;
         }
       }

@@ -69,22 +69,16 @@ std::string entry_uniform_globals(const std::string& path, const std::string& te
   for (const Function& f : fx->functions)
     if (f.name == entry && f.is_definition) fn = &f;
   if (!fn) return "";
-  auto written = [&](TokenRange r) {
-    std::string out;
-    for (uint32_t i = r.begin; i < r.end && i < fx->tokens.size(); ++i)
-      out += (out.empty() ? "" : " ") + fx->tokens[i].text;
-    return out;
-  };
   std::string globals;
   for (const Param& p : fn->params) {
     if (!p.is_uniform()) continue;
     args += (args.empty() ? "" : ", ") + p.name;
     if (fx->find_variable(p.name)) continue;  // a global of that name already: fxc uses it too
-    globals += "uniform " + written(p.type_tokens) + " " + p.name;
+    globals += "uniform " + spell_tokens(*fx, p.type_tokens) + " " + p.name;
     for (uint32_t d : p.array_dims) globals += "[" + std::to_string(d) + "]";
     if (!p.semantic.empty()) globals += " : " + p.semantic;
     if (!p.register_binding.empty()) globals += " : register(" + p.register_binding + ")";
-    if (p.has_default) globals += " = " + written(p.default_tokens);
+    if (p.has_default) globals += " = " + spell_tokens(*fx, p.default_tokens);
     globals += ";\n";
   }
   return globals;

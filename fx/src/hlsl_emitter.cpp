@@ -159,25 +159,14 @@ class Emitter {
         if (spell_tokens(fx_, g->params[k].type_tokens) !=
             spell_tokens(fx_, fn.params[k].type_tokens))
           return;
-    std::vector<uint32_t> starts = {name + 2};
-    int depth = 0;
     uint32_t close = 0;
-    for (uint32_t j = name + 1; j < end && !close; ++j) {
-      const Token& t = fx_.tokens[j];
-      if (t.is("(") || t.is("[") || t.is("{")) ++depth;
-      if (t.is(")") || t.is("]") || t.is("}")) {
-        if (--depth == 0) close = j;
-      } else if (t.is(",") && depth == 1) {
-        starts.push_back(j + 1);
-      }
-    }
-    if (!close || close == name + 2 || starts.size() != fn.params.size()) return;
-    for (size_t k = 0; k < starts.size(); ++k) {
+    std::vector<TokenRange> args = call_arguments(fx_.tokens, name + 1, end, close);
+    if (!close || args.empty() || args.size() != fn.params.size()) return;
+    for (size_t k = 0; k < args.size(); ++k) {
       const Param& p = fn.params[k];
       if (p.is_out() || !p.array_dims.empty() || !p.type.is_numeric()) continue;
-      uint32_t arg_end = k + 1 < starts.size() ? starts[k + 1] - 1 : close;
-      inserts_[starts[k]] += "(" + spell_tokens(fx_, p.type_tokens) + ")(";
-      inserts_[arg_end] = ")" + inserts_[arg_end];
+      inserts_[args[k].begin] += "(" + spell_tokens(fx_, p.type_tokens) + ")(";
+      inserts_[args[k].end] = ")" + inserts_[args[k].end];
     }
   }
 

@@ -561,9 +561,7 @@ class Parser {
              "expected '{' to open the body of '" + f.name + "', found " + describe(peek()));
       size_t body = pos_;
       skip_group();
-      std::set<std::string> seen;
-      for (size_t i = body; i < pos_; ++i)
-        if (t_[i].is_ident() && seen.insert(t_[i].text).second) f.referenced.push_back(t_[i].text);
+      f.referenced = identifiers_in(t_, {uint32_t(body), uint32_t(pos_)});
     }
     f.tokens = {uint32_t(begin), uint32_t(pos_)};
     fx_.functions.push_back(std::move(f));

@@ -230,6 +230,13 @@ std::string dump_ast(const Effect& effect);
 std::string expr_to_hlsl(const Expr& e);
 // Re-spells a token range with single spaces where the source had whitespace.
 std::string spell_tokens(const Effect& effect, TokenRange range);
+// The top-level arguments of the call whose '(' is at `open` (commas inside (), [] and {} do
+// not split), one range each, ends at the ',' or ')'; `close` gets the ')', 0 when the list does
+// not close before `end`. "()" has no arguments.
+std::vector<TokenRange> call_arguments(const std::vector<Token>& tokens, uint32_t open,
+                                       uint32_t end, uint32_t& close);
+// The identifiers a token range uses, each once, in order (a function body's references).
+std::vector<std::string> identifiers_in(const std::vector<Token>& tokens, TokenRange range);
 
 // The texture a sampler's sampler_state names (`Texture = <t>`, `(t)`, `t` or an element
 // `<t[1]>`): a Name or Index expression, or null when it names none.
