@@ -7,6 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
+namespace rt {
+class Effect;
+}
+
 namespace fx9_tools {
 
 // Options shared by every subcommand that loads an effect, named as fxc and glslangValidator
@@ -27,6 +31,13 @@ void add_standalone_args(CLI::App& cmd, EffectArgs& args);
 std::vector<std::string> translate_fxc_arguments(int argc, char** argv);
 
 void add_effect_args(CLI::App& cmd, EffectArgs& args);
+
+// "fx9: error: MESSAGE" on stderr; returns 1, the exit code of a run that failed on its input.
+int fail(const std::string& message);
+
+// Every pass of `technique` drawn as a D3D9 screen quad into the renderer's current target:
+// "" or what failed (fx9 run and fx9 corners chain techniques with it).
+std::string draw_technique(rt::Effect& effect, int32_t technique);
 
 // --size WxH: sides of 1..kMaxSide; false (and `error` says why) otherwise.
 constexpr unsigned kMaxSide = 16384;

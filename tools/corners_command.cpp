@@ -43,11 +43,6 @@ struct Corner {
   double x, y, response;
 };
 
-int fail(const std::string& message) {
-  std::cerr << "fx9: error: " << message << "\n";
-  return 1;
-}
-
 // The peak of the parabola through three samples at -1, 0, 1 (0 when they are flat).
 double parabola_peak(double left, double centre, double right) {
   double curvature = left - 2 * centre + right;
@@ -121,26 +116,22 @@ int corners(const CornersArgs& a) {
   rt::PingPong targets(*device, rt::Format::A32B32G32R32F, width, height);
   rt::Image response, selected;
   // One run of the six techniques; the cornerness and the selection are read back when asked.
+  std::vector<rt::Handle> techniques;
+  for (const char* step : steps) {
+    techniques.push_back(effect->technique_by_name(step));
+    if (techniques.back() == rt::kNoHandle)
+      return fail("harris_pipeline.fx has no technique " + std::string(step));
+  }
   auto run_pipeline = [&](bool read_back) -> std::string {
     for (size_t i = 0; i < std::size(steps); ++i) {
-      rt::Handle t = effect->technique_by_name(steps[i]);
-      if (t == rt::kNoHandle) return "harris_pipeline.fx has no technique " + std::string(steps[i]);
       if (i > 0) targets.swap();
       rt::Status st = effect->set_texture(chain, i == 0 ? &source : &targets.read());
       if (!st) return st.message;
       std::string e = targets.bind(renderer);
       if (!e.empty()) return e;
       renderer.clear(rt::kClearTarget, 0, 1.0f, 0);
-      st = effect->set_technique(t);
-      uint32_t passes = 0;
-      if (st) st = effect->begin(&passes);
-      for (uint32_t p = 0; st && p < passes; ++p) {
-        st = effect->begin_pass(p);
-        if (st) st = effect->draw_quad();
-        if (st) st = effect->end_pass();
-      }
-      if (st) st = effect->end();
-      if (!st) return std::string(steps[i]) + ": " + st.message;
+      e = draw_technique(*effect, techniques[i]);
+      if (!e.empty()) return std::string(steps[i]) + ": " + e;
       if (read_back && i + 2 == std::size(steps)) response = renderer.read_target(0);
     }
     if (read_back) selected = renderer.read_target(0);

@@ -63,10 +63,6 @@ bool parse_numbers(const std::string& text, std::vector<float>& out) {
   return !out.empty();
 }
 
-int fail(const std::string& message) {
-  std::cerr << "fx9: error: " << message << "\n";
-  return 1;
-}
 
 int run(const RunArgs& a) {
   rt::DeviceKind kind;
@@ -232,16 +228,8 @@ int run(const RunArgs& a) {
       std::string err = targets.bind(renderer);
       if (!err.empty()) return err;
       renderer.clear(rt::kClearTarget, 0, 1.0f, 0);
-      (void)effect->set_technique(techniques[i]);
-      uint32_t passes = 0;
-      rt::Status s = effect->begin(&passes);
-      for (uint32_t p = 0; s && p < passes; ++p) {
-        s = effect->begin_pass(p);
-        if (s) s = effect->draw_quad();
-        if (s) s = effect->end_pass();
-      }
-      if (s) s = effect->end();
-      if (!s) return s.message;
+      err = draw_technique(*effect, techniques[i]);
+      if (!err.empty()) return err;
       if (finished) {
         device->gl().Finish();
         (*finished)[i] +=
@@ -304,6 +292,24 @@ int run(const RunArgs& a) {
 }
 
 }  // namespace
+
+int fail(const std::string& message) {
+  std::cerr << "fx9: error: " << message << "\n";
+  return 1;
+}
+
+std::string draw_technique(rt::Effect& effect, int32_t technique) {
+  rt::Status s = effect.set_technique(technique);
+  uint32_t passes = 0;
+  if (s) s = effect.begin(&passes);
+  for (uint32_t p = 0; s && p < passes; ++p) {
+    s = effect.begin_pass(p);
+    if (s) s = effect.draw_quad();
+    if (s) s = effect.end_pass();
+  }
+  if (s) s = effect.end();
+  return s ? "" : s.message;
+}
 
 void register_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();

@@ -159,14 +159,21 @@ int shape(const fx::Type& type, uint32_t elements) {
 }
 }  // namespace
 
-Status Parameters::scalar_param(Handle h, const char* call) const {
+Status Parameters::scalar_param(Handle h, const char* call, bool or_vector) const {
   Status s = check_param(h, true);
   if (!s) return s;
   const ParameterStore::Param& p = store().params[size_t(h)];
-  if (shape(p.type, p.elements) != 1)
+  int k = shape(p.type, p.elements);
+  if (k != 1 && !(or_vector && k == 2))
     return Status::fail(std::string(call) + ": '" + p.name + "' is a " + p.type.name +
-                        (p.elements ? " array" : "") + ", not a scalar");
+                        (p.elements ? " array" : "") +
+                        (or_vector ? ", not a scalar or vector" : ", not a scalar"));
   return s;
+}
+
+bool Parameters::is_color_int(Handle h) const {
+  const ParameterStore::Param& p = store().params[size_t(h)];
+  return shape(p.type, p.elements) == 1 && p.is_int() && p.type.base != fx::BaseType::Bool;
 }
 
 bool Parameters::is_color_vector(Handle h) const {
@@ -195,16 +202,11 @@ Status Parameters::set_float(Handle p, float v) {
   return s ? put(p, {double(v)}) : s;
 }
 Status Parameters::set_vector(Handle h, const std::array<float, 4>& v) {
-  Status s = check_param(h, true);
+  Status s = scalar_param(h, "SetVector", true);
   if (!s) return s;
-  const ParameterStore::Param& p = store().params[size_t(h)];
-  int k = shape(p.type, p.elements);
-  if (k != 1 && k != 2)
-    return Status::fail("SetVector: '" + p.name + "' is a " + p.type.name +
-                        (p.elements ? " array" : "") + ", not a scalar or vector");
-  if (k == 1 && p.is_int() && p.type.base != fx::BaseType::Bool)
-    return put(h, {double(int32_t(pack_color(v.data(), true)))});
-  return put(h, std::vector<double>(v.begin(), v.begin() + std::min(4u, p.type.cols)));
+  if (is_color_int(h)) return put(h, {double(int32_t(pack_color(v.data(), true)))});
+  uint32_t cols = std::min(4u, store().params[size_t(h)].type.cols);
+  return put(h, std::vector<double>(v.begin(), v.begin() + cols));
 }
 
 namespace {
@@ -335,15 +337,10 @@ Status Parameters::get_float(Handle p, float& v) const {
   return s;
 }
 Status Parameters::get_vector(Handle h, std::array<float, 4>& v) const {
-  Status s = check_param(h, true);
+  Status s = scalar_param(h, "GetVector", true);
   if (!s) return s;
-  const ParameterStore::Param& p = store().params[size_t(h)];
-  int k = shape(p.type, p.elements);
-  if (k != 1 && k != 2)
-    return Status::fail("GetVector: '" + p.name + "' is a " + p.type.name +
-                        (p.elements ? " array" : "") + ", not a scalar or vector");
-  if (k == 1 && p.is_int() && p.type.base != fx::BaseType::Bool) {
-    unpack_color(store().values[p.offset], v.data(), true);
+  if (is_color_int(h)) {
+    unpack_color(store().values[store().params[size_t(h)].offset], v.data(), true);
     return s;
   }
   // Components past the parameter's are left as the caller had them.

@@ -130,7 +130,9 @@ class Parameters {
 
  private:
   Status put(Handle p, const std::vector<double>& v);  // checks p, then stores
-  Status scalar_param(Handle p, const char* call) const;
+  // `p` is a scalar (or, with or_vector, a vector) and not an array; else why not.
+  Status scalar_param(Handle p, const char* call, bool or_vector = false) const;
+  bool is_color_int(Handle p) const;  // an int scalar: Set/GetVector pack a D3DCOLOR
   Status array_param(Handle p, size_t count, const char* call) const;
   bool is_color_vector(Handle p) const;
   std::unique_ptr<ParameterStore> store_;
