@@ -532,10 +532,8 @@ Status Effect::apply_shader_constant(const fx::StateInfo& info, const fx::StateA
       return Status::fail("state '" + s.name + "': '" + p.name + "' is not a number, vector or matrix");
     std::vector<double> v = store().load(h);
     uint32_t R = p.type.rows, C = p.type.cols, per = std::max(1u, R * C);
-    bool row_major = p.var && std::count(p.var->modifiers.begin(), p.var->modifiers.end(),
-                                         std::string("row_major"));
     for (size_t base = 0; base + per <= v.size(); base += per) {
-      if (R > 1 && !row_major) {
+      if (R > 1 && !p.row_major()) {
         for (uint32_t c = 0; c < C; ++c) {
           std::array<double, 4> r{};
           for (uint32_t i = 0; i < R && i < 4; ++i) r[i] = v[base + i * C + c];

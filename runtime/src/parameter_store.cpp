@@ -150,8 +150,7 @@ Handle ParameterStore::by_name(Handle parent, const std::string& name) const {
     std::string part = name.substr(i, j - i);
     Handle next = kNoHandle;
     if (cur == kNoHandle) {
-      for (Handle h : top_level)
-        if (params[size_t(h)].name == part) next = h;
+      next = find_top(part);
     } else {
       const Param& p = params[size_t(cur)];
       if (p.elements == 0)
@@ -225,10 +224,10 @@ std::vector<double> ParameterStore::load(Handle h) const {
 }
 
 std::optional<double> ParameterStore::current_value(const std::string& name) const {
-  for (Handle h : top_level) {
-    const Param& p = params[size_t(h)];
-    if (p.name == name && p.numeric() && p.type.base != fx::BaseType::Struct) return load(h).at(0);
-  }
+  Handle h = find_top(name);
+  if (h != kNoHandle && params[size_t(h)].numeric() &&
+      params[size_t(h)].type.base != fx::BaseType::Struct)
+    return load(h).at(0);
   return std::nullopt;
 }
 
@@ -272,8 +271,7 @@ void ParameterStore::fill_block(const fx::StageReflection& r, std::vector<uint8_
       };
   for (const fx::UniformField& f : r.globals.fields) {
     if (f.internal) continue;
-    for (Handle h : top_level)
-      if (params[size_t(h)].name == f.name) write(f, h, 0);
+    if (Handle h = find_top(f.name); h != kNoHandle) write(f, h, 0);
   }
 }
 
@@ -286,9 +284,7 @@ void ParameterStore::overlay_device_constants(const fx::StageReflection& r,
   };
   for (const fx::UniformField& f : r.globals.fields) {
     if (f.internal || f.scalar == fx::ScalarKind::Struct) continue;
-    Handle h = kNoHandle;
-    for (Handle t : top_level)
-      if (params[size_t(t)].name == f.name) h = t;
+    Handle h = find_top(f.name);
     if (h == kNoHandle || !params[size_t(h)].var) continue;
     const Param& p = params[size_t(h)];
     auto reg = parse_register(p.var->register_binding, stage);

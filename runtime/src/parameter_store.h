@@ -6,6 +6,7 @@
 // Shared by rt::Effect and rt::Shader.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -73,6 +74,11 @@ class ParameterStore {
     }
     uint32_t words() const { return elem_size * std::max(1u, elements); }
     bool numeric() const { return type.is_numeric() || type.base == fx::BaseType::Struct; }
+    // Declared row_major: a matrix a row per register (column_major, the default: a column).
+    bool row_major() const {
+      return var && std::find(var->modifiers.begin(), var->modifiers.end(), "row_major") !=
+                        var->modifiers.end();
+    }
   };
 
   // Every non-static global of `fx`, with the defaults its initializers give.

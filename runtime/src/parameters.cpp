@@ -109,9 +109,7 @@ std::optional<ParameterDesc> Parameters::describe(Handle h) const {
   } else if (!p.type.is_numeric()) {
     d.cls = ParameterClass::Object;
   } else if (p.type.is_matrix) {
-    bool row_major = p.var && std::find(p.var->modifiers.begin(), p.var->modifiers.end(),
-                                        "row_major") != p.var->modifiers.end();
-    d.cls = row_major ? ParameterClass::MatrixRows : ParameterClass::MatrixColumns;
+    d.cls = p.row_major() ? ParameterClass::MatrixRows : ParameterClass::MatrixColumns;
   } else {
     d.cls = p.type.cols > 1 ? ParameterClass::Vector : ParameterClass::Scalar;
   }
