@@ -269,7 +269,7 @@ std::string read_pfm(const std::string& path, Image& img) {
   uint32_t c = magic == "Pf" ? 1 : 3;
   if (remaining(in) < uint64_t(width) * uint64_t(height) * c * 4)
     return "'" + path + "': truncated pixel data";
-  img = Image(uint32_t(width), uint32_t(height), c);
+  Image out(uint32_t(width), uint32_t(height), c);
   size_t row = size_t(width) * c;
   std::vector<uint8_t> buf(row * 4);
   for (long y = height - 1; y >= 0; --y) {
@@ -280,9 +280,10 @@ std::string read_pfm(const std::string& path, Image& img) {
       if (!little) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
       float v;
       std::memcpy(&v, b, 4);
-      img.data[size_t(y) * row + i] = v;
+      out.data[size_t(y) * row + i] = v;
     }
   }
+  img = std::move(out);  // as the other readers: `img` changes only on success
   return "";
 }
 
