@@ -218,21 +218,20 @@ std::vector<double> matrix_part(const float* m, uint32_t rows, uint32_t cols, bo
 }  // namespace
 
 Status Parameters::set_matrix(Handle h, const float* m) {
-  Status s = check_param(h, true);
-  if (!s) return s;
-  const ParameterStore::Param& p = store().params[size_t(h)];
-  if (!p.type.is_matrix || p.elements)
-    return Status::fail("SetMatrix: '" + p.name + "' is not a matrix");
-  return put(h, matrix_part(m, p.type.rows, p.type.cols, false));
+  return put_matrix(h, m, false, "SetMatrix");
 }
 
 Status Parameters::set_matrix_transpose(Handle h, const float* m) {
+  return put_matrix(h, m, true, "SetMatrixTranspose");
+}
+
+Status Parameters::put_matrix(Handle h, const float* m, bool transpose, const char* call) {
   Status s = check_param(h, true);
   if (!s) return s;
   const ParameterStore::Param& p = store().params[size_t(h)];
   if (!p.type.is_matrix || p.elements)
-    return Status::fail("SetMatrixTranspose: '" + p.name + "' is not a matrix");
-  return put(h, matrix_part(m, p.type.rows, p.type.cols, true));
+    return Status::fail(std::string(call) + ": '" + p.name + "' is not a matrix");
+  return put(h, matrix_part(m, p.type.rows, p.type.cols, transpose));
 }
 
 Status Parameters::array_param(Handle h, size_t count, const char* call) const {

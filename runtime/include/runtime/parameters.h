@@ -130,6 +130,8 @@ class Parameters {
 
  private:
   Status put(Handle p, const std::vector<double>& v);  // checks p, then stores
+  // SetMatrix / SetMatrixTranspose: the rows x cols part of a D3DXMATRIX.
+  Status put_matrix(Handle p, const float* m16, bool transpose, const char* call);
   // `p` is a scalar (or, with or_vector, a vector) and not an array; else why not.
   Status scalar_param(Handle p, const char* call, bool or_vector = false) const;
   bool is_color_int(Handle p) const;  // an int scalar: Set/GetVector pack a D3DCOLOR
