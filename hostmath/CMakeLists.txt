@@ -9,8 +9,13 @@ add_library(hostmath
   src/chessboard.cpp
   src/calibration.cpp
   src/calibration_io.cpp
+  src/opencv_yaml.cpp
   src/matching.cpp
   src/corner_file.cpp)
 target_include_directories(hostmath PUBLIC include)
 find_package(tinyxml2 CONFIG REQUIRED)
-target_link_libraries(hostmath PUBLIC Eigen3::Eigen PRIVATE fx9_warnings fx9_base tinyxml2::tinyxml2)
+# OpenCV's YAML calibration files are read through libyaml.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+target_link_libraries(hostmath PUBLIC Eigen3::Eigen PRIVATE fx9_warnings fx9_base tinyxml2::tinyxml2
+  PkgConfig::YAML)

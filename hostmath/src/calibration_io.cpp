@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "fx9/atomic_file.h"
 #include "hostmath/epipolar.h"
+#include "opencv_yaml.h"
 
 namespace hostmath {
 
@@ -30,8 +32,7 @@ Result<Eigen::MatrixXd> read_matrix(const std::string& path, const tinyxml2::XML
     return Error{where(path, node) + "error: matrix '" + name + "' needs positive <rows> and <cols>"};
   const tinyxml2::XMLElement* dt = node->FirstChildElement("dt");
   std::string type = dt && dt->GetText() ? dt->GetText() : "";
-  if (type != "d" && type != "f" && type != "i" && type != "u" && type != "s" && type != "w" &&
-      type != "c")
+  if (!is_opencv_scalar_type(type))
     return Error{where(path, dt ? dt : node) + "error: matrix '" + name +
                  "' has unsupported element type '" + type + "' (one channel: d f i u s w c)"};
   const tinyxml2::XMLElement* data = node->FirstChildElement("data");
@@ -59,10 +60,19 @@ Result<Eigen::MatrixXd> read_matrix(const std::string& path, const tinyxml2::XML
 }  // namespace
 
 Result<StorageEntries> read_opencv_storage(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": error: cannot open the file"};
+  std::string text;
+  // Calibrations are a few kilobytes; a huge file is not one (and would only cost memory).
+  constexpr size_t kMaxStorageBytes = 64u << 20;
+  text.resize(kMaxStorageBytes + 1);
+  in.read(text.data(), std::streamsize(text.size()));
+  text.resize(size_t(in.gcount()));
+  if (text.size() > kMaxStorageBytes) return Error{path + ": error: larger than 64 MiB, not a calibration file"};
+  // cv::FileStorage picks the form by content too: YAML starts with its directive or "---".
+  if (text.rfind("%YAML", 0) == 0 || text.rfind("---", 0) == 0) return parse_opencv_yaml(path, std::move(text));
   tinyxml2::XMLDocument doc;
-  tinyxml2::XMLError status = doc.LoadFile(path.c_str());
-  if (status == tinyxml2::XML_ERROR_FILE_NOT_FOUND || status == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
-    return Error{path + ": error: cannot open the file"};
+  tinyxml2::XMLError status = doc.Parse(text.data(), text.size());
   if (status != tinyxml2::XML_SUCCESS)
     return Error{path + ":" + std::to_string(doc.ErrorLineNum()) + ": error: " +
                  (doc.ErrorStr() ? doc.ErrorStr() : "malformed XML")};

@@ -108,17 +108,20 @@ std::vector<CornerMatch> match_corners_ncc(const GreyImage& image1, const std::v
   // Score matrix over allowed pairs; best partner in each direction.
   std::vector<int> best12(corners1.size(), -1), best21(corners2.size(), -1);
   std::vector<double> score12(corners1.size(), kNoMatch), score21(corners2.size(), kNoMatch);
+  std::vector<double> second12(corners1.size(), kNoMatch);
   for (size_t i = 0; i < corners1.size(); ++i)
     for (size_t j = 0; j < corners2.size(); ++j) {
       if (!allowed(i, j)) continue;
       double s = dot(w1[i], w2[j]);
-      if (s > score12[i]) score12[i] = s, best12[i] = int(j);
+      if (s > score12[i]) second12[i] = score12[i], score12[i] = s, best12[i] = int(j);
+      else if (s > second12[i]) second12[i] = s;
       if (s > score21[j]) score21[j] = s, best21[j] = int(i);
     }
   std::vector<CornerMatch> out;
   for (size_t i = 0; i < corners1.size(); ++i) {
     int j = best12[i];
-    if (j >= 0 && best21[size_t(j)] == int(i) && score12[i] >= o.min_correlation)
+    if (j >= 0 && best21[size_t(j)] == int(i) && score12[i] >= o.min_correlation &&
+        score12[i] - second12[i] >= o.min_margin)
       out.push_back({int(i), j, score12[i]});
   }
   return out;

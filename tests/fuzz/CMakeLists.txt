@@ -9,3 +9,8 @@ target_link_options(fx_fuzzer PRIVATE -fsanitize=fuzzer)
 add_executable(image_fuzzer image_fuzzer.cpp)
 target_link_libraries(image_fuzzer PRIVATE fx9_image fx9_warnings)
 target_link_options(image_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The calibration readers: OpenCV XML and YAML, fx9 corner files.
+add_executable(calibration_fuzzer calibration_fuzzer.cpp)
+target_link_libraries(calibration_fuzzer PRIVATE hostmath fx9_warnings)
+target_link_options(calibration_fuzzer PRIVATE -fsanitize=fuzzer)

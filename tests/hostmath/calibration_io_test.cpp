@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "hostmath/calibration_io.h"
 #include "hostmath/corner_file.h"
@@ -82,6 +83,79 @@ TEST(CalibrationFile, ReadsOpenCVStyleIntrinsics) {
   std::string again = temp_path("again.xml");
   ASSERT_EQ(write_camera_intrinsics(again, cam), "");
   EXPECT_EQ(read_camera_intrinsics(again)->K, c->K);
+}
+
+TEST(CalibrationFile, ReadsOpenCVYaml) {
+  // The file OpenCV's calibration sample wrote for the bundled left camera (opencv-doc).
+  auto c = read_camera_intrinsics(fx9test::data_path("left_intrinsics.yml"));
+  ASSERT_TRUE(c.ok()) << c.error();
+  EXPECT_DOUBLE_EQ(c->K(0, 0), 535.91573396163199);
+  EXPECT_DOUBLE_EQ(c->K(1, 2), 235.57082909788173);
+  EXPECT_DOUBLE_EQ(c->distortion.p1, 1.7831947042852964e-03);
+  EXPECT_DOUBLE_EQ(c->distortion.k3, 2.3839153080878486e-01);
+  EXPECT_EQ(c->size.width, 640);
+  auto all = read_opencv_storage(fx9test::data_path("left_intrinsics.yml"));
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ((*all)["extrinsic_parameters"].rows(), 13);  // row-major, 13x6
+  EXPECT_DOUBLE_EQ((*all)["extrinsic_parameters"](1, 0), 4.1331287656496363e-01);
+  EXPECT_DOUBLE_EQ((*all)["nframes"](0, 0), 13);
+
+  // A stereo calibration in OpenCV's stereo_calib names, as YAML, reads like the XML one.
+  const StereoCalibration& s = fx9test::stereo_calibration();
+  auto matrix = [](const char* name, const Eigen::MatrixXd& m) {
+    std::ostringstream o;
+    o.precision(17);
+    o << name << ": !!opencv-matrix\n   rows: " << m.rows() << "\n   cols: " << m.cols()
+      << "\n   dt: d\n   data: [";
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      for (Eigen::Index k = 0; k < m.cols(); ++k) o << (r || k ? ", " : " ") << m(r, k);
+    o << " ]\n";
+    return o.str();
+  };
+  auto coefficients = [](const Distortion& d) {
+    Eigen::MatrixXd m(5, 1);
+    m << d.k1, d.k2, d.p1, d.p2, d.k3;
+    return m;
+  };
+  std::string yml = temp_path("stereo.yml");
+  write_text(yml, "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncalibration_time: \"today\"\n" +
+                      matrix("M1", s.first.K) + matrix("D1", coefficients(s.first.distortion)) +
+                      matrix("M2", s.second.K) + matrix("D2", coefficients(s.second.distortion)) +
+                      matrix("R", s.relative.R) + matrix("T", s.relative.t));
+  auto from_yaml = read_stereo_calibration(yml);
+  ASSERT_TRUE(from_yaml.ok()) << from_yaml.error();
+  EXPECT_LT((from_yaml->stereo.second.K - s.second.K).norm(), 1e-9);
+  EXPECT_LT((from_yaml->stereo.relative.t - s.relative.t).norm(), 1e-9);
+  auto rect = rectify_calibrated(s);
+  ASSERT_TRUE(rect.ok());
+  EXPECT_LT((from_yaml->rectification.T1 - rect->T1).norm(), 1e-9);
+}
+
+TEST(CalibrationFile, MalformedYamlIsALocatedError) {
+  struct Case {
+    const char* text;
+    const char* error;
+  } cases[] = {
+      {"%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 3\n   cols: [ 3\n", ":6: error:"},
+      {"%YAML:1.0\n---\n- 1\n- 2\n", "no top-level mapping"},
+      {"%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1, 0 ]\n",
+       ":7: error: matrix 'K' has 2 values, 9 expected"},
+      {"%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: 3d\n   data: [ 1 ]\n",
+       ":6: error: matrix 'K' has unsupported element type '3d'"},
+      {"%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 1\n   cols: 2\n   dt: d\n   data: [ 1, .nan ]\n",
+       "'.nan' is not a finite number"},
+      {"%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: -1\n   cols: 2\n   dt: d\n   data: [ 1 ]\n",
+       ":3: error: matrix 'K' needs positive rows and cols"},
+      {"%YAML:1.0\n---\nK: !!opencv-matrix [ 1, 2 ]\n", "must be a mapping"},
+  };
+  for (const Case& c : cases) {
+    std::string path = temp_path("bad.yml");
+    write_text(path, c.text);
+    auto r = read_opencv_storage(path);
+    ASSERT_FALSE(r.ok()) << c.text;
+    EXPECT_NE(r.error().find(c.error), std::string::npos) << r.error();
+    EXPECT_EQ(r.error().rfind(path, 0), 0u) << r.error();
+  }
 }
 
 TEST(CalibrationFile, MalformedFilesAreLocatedErrors) {

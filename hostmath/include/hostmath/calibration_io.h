@@ -1,6 +1,6 @@
 // Calibration files. OpenCV FileStorage XML (<opencv_storage> with opencv-matrix nodes and
-// scalars) read and written through tinyxml2, and on top of it fx9's stereo calibration file:
-// OpenCV's stereo_calib names (M1 D1 M2 D2 R T E F R1 R2 P1 P2) plus image_width, image_height,
+// scalars) read and written through tinyxml2, its YAML form read through libyaml, and on top of
+// it fx9's stereo calibration file: OpenCV's stereo_calib names (M1 D1 M2 D2 R T E F R1 R2 P1 P2) plus image_width, image_height,
 // the reprojection errors and the two backward homographies (rectifiedToOriginal1/2) that the
 // rectification effect takes. OpenCV reads the file as it is (cv::FileStorage).
 #pragma once
@@ -15,9 +15,10 @@
 
 namespace hostmath {
 
-// Every top-level matrix and number of an OpenCV FileStorage XML file (numbers as 1x1).
-// Fails with "file:line: message" on unreadable files, XML errors, matrices whose data does not
-// match rows x cols, unsupported element types.
+// Every top-level matrix and number of an OpenCV FileStorage file (numbers as 1x1), XML or YAML
+// (`%YAML:1.0` with !!opencv-matrix nodes, as cv::FileStorage writes .yml), told apart by content
+// as OpenCV does. Fails with "file:line: error: message" on unreadable files, XML or YAML errors,
+// matrices whose data does not match rows x cols, unsupported element types.
 using StorageEntries = std::map<std::string, Eigen::MatrixXd>;
 Result<StorageEntries> read_opencv_storage(const std::string& path);
 // Entries in the given order; the file is written atomically (temporary + rename). Returns "" or

@@ -17,6 +17,9 @@ struct MatchOptions {
   // Search region of a corner's partner, relative to its position: x2 - x1 in
   // [min_dx, max_dx], |y2 - y1| <= max_dy (a rectified pair: max_dy of a few pixels).
   double min_dx = -1e9, max_dx = 1e9, max_dy = 1e9;
+  // Uniqueness: the best partner's correlation must beat the second best candidate's by this
+  // much (repetitive texture such as a chessboard offers several near-equal partners).
+  double min_margin = 0;
 };
 
 struct CornerMatch {
