@@ -1,5 +1,6 @@
-// Stereo rectification by backward homography (thesis chapter 7, Fusiello-Trucco-Verri), and
-// the fused pass that undistorts and rectifies in one lookup.
+// Stereo rectification by backward homography (thesis chapter 7, Fusiello-Trucco-Verri), the
+// fused pass that undistorts and rectifies in one lookup, and the same fused map precomputed
+// into a texture (OpenCV's initUndistortRectifyMap + remap, done on the GPU).
 // rectifiedToOriginal maps a rectified pixel (x, y, 1) to the original camera's pixel, as a
 // row-vector D3DX matrix: q = mul(float3(x, y, 1), rectifiedToOriginal).
 #include "undistort.fx"
@@ -35,6 +36,29 @@ PS_OUTPUT_STD ps_undistortRectify(VS_OUTPUT_STD vertexOutput, uniform float4 K,
     return pixelOutput;
 }
 
+// The fused backward map as a G32R32F texture of the output's size: each texel holds the raw
+// input pixel (x, y) that the rectified pixel shows, computed on the host once per calibration.
+// One point fetch replaces the homography and the lens polynomial.
+texture backwardMap;
+
+sampler backwardMapSampler = sampler_state
+{
+    Texture = <backwardMap>;
+    MipFilter = NONE;
+    MinFilter = POINT;
+    MagFilter = POINT;
+    AddressU = CLAMP;
+    AddressV = CLAMP;
+};
+
+PS_OUTPUT_STD ps_remap(VS_OUTPUT_STD vertexOutput)
+{
+    PS_OUTPUT_STD pixelOutput;
+    float2 source = tex2D(backwardMapSampler, vertexOutput.texelCoordinate).xy;
+    pixelOutput.computedValue = float4(tex2D(linearBorderSampler, (source + 0.5) / imageSize).rgb, 1.0);
+    return pixelOutput;
+}
+
 technique aLive_Rectification
 {
     pass P0
@@ -51,5 +75,14 @@ technique aLive_UndistortRectify
         VertexShader = compile vs_3_0 vs_std();
         PixelShader = compile ps_3_0 ps_undistortRectify(cameraIntrinsics, radialDistortion,
                                                          tangentialDistortion);
+    }
+}
+
+technique aLive_MapRectify
+{
+    pass P0
+    {
+        VertexShader = compile vs_3_0 vs_std();
+        PixelShader = compile ps_3_0 ps_remap();
     }
 }

@@ -73,3 +73,11 @@ else()
   message(STATUS "fx9: OpenCV not found: hostmath's OpenCV comparisons are not built")
 endif()
 gtest_discover_tests(hostmath_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hostmath)
+
+# The command line's pieces (fx9_commands): frame lists and pictures without GL, the stereo
+# rectifier on the real chessboard pairs through OSMesa.
+add_executable(tools_tests tools/preprocess_test.cpp)
+target_link_libraries(tools_tests PRIVATE fx9_commands fx9_stereo_data fx9_render_support fx9_warnings
+  GTest::gtest_main)
+gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools
+  ENVIRONMENT "LP_NUM_THREADS=2")

@@ -2,7 +2,6 @@
 // an OpenCV-readable XML file; --check prints the residuals that say whether it is any good.
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -12,6 +11,7 @@
 #include "hostmath/corner_file.h"
 #include "hostmath/epipolar.h"
 #include "runtime/image.h"
+#include "stereo_setup.h"
 
 namespace fx9_tools {
 
@@ -28,47 +28,6 @@ struct CalibrateArgs {
 int fail(const std::string& message, int code = 2) {
   std::cerr << "fx9 calibrate: error: " << message << "\n";
   return code;
-}
-
-std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
-
-// Detects the board in every pair; views where either image fails are skipped and reported.
-int detect(const CalibrateArgs& a, hostmath::BoardSize board, hostmath::CornerFile& out) {
-  out.board = board;
-  out.square_size = a.square;
-  for (size_t i = 0; i + 1 < a.images.size(); i += 2) {
-    hostmath::GreyImage grey[2];
-    std::vector<hostmath::Vec2> corners[2];
-    std::string why;
-    for (int k = 0; k < 2 && why.empty(); ++k) {
-      rt::Image image;
-      std::string error = rt::read_image(a.images[i + size_t(k)], image);
-      if (!error.empty()) return fail(error);
-      rt::Image g = image.with_channels(1);
-      hostmath::ImageSize size{int(g.width), int(g.height)};
-      if (out.size.width == 0) out.size = size;
-      if (size.width != out.size.width || size.height != out.size.height)
-        return fail(a.images[i + size_t(k)] + ": " + std::to_string(size.width) + "x" +
-                    std::to_string(size.height) + ", the first image is " +
-                    std::to_string(out.size.width) + "x" + std::to_string(out.size.height));
-      grey[k] = hostmath::GreyImage(size.width, size.height);
-      grey[k].pixels = g.data;
-      auto found = hostmath::find_chessboard_corners(grey[k], board);
-      if (!found) why = file_name(a.images[i + size_t(k)]) + ": " + found.error();
-      else corners[k] = *found;
-    }
-    std::string label = file_name(a.images[i]) + " + " + file_name(a.images[i + 1]);
-    if (!why.empty()) {
-      std::cout << "view " << label << ": skipped (" << why << ")\n";
-      continue;
-    }
-    std::cout << "view " << label << ": " << corners[0].size() << " corners\n";
-    out.names1.push_back(file_name(a.images[i]));
-    out.names2.push_back(file_name(a.images[i + 1]));
-    out.first.push_back(corners[0]);
-    out.second.push_back(corners[1]);
-  }
-  return 0;
 }
 
 struct Residuals {
@@ -132,14 +91,14 @@ int run_calibrate(const CalibrateArgs& a) {
     auto c = hostmath::read_corner_file(a.corners_in);
     if (!c) return fail(c.error());
     corners = *c;
-  } else if (int rc = detect(a, board, corners)) {
-    return rc;
+  } else {
+    std::string e = detect_board_pairs(a.images, board, a.square, corners, std::cout);
+    if (!e.empty()) return fail(e);
   }
   if (!a.corners_out.empty()) {
     std::string e = hostmath::write_corner_file(a.corners_out, corners);
     if (!e.empty()) return fail(e);
   }
-  auto object = hostmath::chessboard_object_points(corners.board, corners.square_size);
 
   hostmath::StereoCalibration stereo;
   hostmath::Rectification rect;
@@ -149,14 +108,11 @@ int run_calibrate(const CalibrateArgs& a) {
     stereo = file->stereo;
     rect = file->rectification;
   } else {
-    if (corners.first.size() < 3)
-      return fail("calibration needs at least 3 usable views, have " + std::to_string(corners.first.size()), 1);
-    auto s = hostmath::calibrate_stereo(object, corners.first, corners.second, corners.size);
-    if (!s) return fail(s.error(), 1);
-    auto r = hostmath::rectify_calibrated(*s);
-    if (!r) return fail(r.error(), 1);
-    stereo = *s;
-    rect = *r;
+    auto c = calibrate_corners(corners);
+    if (!c) return fail(c.error(), 1);
+    stereo = c->stereo;
+    rect = c->rectification;
+    const auto* s = &stereo;
     std::printf("calibrated %zu views: camera 1 f (%.2f, %.2f) c (%.2f, %.2f), camera 2 f (%.2f, %.2f) "
                 "c (%.2f, %.2f), baseline %.2f\n",
                 corners.first.size(), s->first.K(0, 0), s->first.K(1, 1), s->first.K(0, 2),

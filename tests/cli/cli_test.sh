@@ -190,6 +190,62 @@ check "corners: a bad --nms is an error" grep -q "takes circle or rect" "$tmp/er
 check "corners: an oversized --size says the limit" grep -q "sides of 1..16384" "$tmp/err"
 check "corners: nothing written on failure" test ! -e "$tmp/none.txt"
 
+# preprocess: with no images it calibrates the bundled pairs and rectifies pair 01.
+"$fx9" preprocess -o "$tmp/pre" >"$tmp/out" 2>"$tmp/err"
+check "preprocess (bundled) exits 0" test $? -eq 0
+check "preprocess writes the calibration, both images and the proof" \
+  test -s "$tmp/pre/stereo_calibration.xml" -a -s "$tmp/pre/left_rect.png" -a -s "$tmp/pre/right_rect.png" -a -s "$tmp/pre/proof.png"
+check "preprocess prints the rows' vertical disparity, median under 0.5 px" \
+  awk '/^rows:/ { for (i = 1; i < NF; ++i) if ($i == "median") m = $(i + 1); found = 1 } END { exit !(found && m < 0.5) }' "$tmp/out"
+calib=$tmp/pre/stereo_calibration.xml
+"$fx9" preprocess --calib "$calib" data/left02.jpg data/right02.jpg -o "$tmp/map" --map --no-proof --time 2>"$tmp/err" >/dev/null
+check "preprocess --map --time exits 0" test $? -eq 0
+check "preprocess --no-proof writes no proof" test -s "$tmp/map/left_rect.png" -a ! -e "$tmp/map/proof.png"
+check "preprocess --time prints the GPU time and pairs/s" grep -q "aLive_MapRectify: .* ms per image (GPU timer query" "$tmp/err"
+
+# A numbered sequence: sliced runs write exactly what the whole run writes.
+mkdir -p "$tmp/seq"
+n=0
+for id in 01 02 03; do
+  ln -s "$PWD/data/left$id.jpg" "$tmp/seq/left_$n.jpg"
+  ln -s "$PWD/data/right$id.jpg" "$tmp/seq/right_$n.jpg"
+  n=$((n + 1))
+done
+"$fx9" preprocess --calib "$calib" "$tmp/seq/left_%d.jpg" "$tmp/seq/right_%d.jpg" -o "$tmp/whole" 2>/dev/null
+check "preprocess of a sequence exits 0" test $? -eq 0
+check "preprocess names frames by number" test -s "$tmp/whole/left_rect_000002.png" -a -s "$tmp/whole/right_rect_000000.png"
+"$fx9" preprocess --calib "$calib" "$tmp/seq/left_%d.jpg" "$tmp/seq/right_%d.jpg" -o "$tmp/sliced" --frames 0:2 2>/dev/null &&
+  "$fx9" preprocess --calib "$calib" "$tmp/seq/left_%d.jpg" "$tmp/seq/right_%d.jpg" -o "$tmp/sliced" --frames 2: 2>/dev/null
+check "sliced runs exit 0" test $? -eq 0
+check "sliced runs write what the whole run writes" diff -r "$tmp/whole" "$tmp/sliced"
+"$fx9" preprocess --calib "$calib" "$tmp/seq" "$tmp/seq" -o "$tmp/none" --frames 7: 2>"$tmp/err"
+check "preprocess: --frames beyond the sequence is an error" grep -q "selects none of the 6 frames" "$tmp/err"
+
+# Bad input: a clear error, a non-zero exit, no half-written files.
+rm "$tmp/seq/right_1.jpg"
+"$fx9" preprocess --calib "$calib" "$tmp/seq/left_%d.jpg" "$tmp/seq/right_%d.jpg" -o "$tmp/gap" 2>"$tmp/err"
+check "preprocess: a missing frame exits 1" test $? -eq 1
+check "preprocess: a missing frame is named" grep -q "misses frame 1: no $tmp/seq/right_1.jpg" "$tmp/err"
+check "preprocess: nothing written for a broken sequence" test -z "$(ls -A "$tmp/gap" 2>/dev/null)"
+ln -s "$PWD/data/right02.jpg" "$tmp/seq/right_1.jpg"
+rm "$tmp/seq/left_1.jpg"
+head -c 20000 data/left02.jpg >"$tmp/seq/left_1.jpg"
+"$fx9" preprocess --calib "$calib" "$tmp/seq/left_%d.jpg" "$tmp/seq/right_%d.jpg" -o "$tmp/cutseq" 2>"$tmp/err"
+check "preprocess: a truncated frame exits 1" test $? -eq 1
+check "preprocess: a truncated frame is named" grep -q "left_1.jpg' is not a readable JPEG" "$tmp/err"
+check "preprocess: frames before it are whole, the failed one leaves nothing" \
+  test -s "$tmp/cutseq/left_rect_000000.png" -a ! -e "$tmp/cutseq/left_rect_000001.png" -a ! -e "$tmp/cutseq/right_rect_000001.png"
+"$fx9" preprocess --calib "$calib" data/aloeL.jpg data/aloeR.jpg -o "$tmp/size" 2>"$tmp/err"
+check "preprocess: an image of another size than the calibration's is an error" \
+  grep -q "aloeL.jpg: .*, the calibration is for 640x480 (--scale resamples to its size)" "$tmp/err"
+check "preprocess: nothing written for a size mismatch" test -z "$(ls -A "$tmp/size" 2>/dev/null)"
+"$fx9" preprocess --calib "$tmp/corners.txt" data/left01.jpg data/right01.jpg -o "$tmp/badcal" 2>"$tmp/err"
+check "preprocess: a file that is no calibration is a located error" grep -q "corners.txt:1: error:" "$tmp/err"
+"$fx9" preprocess --calib "$calib" data/left01.jpg data/right01.jpg -o /proc/fx9-cannot-write 2>"$tmp/err"
+check "preprocess: an output folder that cannot be made is an error" grep -q "cannot create the output folder" "$tmp/err"
+"$fx9" preprocess --calib "$calib" data/left01.jpg data/right01.jpg -o "$tmp/x" --map --two-pass 2>"$tmp/err"
+check "preprocess: two ways at once is an error" grep -q "exclude each other" "$tmp/err"
+
 # A truncated JPEG is an error naming the file, and nothing is written.
 head -c 20000 data/left01.jpg >"$tmp/cut.jpg"
 "$fx9" run effects/grey.fx --tex inputImage="$tmp/cut.jpg" -o "$tmp/cut.png" 2>"$tmp/err"

@@ -1,0 +1,305 @@
+// fx9 preprocess's pieces: the frame lists (no GL), the pictures (cairo, no GL), and the stereo
+// rectifier on the real chessboard pairs through OSMesa, checked by what rectification is for:
+// corners of the same board land on the same row.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "canvas.h"
+#include "frame_sequence.h"
+#include "hostmath/chessboard.h"
+#include "rectification_proof.h"
+#include "render_fixture.h"
+#include "runtime/renderer.h"
+#include "stereo_data.h"
+#include "stereo_rectifier.h"
+#include "stereo_setup.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace fx9_tools;
+
+fs::path scratch(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("fx9_tools_" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void touch(const fs::path& p) {
+  std::ofstream(p) << "x";
+}
+
+TEST(FrameSequence, NumberedPatternsPairFramesByNumber) {
+  fs::path d = scratch("patterns");
+  for (int n : {7, 8, 9}) {
+    char l[32], r[32];
+    std::snprintf(l, sizeof l, "left_%04d.png", n);
+    std::snprintf(r, sizeof r, "right_%04d.png", n);
+    touch(d / l), touch(d / r);
+  }
+  touch(d / "left_0010.txt");  // another suffix
+  touch(d / "left_10.png");    // another spelling of the number
+  FrameList list;
+  ASSERT_EQ(
+      list_stereo_frames((d / "left_%04d.png").string(), (d / "right_%04d.png").string(), list),
+      "");
+  ASSERT_EQ(list.frames.size(), 3u);
+  EXPECT_TRUE(list.sequence);
+  EXPECT_EQ(list.frames[0].number, 7);
+  EXPECT_EQ(list.frames[2].right, (d / "right_0009.png").string());
+}
+
+TEST(FrameSequence, AMissingFrameIsNamed) {
+  fs::path d = scratch("gap");
+  for (int n : {1, 2, 4}) touch(d / ("l" + std::to_string(n) + ".png"));
+  for (int n : {1, 2, 3, 4}) touch(d / ("r" + std::to_string(n) + ".png"));
+  FrameList list;
+  std::string e = list_stereo_frames((d / "l%d.png").string(), (d / "r%d.png").string(), list);
+  EXPECT_NE(e.find("misses frame 3: no " + (d / "l3.png").string()), std::string::npos) << e;
+  touch(d / "l3.png");
+  touch(d / "l5.png");  // the right side lacks 5
+  e = list_stereo_frames((d / "l%d.png").string(), (d / "r%d.png").string(), list);
+  EXPECT_NE(e.find("no " + (d / "r5.png").string()), std::string::npos) << e;
+}
+
+TEST(FrameSequence, FoldersPairImagesByName) {
+  fs::path l = scratch("L"), r = scratch("R");
+  for (const char* n : {"b.png", "a.jpg", "c.pgm"}) touch(l / n), touch(r / n);
+  touch(l / "notes.txt");
+  FrameList list;
+  ASSERT_EQ(list_stereo_frames(l.string(), r.string(), list), "");
+  ASSERT_EQ(list.frames.size(), 3u);
+  EXPECT_EQ(fs::path(list.frames[0].left).filename(), "a.jpg");
+  EXPECT_EQ(list.frames[2].number, 2);
+  touch(r / "d.png");
+  std::string e = list_stereo_frames(l.string(), r.string(), list);
+  EXPECT_NE(e.find("different numbers of images"), std::string::npos) << e;
+}
+
+TEST(FrameSequence, BadArgumentsAreErrors) {
+  fs::path d = scratch("bad");
+  touch(d / "a.png");
+  FrameList list;
+  EXPECT_NE(list_stereo_frames((d / "a.png").string(), (d / "b.png").string(), list)
+                .find("no such image"),
+            std::string::npos);
+  EXPECT_NE(
+      list_stereo_frames((d / "%d_%d.png").string(), (d / "%d.png").string(), list).find("one %d"),
+      std::string::npos);
+  EXPECT_NE(list_stereo_frames((d / "%s.png").string(), (d / "%d.png").string(), list).find("%0Nd"),
+            std::string::npos);
+  EXPECT_NE(list_stereo_frames((d / "a.png").string(), (d / "%d.png").string(), list).find("both"),
+            std::string::npos);
+  EXPECT_NE(list_stereo_frames((d / "x%d.png").string(), (d / "y%d.png").string(), list)
+                .find("no file matches"),
+            std::string::npos);
+}
+
+TEST(FrameSequence, FrameRanges) {
+  FrameRange r;
+  ASSERT_EQ(parse_frame_range("10:20", r), "");
+  EXPECT_EQ(r.start, 10u);
+  EXPECT_EQ(r.end, 20u);
+  ASSERT_EQ(parse_frame_range("5", r), "");
+  EXPECT_EQ(r.end, 6u);
+  ASSERT_EQ(parse_frame_range(":3", r), "");
+  EXPECT_EQ(r.start, 0u);
+  ASSERT_EQ(parse_frame_range("3:", r), "");
+  EXPECT_EQ(r.end, FrameRange{}.end);
+  for (const char* bad : {"", "a:b", "5:5", "9:2", "-1:3", "1:2:3", " 1:2"})
+    EXPECT_NE(parse_frame_range(bad, r), "") << bad;
+}
+
+TEST(Canvas, DrawsLinesAndText) {
+  Canvas c(120, 40, {0, 0, 0});
+  c.line(0, 5, 119, 5, {1, 0, 0});
+  c.text(4, 30, "fx9 0.25 px", {1, 1, 1}, 16);
+  rt::Image img = c.image();
+  EXPECT_GT(img.at(60, 5, 0), 0.9f);  // the line, red, on its row
+  EXPECT_LT(img.at(60, 5, 1), 0.1f);
+  EXPECT_EQ(img.at(60, 15, 0), 0.0f);
+  int lit = 0;  // the text: a font was found and drew something
+  for (uint32_t y = 16; y < 40; ++y)
+    for (uint32_t x = 0; x < 120; ++x) lit += img.at(x, y, 1) > 0.5f;
+  EXPECT_GT(lit, 60);
+}
+
+class Rectifier : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string e;
+    device_ = rt::create_device(rt::DeviceKind::OSMesa, e);
+    ASSERT_TRUE(device_) << e;
+    renderer_ = std::make_unique<rt::Renderer>(*device_);
+    calibration_.stereo = fx9test::stereo_calibration();
+    auto r = hostmath::rectify_calibrated(calibration_.stereo);
+    ASSERT_TRUE(r.ok()) << r.error();
+    calibration_.rectification = *r;
+  }
+  // The rectified pair of view `id` ("01"), left and right.
+  void rectify(RectifyMode mode, const std::string& id, rt::Image out[2]) {
+    std::string e;
+    auto r = StereoRectifier::create(*renderer_, FX9_EFFECTS_DIR, calibration_, mode, e);
+    ASSERT_TRUE(r) << e;
+    for (int k = 0; k < 2; ++k) {
+      rt::Image raw;
+      std::string path = fx9test::data_path((k == 0 ? "left" : "right") + id + ".jpg");
+      ASSERT_EQ(rt::read_image(path, raw), "");
+      ASSERT_EQ(r->upload(k, raw), "");
+      ASSERT_EQ(r->render(k), "");
+      out[k] = r->read_back(k);
+    }
+  }
+  std::unique_ptr<rt::Device> device_;
+  std::unique_ptr<rt::Renderer> renderer_;
+  hostmath::StereoCalibrationFile calibration_;
+};
+
+// Grey levels (of the 8-bit targets) by which b differs from a where `keep` holds: the largest,
+// the mean and the fraction of values more than one level apart.
+struct Difference {
+  long max_levels = 0;
+  double mean_levels = 0, beyond_one = 0;
+};
+Difference grey_difference(const rt::Image& a, const rt::Image& b, const std::vector<bool>& keep) {
+  Difference d;
+  size_t n = 0;
+  for (size_t i = 0; i < a.data.size(); ++i) {
+    if (!keep[i / a.channels]) continue;
+    long levels = std::labs(std::lround(a.data[i] * 255.0f) - std::lround(b.data[i] * 255.0f));
+    d.max_levels = std::max(d.max_levels, levels);
+    d.mean_levels += double(levels);
+    d.beyond_one += levels > 1;
+    ++n;
+  }
+  d.mean_levels /= double(n), d.beyond_one /= double(n);
+  return d;
+}
+
+// Rectified pixels whose undistorted source lies inside the image (one pixel in): only there
+// does the two-pass way, which keeps the undistorted image at the original size, see anything.
+std::vector<bool> inside_undistorted(const hostmath::StereoCalibrationFile& c, int camera) {
+  hostmath::Mat3 H = camera == 0 ? c.rectification.rectified_to_original1()
+                                 : c.rectification.rectified_to_original2();
+  int w = c.stereo.first.size.width, h = c.stereo.first.size.height;
+  std::vector<bool> keep(size_t(w) * size_t(h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      hostmath::Vec2 q = (H * hostmath::Vec3(x, y, 1)).hnormalized();
+      keep[size_t(y) * size_t(w) + size_t(x)] =
+          q.x() >= 1 && q.y() >= 1 && q.x() <= w - 2 && q.y() <= h - 2;
+    }
+  return keep;
+}
+
+TEST_F(Rectifier, TheThreeWaysAgree) {
+  rt::Image fused[2], map[2], two_pass[2];
+  rectify(RectifyMode::Fused, "01", fused);
+  rectify(RectifyMode::Map, "01", map);
+  rectify(RectifyMode::TwoPass, "01", two_pass);
+  for (int k = 0; k < 2; ++k) {
+    // The map holds the same positions (double on the host, float in the shader): the same
+    // bilinear fetch, one grey level of rounding at most, everywhere.
+    Difference d = grey_difference(fused[k], map[k], std::vector<bool>(fused[k].data.size(), true));
+    std::printf("camera %d: map vs fused: max %ld, mean %.4f grey levels\n", k, d.max_levels,
+                d.mean_levels);
+    EXPECT_LE(d.max_levels, 1);
+    // Two passes resample twice (bilinear into a float texture, bilinear again), which blurs
+    // edges and the JPEG noise: they agree on average within one level; the values more than a
+    // level apart (measured: 14 % and 13 %) are that smoothing, not a misplaced image.
+    d = grey_difference(fused[k], two_pass[k], inside_undistorted(calibration_, k));
+    std::printf(
+        "camera %d: two-pass vs fused (inside the undistorted frame): max %ld, mean %.3f grey "
+        "levels, "
+        "%.2f %% beyond one level\n",
+        k, d.max_levels, d.mean_levels, 100 * d.beyond_one);
+    EXPECT_LE(d.mean_levels, 1.0);
+    EXPECT_LE(d.beyond_one, 0.20);
+  }
+}
+
+// Least-squares line through points: the RMS distance of the points from it.
+double line_fit_residual(const std::vector<hostmath::Vec2>& p) {
+  hostmath::Vec2 mean = hostmath::Vec2::Zero();
+  for (const auto& q : p) mean += q;
+  mean /= double(p.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& q : p) cov += (q - mean) * (q - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  return std::sqrt(eig.eigenvalues()(0) / double(p.size()));  // the smaller spread
+}
+
+double board_straightness(const std::vector<hostmath::Vec2>& corners) {
+  double sum = 0;
+  int rows = fx9test::kBoard.rows, cols = fx9test::kBoard.columns;
+  for (int r = 0; r < rows; ++r)
+    sum += line_fit_residual({corners.begin() + r * cols, corners.begin() + (r + 1) * cols});
+  return sum / rows;
+}
+
+TEST_F(Rectifier, BoardCornersShareRowsAndBoardLinesStraighten) {
+  double dy_sum = 0, dy_max = 0, before = 0, after = 0;
+  int points = 0, views = 0;
+  for (const std::string& id : fx9test::stereo_view_ids()) {
+    rt::Image rect[2];
+    rectify(RectifyMode::Fused, id, rect);
+    auto l = hostmath::find_chessboard_corners(to_grey(rect[0]), fx9test::kBoard);
+    auto r = hostmath::find_chessboard_corners(to_grey(rect[1]), fx9test::kBoard);
+    if (!l.ok() || !r.ok()) continue;  // the board left the rectified view
+    for (size_t i = 0; i < l->size(); ++i) {
+      double dy = std::abs((*l)[i].y() - (*r)[i].y());
+      dy_sum += dy, dy_max = std::max(dy_max, dy), ++points;
+    }
+    auto raw = hostmath::find_chessboard_corners(
+        fx9test::load_grey(fx9test::data_path("left" + id + ".jpg")), fx9test::kBoard);
+    ASSERT_TRUE(raw.ok());
+    before += board_straightness(*raw), after += board_straightness(*l), ++views;
+  }
+  std::printf(
+      "rectified board corners, left vs right row: mean %.3f px, max %.3f px (%d corners, %d "
+      "views)\n",
+      dy_sum / points, dy_max, points, views);
+  EXPECT_GE(views, 10);
+  std::printf("board rows' line-fit residual: raw %.3f px, undistorted + rectified %.3f px\n",
+              before / views, after / views);
+  EXPECT_LT(dy_sum / points, 0.5);
+  EXPECT_LT(dy_max, 1.5);
+  EXPECT_LT(after, 0.5 * before);
+}
+
+TEST_F(Rectifier, TheProofMeasuresRows) {
+  rt::Image rect[2];
+  rectify(RectifyMode::Fused, "01", rect);
+  RowCheck rows = check_rows(rect[0], rect[1]);
+  std::printf(
+      "proof of pair 01: %zu matches, vertical disparity median %.3f px, mean %.3f px, max %.3f "
+      "px\n",
+      rows.matches.size(), rows.median_dy, rows.mean_dy, rows.max_dy);
+  if (getenv("FX9_DEBUG_ROWS"))
+    for (const auto& m : rows.matches)
+      std::printf("  (%.1f %.1f) -> (%.2f %.2f) dy %.2f ncc %.3f\n", m.left.x(), m.left.y(),
+                  m.right.x(), m.right.y(), m.right.y() - m.left.y(), m.correlation);
+  EXPECT_GE(rows.matches.size(), 20u);
+  EXPECT_LT(rows.median_dy, 0.3);
+  EXPECT_LT(rows.mean_dy, 1.0);
+  rt::Image proof = rectification_proof(rect[0], rect[1], rows);
+  EXPECT_EQ(proof.width, 2 * rect[0].width);
+  EXPECT_GT(proof.height, rect[0].height);
+  // Unrectified (the raw pair), the same check finds the rows off.
+  rt::Image raw[2];
+  ASSERT_EQ(rt::read_image(fx9test::data_path("left01.jpg"), raw[0]), "");
+  ASSERT_EQ(rt::read_image(fx9test::data_path("right01.jpg"), raw[1]), "");
+  RowCheck off = check_rows(raw[0], raw[1], 40.0);
+  std::printf("raw pair 01: %zu matches, vertical disparity median %.3f px\n", off.matches.size(),
+              off.median_dy);
+  EXPECT_GT(off.median_dy, 5 * rows.median_dy);
+}
+
+}  // namespace

@@ -1,0 +1,325 @@
+// fx9 preprocess: the thesis's stereo preprocessing as one command. A raw stereo pair (or two
+// numbered sequences, or two folders) and a calibration in; undistorted + rectified images out,
+// and proof.png, the picture that shows the rows line up.
+//   fx9 preprocess --calib stereo.xml left.png right.png -o out/
+//   fx9 preprocess --calib stereo.xml cam1/frame_%05d.png cam2/frame_%05d.png -o out/ --frames
+//   0:500 fx9 preprocess      (no arguments: calibrates the bundled chessboard pairs, runs on pair
+//   01)
+// Frames are decoded on one thread and written on another while the GPU works on the current
+// one; its textures stay resident, so a sequence runs at the slowest of the three.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "commands.h"
+#include "frame_sequence.h"
+#include "rectification_proof.h"
+#include "stereo_rectifier.h"
+#include "stereo_setup.h"
+
+namespace fx9_tools {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct PreprocessArgs {
+  std::vector<std::string> inputs;  // LEFT RIGHT
+  std::string calibration, output, frames;
+  std::string device = "osmesa";
+  std::string effects_dir = FX9_EFFECTS_DIR;
+  bool fused = false, two_pass = false, map = false;
+  bool scale = false, time = false, proof = false, no_proof = false;
+};
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string size_text(uint32_t w, uint32_t h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
+
+// The bundled chessboard pairs (data/, opencv-doc), calibrated, written to `path`.
+std::string calibrate_bundled(const std::string& path, hostmath::StereoCalibrationFile& out) {
+  std::vector<std::string> images;
+  for (const char* id :
+       {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
+    for (const char* side : {"left", "right"})
+      images.push_back(std::string(FX9_DATA_DIR) + "/" + side + id + ".jpg");
+  if (!fs::exists(images[0]))
+    return "the bundled data is not at " + std::string(FX9_DATA_DIR) +
+           "; give --calib FILE LEFT RIGHT";
+  std::cerr << "fx9 preprocess: calibrating the 13 bundled chessboard pairs (" << FX9_DATA_DIR
+            << ")\n";
+  hostmath::CornerFile corners;
+  std::ostringstream log;
+  std::string e = detect_board_pairs(images, {9, 6}, 25.0, corners, log);
+  if (!e.empty()) return e;
+  auto c = calibrate_corners(corners);
+  if (!c) return c.error();
+  out = *c;
+  std::cerr << "fx9 preprocess: " << corners.first.size() << " views, reprojection error "
+            << out.stereo.rms << " px; wrote " << path << "\n";
+  return hostmath::write_stereo_calibration(path, out.stereo, out.rectification);
+}
+
+struct LoadedFrame {
+  rt::Image left, right;
+  std::string error;
+};
+
+LoadedFrame load_frame(const StereoFrame& frame, const hostmath::ImageSize& expected, bool scale) {
+  LoadedFrame f;
+  for (auto [path, image] : {std::pair{&frame.left, &f.left}, std::pair{&frame.right, &f.right}}) {
+    f.error = rt::read_image(*path, *image);
+    if (!f.error.empty()) return f;
+    if (!scale && (int(image->width) != expected.width || int(image->height) != expected.height)) {
+      f.error = *path + ": " + size_text(image->width, image->height) +
+                ", the calibration is for " +
+                size_text(uint32_t(expected.width), uint32_t(expected.height)) +
+                " (--scale resamples to its size)";
+      return f;
+    }
+  }
+  return f;
+}
+
+struct OutputNames {
+  std::string left, right, proof;
+};
+
+OutputNames output_names(const std::string& folder, const StereoFrame& frame, bool sequence) {
+  fs::path dir(folder);
+  if (!sequence)
+    return {(dir / "left_rect.png").string(), (dir / "right_rect.png").string(),
+            (dir / "proof.png").string()};
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, "_%06ld.png", frame.number);
+  return {(dir / ("left_rect" + std::string(suffix))).string(),
+          (dir / ("right_rect" + std::string(suffix))).string(),
+          (dir / ("proof" + std::string(suffix))).string()};
+}
+
+// "[=====>     ] 12/100 frames  23.4 fps  ETA 0:04" on a terminal, nothing otherwise.
+class Progress {
+ public:
+  explicit Progress(size_t total)
+      : total_(total), on_(isatty(STDERR_FILENO) && total > 1), t0_(Clock::now()) {}
+  void update(size_t done) {
+    if (!on_) return;
+    double s = ms_since(t0_) / 1000.0, fps = s > 0 ? double(done) / s : 0;
+    long eta = fps > 0 ? long(double(total_ - done) / fps + 0.5) : 0;
+    int filled = int(30.0 * double(done) / double(total_));
+    std::string bar(size_t(filled), '=');
+    if (filled < 30) bar += '>' + std::string(size_t(29 - filled), ' ');
+    std::fprintf(stderr, "\r[%s] %zu/%zu frames  %.1f fps  ETA %ld:%02ld ", bar.c_str(), done,
+                 total_, fps, eta / 60, eta % 60);
+    if (done == total_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  size_t total_;
+  bool on_;
+  Clock::time_point t0_;
+};
+
+// Writes one frame's pictures; the proof's row check is printed for a single pair.
+std::string write_frame(const OutputNames& names, const rt::Image& left, const rt::Image& right,
+                        bool proof, bool print_rows) {
+  std::string e = rt::write_image(names.left, left);
+  if (e.empty()) e = rt::write_image(names.right, right);
+  if (!e.empty() || !proof) return e;
+  RowCheck rows = check_rows(left, right);
+  if (print_rows)
+    std::printf(
+        "rows: %zu features matched between the rectified images, vertical disparity median %.3f "
+        "px, "
+        "mean %.3f px, max %.3f px\n",
+        rows.matches.size(), rows.median_dy, rows.mean_dy, rows.max_dy);
+  return rt::write_image(names.proof, rectification_proof(left, right, rows));
+}
+
+// Per-pass GPU times and the stereo pairs per second with both images resident.
+std::string print_timing(rt::Device& device, StereoRectifier& rectifier, RectifyMode mode) {
+  constexpr int kFrames = 20;
+  rt::Effect& fx = rectifier.effect();
+  fx.set_timing(true);
+  std::vector<double> wall;
+  std::map<std::string, double> gpu;
+  for (int f = 0; f < kFrames; ++f) {
+    auto t0 = Clock::now();
+    for (int k = 0; k < 2; ++k) {
+      std::string e = rectifier.render(k);
+      if (!e.empty()) return e;
+    }
+    device.gl().Finish();
+    wall.push_back(ms_since(t0));
+    for (const rt::PassTiming& t : fx.take_timings()) gpu[t.technique] += t.milliseconds;
+  }
+  fx.set_timing(false);
+  std::sort(wall.begin(), wall.end());
+  std::cerr << "fx9: " << device.description() << "\n";
+  for (const auto& [technique, ms] : gpu)
+    std::cerr << "  " << technique << ": " << ms / (2 * kFrames)
+              << " ms per image (GPU timer query, mean)\n";
+  std::cerr << "  " << rectify_mode_name(mode) << ", both images: " << wall[kFrames / 2] << " ms, "
+            << 1000.0 / wall[kFrames / 2] << " stereo pairs/s (median wall clock of " << kFrames
+            << ", textures resident, GPU finished, "
+            << size_text(rectifier.width(), rectifier.height())
+            << "; on llvmpipe the timer queries see flushes, the wall clock the work)\n";
+  return "";
+}
+
+int preprocess(PreprocessArgs a) {
+  if (int(a.fused) + int(a.two_pass) + int(a.map) > 1)
+    return fail("--fused, --two-pass and --map exclude each other");
+  RectifyMode mode = a.two_pass ? RectifyMode::TwoPass
+                     : a.map    ? RectifyMode::Map
+                                : RectifyMode::Fused;
+  rt::DeviceKind kind;
+  if (!rt::parse_device_kind(a.device, kind))
+    return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
+  if (a.proof && a.no_proof) return fail("--proof and --no-proof exclude each other");
+
+  hostmath::StereoCalibrationFile calibration;
+  if (a.inputs.empty()) {
+    if (!a.calibration.empty()) return fail("--calib needs LEFT RIGHT images");
+    if (a.output.empty()) a.output = "out/preprocess";
+    std::error_code ec;
+    fs::create_directories(a.output, ec);
+    if (ec) return fail(a.output + ": cannot create the folder: " + ec.message());
+    std::string e =
+        calibrate_bundled((fs::path(a.output) / "stereo_calibration.xml").string(), calibration);
+    if (!e.empty()) return fail(e);
+    a.inputs = {std::string(FX9_DATA_DIR) + "/left01.jpg",
+                std::string(FX9_DATA_DIR) + "/right01.jpg"};
+  } else {
+    if (a.inputs.size() != 2)
+      return fail("give LEFT RIGHT: two images, two numbered patterns or two folders");
+    if (a.calibration.empty())
+      return fail("give the stereo calibration: --calib FILE (fx9 calibrate -o writes one)");
+    if (a.output.empty()) return fail("give the output folder: -o FOLDER");
+    auto c = hostmath::read_stereo_calibration(a.calibration);
+    if (!c) return fail(c.error());
+    calibration = *c;
+  }
+
+  FrameList list;
+  std::string e = list_stereo_frames(a.inputs[0], a.inputs[1], list);
+  if (!e.empty()) return fail(e);
+  FrameRange range;
+  if (!a.frames.empty()) {
+    e = parse_frame_range(a.frames, range);
+    if (!e.empty()) return fail(e);
+    if (range.start >= list.frames.size())
+      return fail("--frames " + a.frames + " selects none of the " +
+                  std::to_string(list.frames.size()) + " frames");
+  }
+  std::vector<StereoFrame> frames(
+      list.frames.begin() + long(range.start),
+      list.frames.begin() + long(std::min(range.end, list.frames.size())));
+  bool proof = list.sequence ? a.proof : !a.no_proof;
+  std::error_code ec;
+  fs::create_directories(a.output, ec);
+  if (ec || !fs::is_directory(a.output))
+    return fail(a.output + ": cannot create the output folder");
+
+  std::string error;
+  auto device = rt::create_device(kind, error);
+  if (!device) return fail("cannot create the " + a.device + " device: " + error);
+  rt::Renderer renderer(*device);
+  auto rectifier = StereoRectifier::create(renderer, a.effects_dir, calibration, mode, error);
+  if (!rectifier) {
+    std::cerr << error;
+    return 1;
+  }
+
+  const hostmath::ImageSize expected = calibration.stereo.first.size;
+  Progress progress(frames.size());
+  auto t0 = Clock::now();
+  std::future<LoadedFrame> next =
+      std::async(std::launch::async, load_frame, frames[0], expected, a.scale);
+  std::future<std::string> writing;
+  // Outstanding reads and writes finish before an error returns (no thread outlives the run,
+  // every file written is whole).
+  auto stop = [&](const std::string& why) {
+    if (next.valid()) next.wait();
+    std::string w = writing.valid() ? writing.get() : "";
+    return fail(why.empty() ? w : why);
+  };
+  for (size_t i = 0; i < frames.size(); ++i) {
+    LoadedFrame f = next.get();
+    if (!f.error.empty()) return stop(f.error);
+    if (i + 1 < frames.size())
+      next = std::async(std::launch::async, load_frame, frames[i + 1], expected, a.scale);
+    rt::Image out[2];
+    for (int k = 0; k < 2; ++k) {
+      e = rectifier->upload(k, k == 0 ? f.left : f.right);
+      if (e.empty()) e = rectifier->render(k);
+      if (!e.empty()) return stop(frames[i].left + ": " + e);
+      out[k] = rectifier->read_back(k);
+    }
+    if (writing.valid() && !(e = writing.get()).empty()) return stop(e);
+    writing = std::async(std::launch::async, write_frame,
+                         output_names(a.output, frames[i], list.sequence), std::move(out[0]),
+                         std::move(out[1]), proof, !list.sequence);
+    progress.update(i + 1);
+  }
+  if (writing.valid() && !(e = writing.get()).empty()) return stop(e);
+  double total_ms = ms_since(t0);
+  std::cerr << "fx9 preprocess: " << frames.size()
+            << (frames.size() == 1 ? " stereo pair" : " stereo pairs") << " ("
+            << rectify_mode_name(mode) << ", " << size_text(rectifier->width(), rectifier->height())
+            << ") -> " << a.output << "/";
+  if (!list.sequence) std::cerr << " left_rect.png right_rect.png" << (proof ? " proof.png" : "");
+  std::cerr << "\n";
+  if (a.time) {
+    if (frames.size() > 1)
+      std::cerr << "  whole run: " << double(frames.size()) * 1000.0 / total_ms
+                << " stereo pairs/s with decoding, upload, readback and PNG writing\n";
+    e = print_timing(*device, *rectifier, mode);
+    if (!e.empty()) return fail(e);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_preprocess(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PreprocessArgs>();
+  CLI::App* cmd = app.add_subcommand("preprocess",
+                                     "undistort + rectify a stereo pair or two sequences on the "
+                                     "GPU, with a picture that proves it");
+  cmd->add_option("images", args->inputs,
+                  "LEFT RIGHT: two images, two numbered patterns (left_%04d.png) or two folders; "
+                  "none: the bundled "
+                  "sample pair, calibrated from the bundled chessboard pairs");
+  cmd->add_option("--calib", args->calibration,
+                  "stereo calibration (OpenCV XML as fx9 calibrate writes)");
+  cmd->add_option("-o,--output", args->output,
+                  "output folder (default with no images: out/preprocess)");
+  cmd->add_option("--frames", args->frames, "START:END of a sequence (positions, END excluded)");
+  cmd->add_flag("--fused", args->fused, "one pass: homography + lens model (the default)");
+  cmd->add_flag("--two-pass", args->two_pass,
+                "distortion correction, then rectification (the thesis's order)");
+  cmd->add_flag("--map", args->map, "a precomputed backward map texture");
+  cmd->add_flag("--scale", args->scale,
+                "accept images of another size than the calibration's, resampled");
+  cmd->add_flag("--proof", args->proof, "sequences: write proof_NNNNNN.png for every frame");
+  cmd->add_flag("--no-proof", args->no_proof, "a pair: skip proof.png");
+  cmd->add_flag("--time", args->time, "print per-pass GPU times and stereo pairs per second");
+  cmd->add_option("--device", args->device, "osmesa (default) or egl");
+  cmd->add_option("--effects", args->effects_dir, "folder holding rectify.fx");
+  cmd->callback([args, &exit_code] { exit_code = preprocess(*args); });
+}
+
+}  // namespace fx9_tools

@@ -1,0 +1,28 @@
+// Chessboard detection over stereo image pairs and the calibration it leads to, shared by
+// fx9 calibrate and fx9 preprocess (which, run with no arguments, calibrates the bundled pairs).
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "hostmath/calibration_io.h"
+#include "hostmath/corner_file.h"
+#include "runtime/image.h"
+
+namespace fx9_tools {
+
+// Detects `board` in every pair of `images` (LEFT RIGHT LEFT RIGHT ...) into `out`; a view where
+// either image shows no board is skipped with a line on `log`, each kept view gets a line too.
+// Returns "" or the error (unreadable image, sizes that differ).
+std::string detect_board_pairs(const std::vector<std::string>& images, hostmath::BoardSize board,
+                               double square_size, hostmath::CornerFile& out, std::ostream& log);
+
+// The stereo calibration of detected corners and its rectification (at least 3 views).
+hostmath::Result<hostmath::StereoCalibrationFile> calibrate_corners(
+    const hostmath::CornerFile& corners);
+
+// An image file as a grey image for the host-side detectors.
+hostmath::GreyImage to_grey(const rt::Image& image);
+
+}  // namespace fx9_tools
