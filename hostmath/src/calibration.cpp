@@ -74,9 +74,13 @@ bool minimize(const Residuals& residuals, Eigen::VectorXd& x) {
 
 constexpr int kIntrinsics = 9;  // fx fy cx cy k1 k2 p1 p2 k3
 
-void unpack_intrinsics(const Eigen::VectorXd& x, Mat3& K, Distortion& d) {
-  K = intrinsic_matrix(x(0), x(1), x(2), x(3));
-  d = {x(4), x(5), x(6), x(7), x(8)};
+void unpack_intrinsics(const Eigen::VectorXd& x, Mat3& K, Distortion& d, Eigen::Index at = 0) {
+  K = intrinsic_matrix(x(at), x(at + 1), x(at + 2), x(at + 3));
+  d = {x(at + 4), x(at + 5), x(at + 6), x(at + 7), x(at + 8)};
+}
+
+void pack_intrinsics(Eigen::VectorXd& x, Eigen::Index at, const Mat3& K, const Distortion& d) {
+  x.segment<kIntrinsics>(at) << K(0, 0), K(1, 1), K(0, 2), K(1, 2), d.k1, d.k2, d.p1, d.p2, d.k3;
 }
 
 Pose unpack_pose(const Eigen::VectorXd& x, Eigen::Index at) {
@@ -277,20 +281,53 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<Vec3>& object,
     }
   };
   if (!minimize(r, x)) return Error{"stereo calibration diverged"};
+
+  // Then everything at once (OpenCV's stereoCalibrate without CALIB_FIX_INTRINSIC): both
+  // cameras' intrinsics and lenses move with the rig and the board poses, so each camera's
+  // intrinsics also answer to the other camera's view of the same boards.
+  constexpr Eigen::Index kFirst = 6, kSecond = 6 + kIntrinsics, kPoses = 6 + 2 * kIntrinsics;
+  Eigen::VectorXd y(kPoses + 6 * Eigen::Index(nv));
+  y.head<6>() = x.head<6>();
+  pack_intrinsics(y, kFirst, c1->K, c1->distortion);
+  pack_intrinsics(y, kSecond, c2->K, c2->distortion);
+  y.tail(6 * Eigen::Index(nv)) = x.tail(6 * Eigen::Index(nv));
+  Residuals joint;
+  joint.n = int(y.size());
+  joint.m = r.m;
+  joint.f = [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) {
+    Mat3 K1, K2;
+    Distortion d1, d2;
+    unpack_intrinsics(p, K1, d1, kFirst);
+    unpack_intrinsics(p, K2, d2, kSecond);
+    Pose rel = unpack_pose(p, 0);
+    Eigen::Index at = 0;
+    for (size_t v = 0; v < nv; ++v) {
+      Pose p1 = unpack_pose(p, kPoses + 6 * Eigen::Index(v));
+      add_residuals(K1, d1, p1, object, views1[v], out, at);
+      add_residuals(K2, d2, second_camera_pose(rel, p1), object, views2[v], out, at);
+    }
+  };
+  if (!minimize(joint, y)) return Error{"stereo calibration diverged"};
   StereoCalibration out;
   out.first = *c1;
   out.second = *c2;
-  out.relative = unpack_pose(x, 0);
+  unpack_intrinsics(y, out.first.K, out.first.distortion, kFirst);
+  unpack_intrinsics(y, out.second.K, out.second.distortion, kSecond);
+  if (!(out.first.K(0, 0) > 0) || !(out.first.K(1, 1) > 0) || !(out.second.K(0, 0) > 0) ||
+      !(out.second.K(1, 1) > 0))
+    return Error{"stereo calibration converged to f <= 0"};
+  out.relative = unpack_pose(y, 0);
   for (size_t v = 0; v < nv; ++v) {
-    out.first.views[v] = unpack_pose(x, 6 + 6 * Eigen::Index(v));
+    out.first.views[v] = unpack_pose(y, kPoses + 6 * Eigen::Index(v));
     out.second.views[v] = second_camera_pose(out.relative, out.first.views[v]);
   }
   // Both cameras see every corner, so the joint RMS is the quadratic mean of the two.
-  double r1 = reprojection_rms(out.first, object, views1), r2 = reprojection_rms(out.second, object, views2);
-  out.rms = std::sqrt((r1 * r1 + r2 * r2) / 2);
+  out.first.rms = reprojection_rms(out.first, object, views1);
+  out.second.rms = reprojection_rms(out.second, object, views2);
+  out.rms = std::sqrt((out.first.rms * out.first.rms + out.second.rms * out.second.rms) / 2);
   if (out.relative.t.norm() <= 0) return Error{"the two cameras have the same centre"};
   out.E = essential_from_pose(out.relative);
-  auto F = fundamental_from_essential(out.E, c1->K, c2->K);
+  auto F = fundamental_from_essential(out.E, out.first.K, out.second.K);
   if (!F) return Error{F.error()};
   out.F = *F;
   return out;

@@ -62,13 +62,75 @@ TEST(OpenCVOracle, CalibrateCameraGivesTheSameIntrinsics) {
   cv::Mat K, D;
   std::vector<cv::Mat> rv, tv;
   double rms = cv::calibrateCamera(obj, img, {640, 480}, K, D, rv, tv);
-  const auto& ours = stereo_calibration().first;
+  auto single = calibrate_camera(object, c.left, fx9test::kImageSize);
+  ASSERT_TRUE(single.ok()) << single.error();
+  const CameraCalibration& ours = *single;
   Mat3 k;
   cv::cv2eigen(K, k);
   EXPECT_LT((k - ours.K).cwiseAbs().maxCoeff(), 0.05);  // px
   EXPECT_NEAR(D.at<double>(0), ours.distortion.k1, 1e-4);
   EXPECT_NEAR(D.at<double>(4), ours.distortion.k3, 1e-3);
   EXPECT_NEAR(rms, ours.rms, 1e-3);  // float points on OpenCV's side
+}
+
+TEST(OpenCVOracle, JointStereoCalibrationFitsAsWellAsStereoCalibrate) {
+  // Both refine everything (flags 0: no CALIB_FIX_INTRINSIC) from their own starting points;
+  // compared by how well they fit the same corners, and by the rig they find.
+  const auto& c = detected_stereo_corners();
+  auto object = chessboard_object_points(fx9test::kBoard, fx9test::kSquareMm);
+  std::vector<std::vector<cv::Point3f>> obj(c.left.size());
+  std::vector<std::vector<cv::Point2f>> l, r;
+  for (auto& o : obj)
+    for (const Vec3& p : object) o.emplace_back(float(p.x()), float(p.y()), 0.f);
+  for (size_t v = 0; v < c.left.size(); ++v) l.push_back(to_cv(c.left[v])), r.push_back(to_cv(c.right[v]));
+  cv::Mat K1, D1, K2, D2, R, T, E, F;
+  cv::calibrateCamera(obj, l, {640, 480}, K1, D1, cv::noArray(), cv::noArray());
+  cv::calibrateCamera(obj, r, {640, 480}, K2, D2, cv::noArray(), cv::noArray());
+  double rms = cv::stereoCalibrate(obj, l, r, K1, D1, K2, D2, {640, 480}, R, T, E, F, 0);
+  const StereoCalibration& ours = stereo_calibration();
+  std::printf("stereo reprojection RMS: fx9 %.4f px, OpenCV stereoCalibrate %.4f px; baseline %.2f vs %.2f mm\n",
+              ours.rms, rms, ours.relative.t.norm(), cv::norm(T));
+  EXPECT_LE(ours.rms, rms + 0.005);
+  EXPECT_NEAR(ours.relative.t.norm(), cv::norm(T), 0.5);  // mm, of 83
+}
+
+TEST(OpenCVOracle, FusielloRectifiesRowsAsWellAsStereoRectify) {
+  // Bouguet (OpenCV) and Fusiello (fx9) differ pixel by pixel; both must put the same corner
+  // on the same row. Measured on every corner of every view, through each method's own maps.
+  const StereoCalibration& s = stereo_calibration();
+  auto ours = rectify_calibrated(s);
+  ASSERT_TRUE(ours.ok());
+  cv::Mat K1, D1, K2, D2, R, T, R1, R2, P1, P2, Q;
+  cv::eigen2cv(s.first.K, K1), cv::eigen2cv(s.second.K, K2), cv::eigen2cv(s.relative.R, R);
+  cv::eigen2cv(Eigen::Vector3d(s.relative.t), T);
+  auto coefficients = [](const Distortion& d) {
+    cv::Mat m = (cv::Mat_<double>(1, 5) << d.k1, d.k2, d.p1, d.p2, d.k3);
+    return m;
+  };
+  D1 = coefficients(s.first.distortion), D2 = coefficients(s.second.distortion);
+  cv::stereoRectify(K1, D1, K2, D2, {640, 480}, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, -1);
+  const auto& c = detected_stereo_corners();
+  double cv_sum = 0, our_sum = 0;
+  size_t n = 0;
+  for (size_t v = 0; v < c.left.size(); ++v) {
+    std::vector<cv::Point2f> l, r;
+    // Iterated to convergence: the default 5 iterations leave pixels of error at the corners
+    // of these strongly distorted images.
+    cv::TermCriteria converged(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12);
+    cv::undistortPoints(to_cv(c.left[v]), l, K1, D1, R1, P1, converged);
+    cv::undistortPoints(to_cv(c.right[v]), r, K2, D2, R2, P2, converged);
+    for (size_t i = 0; i < l.size(); ++i, ++n) {
+      cv_sum += std::abs(l[i].y - r[i].y);
+      auto a = undistort_pixel(s.first.K, s.first.distortion, c.left[v][i]);
+      auto b = undistort_pixel(s.second.K, s.second.distortion, c.right[v][i]);
+      ASSERT_TRUE(a.ok() && b.ok());
+      our_sum += std::abs((ours->T1 * a->homogeneous()).hnormalized().y() -
+                          (ours->T2 * b->homogeneous()).hnormalized().y());
+    }
+  }
+  std::printf("rectified vertical disparity of %zu corners: fx9 (Fusiello) %.4f px, OpenCV (Bouguet) %.4f px\n", n,
+              our_sum / double(n), cv_sum / double(n));
+  EXPECT_LE(our_sum / double(n), cv_sum / double(n) * 1.05 + 0.005);
 }
 
 TEST(OpenCVOracle, EightPointAndEssentialDecompositionAgree) {

@@ -46,8 +46,10 @@ struct StereoCalibration {
   double rms = 0; // reprojection error over both cameras with the joint poses
 };
 
-// Calibrates each camera, then refines the relative pose and the first camera's board poses
-// jointly with both cameras' intrinsics held (as OpenCV's CALIB_FIX_INTRINSIC).
+// Calibrates each camera, refines the relative pose and the first camera's board poses with
+// both cameras' intrinsics held (OpenCV's CALIB_FIX_INTRINSIC), then everything jointly: both
+// cameras' intrinsics and lenses, the rig and the board poses (stereoCalibrate's default).
+// `first.rms` and `second.rms` are each camera's reprojection error with the joint poses.
 Result<StereoCalibration> calibrate_stereo(const std::vector<Vec3>& object,
                                            const std::vector<std::vector<Vec2>>& views1,
                                            const std::vector<std::vector<Vec2>>& views2,
