@@ -14,6 +14,7 @@
 #include <map>
 #include <sstream>
 
+#include "canvas.h"
 #include "commands.h"
 #include "fx9/atomic_file.h"
 #include "runtime/chain.h"
@@ -48,20 +49,6 @@ double parabola_peak(double left, double centre, double right) {
   double curvature = left - 2 * centre + right;
   if (curvature >= 0) return 0;  // not a maximum: keep the pixel
   return std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
-}
-
-// A circle of radius r around (cx, cy) in `img` (RGB), and the centre pixel.
-void draw_circle(rt::Image& img, double cx, double cy, double r, const float rgb[3]) {
-  auto plot = [&](long x, long y) {
-    if (x < 0 || y < 0 || x >= long(img.width) || y >= long(img.height)) return;
-    for (uint32_t c = 0; c < 3; ++c) img.at(uint32_t(x), uint32_t(y), c) = rgb[c];
-  };
-  int steps = std::max(16, int(8 * r));
-  for (int i = 0; i < steps; ++i) {
-    double a = 2 * M_PI * i / steps;
-    plot(std::lround(cx + r * std::cos(a)), std::lround(cy + r * std::sin(a)));
-  }
-  plot(std::lround(cx), std::lround(cy));
 }
 
 int corners(const CornersArgs& a) {
@@ -197,14 +184,14 @@ int corners(const CornersArgs& a) {
       return fail("cannot write " + a.output + ": " + std::strerror(errno));
   }
   if (!a.overlay.empty()) {
-    rt::Image pic = input.with_channels(3);
-    // The 50 strongest in yellow, the rest in red.
-    const float red[3] = {1, 0.1f, 0.1f}, yellow[3] = {1, 1, 0};
-    double r = std::max(3.0, 4.0 * std::max(sx, sy));
-    for (size_t i = 0; i < found.size(); ++i)
-      for (double ring : {r, r + 1})  // two pixels wide, to be seen on large images
-        draw_circle(pic, found[i].x, found[i].y, ring, i < 50 ? yellow : red);
-    err = rt::write_image(a.overlay, pic);
+    Canvas pic(input.width, input.height, {0, 0, 0});
+    pic.paste(input, 0, 0);
+    // The 50 strongest in yellow, the rest in red; rings and lines grow with the image.
+    const Colour red{1, 0.15, 0.15, 0.9}, yellow{1, 1, 0, 0.95};
+    double r = std::max(3.0, 4.0 * std::max(sx, sy)), line = std::max(1.5, 1.5 * std::max(sx, sy));
+    for (size_t i = found.size(); i-- > 0;)  // the strongest drawn last, on top
+      pic.circle(found[i].x, found[i].y, r, i < 50 ? yellow : red, line);
+    err = rt::write_image(a.overlay, pic.image());
     if (!err.empty()) return fail(err);
   }
   return 0;

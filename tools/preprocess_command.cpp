@@ -38,6 +38,7 @@ struct PreprocessArgs {
   std::string effects_dir = FX9_EFFECTS_DIR;
   bool fused = false, two_pass = false, map = false;
   bool scale = false, time = false, proof = false, no_proof = false;
+  double alpha = -1;  // < 0: the calibration's rectified view (each image centre kept)
 };
 
 double ms_since(Clock::time_point t0) {
@@ -189,6 +190,7 @@ int preprocess(PreprocessArgs a) {
   if (!rt::parse_device_kind(a.device, kind))
     return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
   if (a.proof && a.no_proof) return fail("--proof and --no-proof exclude each other");
+  if (a.alpha != -1 && !(a.alpha >= 0 && a.alpha <= 1)) return fail("--alpha takes 0..1");
 
   hostmath::StereoCalibrationFile calibration;
   if (a.inputs.empty()) {
@@ -211,6 +213,14 @@ int preprocess(PreprocessArgs a) {
     auto c = hostmath::read_stereo_calibration(a.calibration);
     if (!c) return fail(c.error());
     calibration = *c;
+  }
+
+  if (a.alpha >= 0) {
+    const auto& s = calibration.stereo;
+    auto fitted = hostmath::fit_rectified_view(calibration.rectification, s.first.K, s.first.distortion,
+                                               s.second.K, s.second.distortion, s.first.size, a.alpha);
+    if (!fitted) return fail("--alpha: " + fitted.error());
+    calibration.rectification = *fitted;
   }
 
   FrameList list;
@@ -312,6 +322,9 @@ void register_preprocess(CLI::App& app, int& exit_code) {
   cmd->add_flag("--two-pass", args->two_pass,
                 "distortion correction, then rectification (the thesis's order)");
   cmd->add_flag("--map", args->map, "a precomputed backward map texture");
+  cmd->add_option("--alpha", args->alpha,
+                  "0..1 as OpenCV's stereoRectify: 0 only valid pixels in view, 1 every raw pixel kept "
+                  "(default: each image centre kept at the calibration's focal length)");
   cmd->add_flag("--scale", args->scale,
                 "accept images of another size than the calibration's, resampled");
   cmd->add_flag("--proof", args->proof, "sequences: write proof_NNNNNN.png for every frame");

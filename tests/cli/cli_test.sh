@@ -245,6 +245,10 @@ check "preprocess: a file that is no calibration is a located error" grep -q "co
 check "preprocess: an output folder that cannot be made is an error" grep -q "cannot create the output folder" "$tmp/err"
 "$fx9" preprocess --calib "$calib" data/left01.jpg data/right01.jpg -o "$tmp/x" --map --two-pass 2>"$tmp/err"
 check "preprocess: two ways at once is an error" grep -q "exclude each other" "$tmp/err"
+"$fx9" preprocess --calib "$calib" data/left01.jpg data/right01.jpg -o "$tmp/x" --alpha 1.5 2>"$tmp/err"
+check "preprocess: --alpha beyond 0..1 is an error" grep -q "alpha takes 0..1" "$tmp/err"
+"$fx9" preprocess --calib "$calib" data/left01.jpg data/right01.jpg -o "$tmp/alpha" --alpha 1 --no-proof 2>/dev/null
+check "preprocess --alpha 1 runs" test -s "$tmp/alpha/right_rect.png"
 
 # A truncated JPEG is an error naming the file, and nothing is written.
 head -c 20000 data/left01.jpg >"$tmp/cut.jpg"

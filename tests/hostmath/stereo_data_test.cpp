@@ -116,6 +116,68 @@ TEST(StereoData, RectifiedCornersShareRows) {
   EXPECT_LT(worst, 2.0);
 }
 
+// What share of the rectified view shows raw pixels, and what share of the raw border is in
+// view, for one camera of a rectification.
+struct ViewCoverage {
+  double valid_fraction, border_in_view;
+};
+ViewCoverage coverage(const Mat3& T, const Mat3& K, const Distortion& d) {
+  const int w = 640, h = 480;
+  Mat3 back = T.inverse();
+  int valid = 0, total = 0;
+  for (int y = 0; y < h; y += 4)
+    for (int x = 0; x < w; x += 4, ++total) {
+      Vec2 raw = rectified_to_raw_pixel(back, K, d, Vec2(x, y));
+      valid += raw.x() >= -0.5 && raw.y() >= -0.5 && raw.x() <= w - 0.5 && raw.y() <= h - 0.5;
+    }
+  int in_view = 0, border = 0;
+  for (int i = 0; i <= 100; ++i)
+    for (Vec2 p : {Vec2(0, i * 4.79), Vec2(639, i * 4.79), Vec2(i * 6.39, 0), Vec2(i * 6.39, 479)}) {
+      Vec2 q = *raw_to_rectified_pixel(T, K, d, p);
+      in_view += q.x() >= -0.5 && q.y() >= -0.5 && q.x() <= w - 0.5 && q.y() <= h - 0.5;
+      ++border;
+    }
+  return {double(valid) / total, double(in_view) / border};
+}
+
+TEST(StereoData, AlphaZeroShowsOnlyValidPixelsAlphaOneKeepsThemAll) {
+  const auto& s = stereo_calibration();
+  auto r = rectify_calibrated(s);
+  ASSERT_TRUE(r.ok());
+  double previous_scale = 1e9;
+  for (double alpha : {0.0, 0.5, 1.0}) {
+    auto f = fit_rectified_view(*r, s.first.K, s.first.distortion, s.second.K, s.second.distortion,
+                                fx9test::kImageSize, alpha);
+    ASSERT_TRUE(f.ok()) << f.error();
+    ViewCoverage c1 = coverage(f->T1, s.first.K, s.first.distortion);
+    ViewCoverage c2 = coverage(f->T2, s.second.K, s.second.distortion);
+    std::printf("alpha %.1f: focal %.1f px, valid view %.1f %% / %.1f %%, raw border in view %.1f %% / %.1f %%\n",
+                alpha, f->A1(0, 0), 100 * c1.valid_fraction, 100 * c2.valid_fraction,
+                100 * c1.border_in_view, 100 * c2.border_in_view);
+    if (alpha == 0.0) {
+      EXPECT_EQ(c1.valid_fraction, 1.0);
+      EXPECT_EQ(c2.valid_fraction, 1.0);
+    }
+    if (alpha == 1.0) {
+      EXPECT_EQ(c1.border_in_view, 1.0);
+      EXPECT_EQ(c2.border_in_view, 1.0);
+    }
+    EXPECT_LT(f->A1(0, 0), previous_scale);  // zooms out as alpha grows
+    previous_scale = f->A1(0, 0);
+    // Rows stay shared: the same corner lands on the same row, scaled with the view.
+    const auto& c = detected_stereo_corners();
+    double sum = 0;
+    size_t n = 0;
+    for (size_t v = 0; v < c.left.size(); ++v)
+      for (size_t i = 0; i < c.left[v].size(); ++i, ++n)
+        sum += std::abs(raw_to_rectified_pixel(f->T1, s.first.K, s.first.distortion, c.left[v][i])->y() -
+                        raw_to_rectified_pixel(f->T2, s.second.K, s.second.distortion, c.right[v][i])->y());
+    EXPECT_LT(sum / double(n), 0.2 * f->A1(0, 0) / r->A1(0, 0));
+  }
+  EXPECT_FALSE(fit_rectified_view(*r, s.first.K, s.first.distortion, s.second.K, s.second.distortion,
+                                  fx9test::kImageSize, 1.5).ok());
+}
+
 TEST(StereoData, NccMatchesCornersBothWays) {
   // Thesis 5.4 on the rectified Middlebury Aloe pair (data/aloeL.jpg, aloeR.jpg): corners of
   // each image matched by NCC with the two-way check, searched over the whole disparity range

@@ -31,6 +31,16 @@ struct Rectification {
 // in the image and no pair of homographies rectifies it).
 Result<Rectification> rectify_fusiello(const Mat34& P1, const Mat34& P2, ImageSize size);
 
+// The rectified view scaled and shifted as OpenCV's stereoRectify `alpha` does: 0 zooms in until
+// every rectified pixel of both cameras shows part of its raw image (no black border), 1 zooms
+// out until every raw pixel of both is in view, values between interpolate the scale and the
+// centre. Both cameras keep one focal length and one vertical offset, so rows stay shared; R is
+// unchanged. The valid region is traced along the raw images' borders through the lens model
+// (K, d of each camera). Fails when a raw border does not undistort (a lens model that folds).
+Result<Rectification> fit_rectified_view(const Rectification& r, const Mat3& K1, const Distortion& d1,
+                                         const Mat3& K2, const Distortion& d2, ImageSize size,
+                                         double alpha);
+
 // The fused backward map of one camera: for a rectified pixel, the pixel of the raw (distorted)
 // input image to sample: undistort-then-rectify inverted, i.e. homography then lens model.
 Vec2 rectified_to_raw_pixel(const Mat3& rectified_to_original, const Mat3& K, const Distortion& d,
