@@ -32,6 +32,7 @@ struct CornersArgs {
   std::string overlay;
   std::string effects_dir = FX9_EFFECTS_DIR;
   std::string nms = "circle";
+  std::string gaussian = "exact";
   std::string device = "osmesa";
   float k = 0.04f;
   float threshold = 5e-6f;
@@ -58,6 +59,8 @@ int corners(const CornersArgs& a) {
   if (a.nms != "circle" && a.nms != "rect")
     return fail("--nms takes circle or rect, got '" + a.nms + "'");
   if (!(a.radius >= 1 && a.radius <= 8)) return fail("--radius takes 1..8 pixels");
+  if (a.gaussian != "exact" && a.gaussian != "bilinear")
+    return fail("--gaussian takes exact or bilinear, got '" + a.gaussian + "'");
   if (a.output.empty() && a.overlay.empty())
     return fail("give -o corners.txt and/or --overlay picture.png");
   rt::Image input;
@@ -97,9 +100,13 @@ int corners(const CornersArgs& a) {
   err = source.upload(input.with_channels(4));
   if (!err.empty()) return fail(a.image + ": " + err);
   rt::Handle chain = param("inputImage");
-  const char* steps[] = {
-      "aLive_GreyConversion",      "aLive_PrewittProducts", "aLive_HorizontalConvolution",
-      "aLive_VerticalConvolution", "aLive_Cornerness",      "aLive_CornerSelection"};
+  const bool paired = a.gaussian == "bilinear";
+  const char* steps[] = {"aLive_GreyConversion",
+                         "aLive_PrewittProducts",
+                         paired ? "aLive_HorizontalConvolutionBilinear" : "aLive_HorizontalConvolution",
+                         paired ? "aLive_VerticalConvolutionBilinear" : "aLive_VerticalConvolution",
+                         "aLive_Cornerness",
+                         "aLive_CornerSelection"};
   rt::PingPong targets(*device, rt::Format::A32B32G32R32F, width, height);
   rt::Image response, selected;
   // One run of the six techniques; the cornerness and the selection are read back when asked.
@@ -212,6 +219,8 @@ void register_corners(CLI::App& app, int& exit_code) {
   cmd->add_option("--threshold", args->threshold, "minimum response (default 5e-6)");
   cmd->add_option("--radius", args->radius, "non-maximal suppression radius, 1..8 (default 2)");
   cmd->add_option("--nms", args->nms, "suppression window: circle (default) or rect (the thesis)");
+  cmd->add_option("--gaussian", args->gaussian,
+                  "exact (5 fetches, default) or bilinear (the same kernel in 3 fetches)");
   cmd->add_flag("--subpixel", args->subpixel,
                 "refine positions by a quadratic fit of the response");
   cmd->add_option("--effects", args->effects_dir, "folder holding harris_pipeline.fx");

@@ -182,6 +182,10 @@ check "corners writes the overlay" test -s "$tmp/overlay.png"
 check "corners reports the count" grep -q "fx9: 4 corners" "$tmp/err"
 "$fx9" corners "$tmp/square.pgm" --nms rect --radius 3 -o "$tmp/rect.txt" 2>/dev/null
 check "corners --nms rect runs" test -s "$tmp/rect.txt"
+"$fx9" corners data/left01.jpg -o "$tmp/exact.txt" 2>/dev/null
+"$fx9" corners data/left01.jpg --gaussian bilinear -o "$tmp/paired.txt" 2>/dev/null
+check "corners --gaussian bilinear finds the exact pass's corners" \
+  diff <(awk '!/^#/ {print $1, $2}' "$tmp/exact.txt" | sort) <(awk '!/^#/ {print $1, $2}' "$tmp/paired.txt" | sort)
 "$fx9" corners "$tmp/missing.png" -o "$tmp/none.txt" 2>"$tmp/err"
 check "corners: a missing image exits 1" test $? -eq 1
 "$fx9" corners "$tmp/square.pgm" --nms diamond -o "$tmp/none.txt" 2>"$tmp/err"

@@ -107,6 +107,15 @@ TEST_P(Thesis, SeparableGaussianMatchesA5TapBinomialWithClampedBorders) {
       }
   EXPECT_EQ(fx9_test::compare_images(horizontal, h, 1e-5f, 0, "thesis_gauss_h"), "");
   EXPECT_EQ(fx9_test::compare_images(both, v, 1e-5f, 0, "thesis_gauss_hv"), "");
+  // Two taps per bilinear fetch: the same kernel but for the filtering weights' fixed point.
+  // At 8 bits the pair's 0.2 offset is off by up to 1/512, which moves a weight of 5/16 by
+  // 0.0006 of the neighbours' difference; 2e-3 allows 6-bit filtering (the D3D9 minimum).
+  rt::Image paired = apply(*e, "aLive_VerticalConvolutionBilinear",
+                           apply(*e, "aLive_HorizontalConvolutionBilinear", src));
+  EXPECT_EQ(fx9_test::compare_images(paired, v, 2e-3f, 0, "thesis_gauss_bilinear"), "");
+  float worst = 0;
+  for (size_t i = 0; i < paired.data.size(); ++i) worst = std::max(worst, std::abs(paired.data[i] - v.data[i]));
+  std::printf("bilinear-paired Gaussian vs exact: max %.2g\n", worst);
 }
 
 TEST_P(Thesis, PrewittProductsAndHarrisCornerness) {
