@@ -79,5 +79,10 @@ gtest_discover_tests(hostmath_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hostm
 add_executable(tools_tests tools/preprocess_test.cpp)
 target_link_libraries(tools_tests PRIVATE fx9_commands fx9_stereo_data fx9_render_support fx9_warnings
   GTest::gtest_main)
+if(OpenCV_FOUND)
+  target_sources(tools_tests PRIVATE tools/opencv_oracle_test.cpp)
+  target_include_directories(tools_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(tools_tests PRIVATE ${OpenCV_LIBS})
+endif()
 gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools
   ENVIRONMENT "LP_NUM_THREADS=2")

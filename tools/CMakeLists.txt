@@ -4,7 +4,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(fx9_commands STATIC
-  arguments.cpp translate_command.cpp run_command.cpp calibrate_command.cpp corners_command.cpp
+  arguments.cpp translate_command.cpp run_command.cpp calibrate_command.cpp corners_command.cpp harris_detector.cpp
   preprocess_command.cpp canvas.cpp frame_sequence.cpp stereo_rectifier.cpp stereo_setup.cpp
   rectification_proof.cpp)
 target_include_directories(fx9_commands PUBLIC .)

@@ -16,6 +16,7 @@
 
 #include "canvas.h"
 #include "commands.h"
+#include "harris_detector.h"
 #include "fx9/atomic_file.h"
 #include "runtime/chain.h"
 #include "runtime/effect.h"
@@ -41,17 +42,6 @@ struct CornersArgs {
   bool time = false;
 };
 
-struct Corner {
-  double x, y, response;
-};
-
-// The peak of the parabola through three samples at -1, 0, 1 (0 when they are flat).
-double parabola_peak(double left, double centre, double right) {
-  double curvature = left - 2 * centre + right;
-  if (curvature >= 0) return 0;  // not a maximum: keep the pixel
-  return std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
-}
-
 int corners(const CornersArgs& a) {
   rt::DeviceKind kind;
   if (!rt::parse_device_kind(a.device, kind))
@@ -75,84 +65,39 @@ int corners(const CornersArgs& a) {
   auto device = rt::create_device(kind, error);
   if (!device) return fail("cannot create the " + a.device + " device: " + error);
   rt::Renderer renderer(*device);
-  fx::CompileOptions options;
-  options.preprocess.include_dirs = {a.effects_dir};
-  std::string diagnostics;
-  auto effect = rt::Effect::create_from_file(renderer, a.effects_dir + "/harris_pipeline.fx",
-                                             options, diagnostics);
-  std::cerr << diagnostics;
-  if (!effect) return 1;
-  auto param = [&](const char* n) { return effect->parameter_by_name(rt::kNoHandle, n); };
-  // The effects' sizes default to the thesis's 450x375: set them for this one.
-  const float texel[2] = {1.0f / float(width), 1.0f / float(height)};
-  const float size[2] = {float(width), float(height)};
-  rt::Status s = effect->set_float_array(param("texelSize"), texel, 2);
-  if (s) s = effect->set_float_array(param("imageSize"), size, 2);
-  if (s) s = effect->set_float(param("horConv_horTexelStride"), texel[0]);
-  if (s) s = effect->set_float(param("verConv_verTexelStride"), texel[1]);
-  if (s) s = effect->set_float(param("harrisK"), a.k);
-  if (s) s = effect->set_float(param("cornerThreshold"), a.threshold);
-  if (s) s = effect->set_float(param("nmsRadius"), a.radius);
-  if (s) s = effect->set_bool(param("nmsCircle"), a.nms == "circle");
-  if (!s) return fail("harris_pipeline.fx: " + s.message);
-  rt::Texture source(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, input.width,
-                     input.height);
-  err = source.upload(input.with_channels(4));
-  if (!err.empty()) return fail(a.image + ": " + err);
-  rt::Handle chain = param("inputImage");
-  const bool paired = a.gaussian == "bilinear";
-  const char* steps[] = {"aLive_GreyConversion",
-                         "aLive_PrewittProducts",
-                         paired ? "aLive_HorizontalConvolutionBilinear" : "aLive_HorizontalConvolution",
-                         paired ? "aLive_VerticalConvolutionBilinear" : "aLive_VerticalConvolution",
-                         "aLive_Cornerness",
-                         "aLive_CornerSelection"};
-  rt::PingPong targets(*device, rt::Format::A32B32G32R32F, width, height);
-  rt::Image response, selected;
-  // One run of the six techniques; the cornerness and the selection are read back when asked.
-  std::vector<rt::Handle> techniques;
-  for (const char* step : steps) {
-    techniques.push_back(effect->technique_by_name(step));
-    if (techniques.back() == rt::kNoHandle)
-      return fail("harris_pipeline.fx has no technique " + std::string(step));
+  auto detector = HarrisDetector::create(renderer, a.effects_dir, error);
+  if (!detector) {
+    std::cerr << error;
+    return 1;
   }
-  auto run_pipeline = [&](bool read_back) -> std::string {
-    for (size_t i = 0; i < std::size(steps); ++i) {
-      if (i > 0) targets.swap();
-      rt::Status st = effect->set_texture(chain, i == 0 ? &source : &targets.read());
-      if (!st) return st.message;
-      std::string e = targets.bind(renderer);
-      if (!e.empty()) return e;
-      renderer.clear(rt::kClearTarget, 0, 1.0f, 0);
-      e = draw_technique(*effect, techniques[i]);
-      if (!e.empty()) return std::string(steps[i]) + ": " + e;
-      if (read_back && i + 2 == std::size(steps)) response = renderer.read_target(0);
-    }
-    if (read_back) selected = renderer.read_target(0);
-    return "";
-  };
-  err = run_pipeline(true);
-  if (!err.empty()) return fail(err);
+  HarrisOptions options;
+  options.k = a.k, options.threshold = a.threshold, options.radius = a.radius;
+  options.circle = a.nms == "circle", options.bilinear_gaussian = a.gaussian == "bilinear";
+  options.subpixel = a.subpixel, options.width = width, options.height = height;
+  std::vector<Corner> found;
+  err = detector->detect(input, options, found);
+  if (!err.empty()) return fail(a.image + ": " + err);
   if (a.time) {
     // Warm (the first run compiled the shaders); then frames with the GPU finished after each.
     constexpr int kFrames = 20;
-    effect->set_timing(true);
+    rt::Effect& effect = detector->effect();
+    effect.set_timing(true);
     std::vector<double> frame_ms;
     std::map<std::string, double> gpu_ms;
     for (int f = 0; f < kFrames; ++f) {
       auto t0 = std::chrono::steady_clock::now();
-      err = run_pipeline(false);
+      err = detector->rerun();
       if (!err.empty()) return fail(err);
       device->gl().Finish();
       frame_ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      for (const rt::PassTiming& t : effect->take_timings()) gpu_ms[t.technique] += t.milliseconds;
+      for (const rt::PassTiming& t : effect.take_timings()) gpu_ms[t.technique] += t.milliseconds;
     }
-    effect->set_timing(false);
+    effect.set_timing(false);
     std::sort(frame_ms.begin(), frame_ms.end());
     double median = frame_ms[kFrames / 2];
     std::cerr << "fx9: " << device->description() << "\n";
-    for (const char* step : steps)
+    for (const std::string& step : detector->steps())
       std::cerr << "  " << step << ": " << gpu_ms[step] / kFrames
                 << " ms (GPU timer query, mean)\n";
     std::cerr << "  pipeline: " << median << " ms per frame, " << 1000.0 / median
@@ -161,21 +106,7 @@ int corners(const CornersArgs& a) {
               << "work)\n";
   }
 
-  // Corners in the input image's pixel coordinates (pixel centres at integers).
   double sx = double(input.width) / width, sy = double(input.height) / height;
-  std::vector<Corner> found;
-  for (uint32_t y = 0; y < height; ++y)
-    for (uint32_t x = 0; x < width; ++x) {
-      if (selected.at(x, y, 0) < 0.5f) continue;
-      double c = response.at(x, y, 0), dx = 0, dy = 0;
-      if (a.subpixel && x > 0 && y > 0 && x + 1 < width && y + 1 < height) {
-        dx = parabola_peak(response.at(x - 1, y, 0), c, response.at(x + 1, y, 0));
-        dy = parabola_peak(response.at(x, y - 1, 0), c, response.at(x, y + 1, 0));
-      }
-      found.push_back({(x + 0.5 + dx) * sx - 0.5, (y + 0.5 + dy) * sy - 0.5, c});
-    }
-  std::sort(found.begin(), found.end(),
-            [](const Corner& l, const Corner& r) { return l.response > r.response; });
   std::cerr << "fx9: " << found.size() << " corners in " << a.image << " (processed at " << width
             << "x" << height << ", " << a.nms << " suppression radius " << a.radius << ", k " << a.k
             << ", threshold " << a.threshold << ")";

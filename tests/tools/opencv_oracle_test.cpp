@@ -1,0 +1,170 @@
+// The GPU paths against OpenCV 4.6 on the real images (built where OpenCV is installed; a
+// test-only oracle): undistortion + rectification against initUndistortRectifyMap + remap, the
+// thesis's Gaussian against GaussianBlur, Harris corners against goodFeaturesToTrack.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>  // before OpenCV's eigen.hpp, which needs it
+#include <algorithm>
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "commands.h"
+#include "harris_detector.h"
+#include "runtime/renderer.h"
+#include "stereo_data.h"
+#include "stereo_rectifier.h"
+
+namespace {
+
+using namespace fx9_tools;
+
+cv::Mat to_cv_grey(const rt::Image& image) {
+  rt::Image g = image.with_channels(1);
+  cv::Mat m(int(g.height), int(g.width), CV_32F);
+  std::copy(g.data.begin(), g.data.end(), m.ptr<float>());
+  return m;
+}
+
+class OpenCVOracle : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string e;
+    device_ = rt::create_device(rt::DeviceKind::OSMesa, e);
+    ASSERT_TRUE(device_) << e;
+    renderer_ = std::make_unique<rt::Renderer>(*device_);
+  }
+  rt::Image load(const std::string& name) {
+    rt::Image image;
+    EXPECT_EQ(rt::read_image(fx9test::data_path(name), image), "");
+    return image;
+  }
+  std::unique_ptr<rt::Device> device_;
+  std::unique_ptr<rt::Renderer> renderer_;
+};
+
+TEST_F(OpenCVOracle, UndistortRectifyMatchesInitUndistortRectifyMapAndRemap) {
+  hostmath::StereoCalibrationFile c;
+  c.stereo = fx9test::stereo_calibration();
+  c.rectification = *hostmath::rectify_calibrated(c.stereo);
+  std::string e;
+  auto rectifier = StereoRectifier::create(*renderer_, FX9_EFFECTS_DIR, c, RectifyMode::Fused, e);
+  ASSERT_TRUE(rectifier) << e;
+  for (int camera = 0; camera < 2; ++camera) {
+    const auto& cam = camera == 0 ? c.stereo.first : c.stereo.second;
+    rt::Image raw = load(camera == 0 ? "left01.jpg" : "right01.jpg");
+    ASSERT_EQ(rectifier->upload(camera, raw), "");
+    ASSERT_EQ(rectifier->render(camera), "");
+    cv::Mat ours = to_cv_grey(rectifier->read_back(camera));
+    // OpenCV's R_i (camera frame -> rectified) and new camera matrix A_i give the same map.
+    hostmath::Mat3 R = camera == 0
+                           ? c.rectification.R
+                           : hostmath::Mat3(c.rectification.R * c.stereo.relative.R.transpose());
+    hostmath::Mat3 A = camera == 0 ? c.rectification.A1 : c.rectification.A2;
+    cv::Mat K, Rc, Ac;
+    cv::eigen2cv(cam.K, K), cv::eigen2cv(R, Rc), cv::eigen2cv(A, Ac);
+    cv::Mat D = (cv::Mat_<double>(1, 5) << cam.distortion.k1, cam.distortion.k2, cam.distortion.p1,
+                 cam.distortion.p2, cam.distortion.k3);
+    cv::Mat mapx, mapy, theirs;
+    cv::initUndistortRectifyMap(K, D, Rc, Ac, {640, 480}, CV_32FC1, mapx, mapy);
+    cv::Mat src = to_cv_grey(raw) * 255.0, src8;
+    src.convertTo(src8, CV_8U);
+    cv::remap(src8, theirs, mapx, mapy, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    // Pixels whose source lies a pixel inside the raw image (the border blends differently).
+    long worst = 0, beyond_one = 0, n = 0;
+    for (int y = 0; y < 480; ++y)
+      for (int x = 0; x < 640; ++x) {
+        float sx = mapx.at<float>(y, x), sy = mapy.at<float>(y, x);
+        if (sx < 1 || sy < 1 || sx > 638 || sy > 478) continue;
+        long d =
+            std::labs(std::lround(ours.at<float>(y, x) * 255) - long(theirs.at<uint8_t>(y, x)));
+        worst = std::max(worst, d), beyond_one += d > 1, ++n;
+      }
+    std::printf(
+        "camera %d: fused GPU pass vs initUndistortRectifyMap + remap: max %ld grey levels, "
+        "%.3f %% of %ld pixels beyond one\n",
+        camera, worst, 100.0 * double(beyond_one) / double(n), n);
+    // OpenCV quantises remap positions to 1/32 px (INTER_BITS): up to ~2.4 levels at edges.
+    EXPECT_LE(worst, 3);
+    EXPECT_LE(double(beyond_one) / double(n), 0.0034);
+  }
+}
+
+TEST_F(OpenCVOracle, ThesisGaussianMatchesGaussianBlurWithReplicatedBorders) {
+  fx::CompileOptions options;
+  options.preprocess.include_dirs = {FX9_EFFECTS_DIR};
+  std::string e;
+  auto fx = rt::Effect::create_from_file(*renderer_, std::string(FX9_EFFECTS_DIR) + "/gaussian.fx",
+                                         options, e);
+  ASSERT_TRUE(fx) << e;
+  rt::Image grey = load("aloeL.jpg").with_channels(1);
+  const uint32_t w = grey.width, h = grey.height;
+  ASSERT_TRUE(
+      fx->set_float(fx->parameter_by_name(rt::kNoHandle, "horConv_horTexelStride"), 1.0f / float(w))
+          .ok);
+  ASSERT_TRUE(
+      fx->set_float(fx->parameter_by_name(rt::kNoHandle, "verConv_verTexelStride"), 1.0f / float(h))
+          .ok);
+  rt::Texture input(*device_, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, w, h);
+  ASSERT_EQ(input.upload(grey), "");
+  rt::PingPong targets(*device_, rt::Format::A32B32G32R32F, w, h);
+  rt::Texture* source = &input;
+  for (const char* technique : {"aLive_HorizontalConvolution", "aLive_VerticalConvolution"}) {
+    ASSERT_TRUE(fx->set_texture(fx->parameter_by_name(rt::kNoHandle, "inputImage"), source).ok);
+    ASSERT_EQ(targets.bind(*renderer_), "");
+    ASSERT_EQ(draw_technique(*fx, fx->technique_by_name(technique)), "");
+    targets.swap();
+    source = &targets.read();
+  }
+  ASSERT_EQ(renderer_->set_render_target(0, source), "");
+  cv::Mat ours = to_cv_grey(renderer_->read_target(0));
+  // ksize 5 with sigma 0 is OpenCV's fixed [1 4 6 4 1] / 16 table, the thesis's kernel.
+  cv::Mat theirs;
+  cv::GaussianBlur(to_cv_grey(grey), theirs, {5, 5}, 0, 0, cv::BORDER_REPLICATE);
+  double worst = cv::norm(ours, theirs, cv::NORM_INF);
+  std::printf("thesis Gaussian vs GaussianBlur (BORDER_REPLICATE) on %ux%u: max %.2g\n", w, h,
+              worst);
+  EXPECT_LT(worst, 1e-5);  // float arithmetic in a different order
+}
+
+TEST_F(OpenCVOracle, HarrisCornersAreGoodFeaturesToTracksCorners) {
+  std::string e;
+  auto detector = HarrisDetector::create(*renderer_, FX9_EFFECTS_DIR, e);
+  ASSERT_TRUE(detector) << e;
+  for (const char* name : {"left01.jpg", "right07.jpg"}) {
+    rt::Image image = load(name);
+    HarrisOptions o;
+    o.subpixel = true;
+    std::vector<Corner> ours;
+    ASSERT_EQ(detector->detect(image, o, ours), "");
+    // OpenCV's Harris (Sobel, box window) ranks corners by a response of another scale; the
+    // same strongest corners must be found, not the same values.
+    std::vector<cv::Point2f> theirs;
+    cv::goodFeaturesToTrack(to_cv_grey(image), theirs, 200, 0.01, 4, cv::noArray(), 5, true, 0.04);
+    const size_t strongest = 30;
+    ASSERT_GE(ours.size(), strongest);
+    size_t found = 0, within_one = 0;
+    double sum = 0;
+    for (size_t i = 0; i < strongest; ++i) {
+      double best = 1e9;
+      for (const auto& p : theirs)
+        best = std::min(best, double(std::hypot(p.x - ours[i].x, p.y - ours[i].y)));
+      within_one += best <= 1.0;
+      if (best <= 2.0) ++found, sum += best;
+    }
+    std::printf(
+        "%s: of fx9's %zu strongest corners %zu lie within 2 px of an OpenCV corner (mean %.2f "
+        "px), "
+        "%zu within 1 px\n",
+        name, strongest, found, found ? sum / double(found) : 0.0, within_one);
+    // goodFeaturesToTrack returns whole pixels (up to 0.7 px off), and its Sobel + box window
+    // puts the response peak of these X-junctions up to a pixel from the Prewitt + Gaussian
+    // one (measured: no mean offset, 0.13 / 0.06 px): 2 px, for 80 % of them (measured 29 and
+    // 26 of 30; the rest are corners OpenCV's quality and distance filters left out).
+    EXPECT_GE(found, strongest * 8 / 10);
+    EXPECT_LT(sum / double(found), 1.2);
+  }
+}
+
+}  // namespace
