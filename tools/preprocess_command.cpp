@@ -276,7 +276,8 @@ int preprocess(PreprocessArgs a) {
       e = rectifier->upload(k, k == 0 ? f.left : f.right);
       if (e.empty()) e = rectifier->render(k);
       if (!e.empty()) return stop(frames[i].left + ": " + e);
-      out[k] = rectifier->read_back(k);
+      // Grey cameras give grey files (a third of the bytes to compress and write).
+      out[k] = rectifier->read_back(k).with_channels((k == 0 ? f.left : f.right).channels == 1 ? 1 : 3);
     }
     if (writing.valid() && !(e = writing.get()).empty()) return stop(e);
     writing = std::async(std::launch::async, write_frame,

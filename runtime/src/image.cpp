@@ -110,6 +110,9 @@ std::string write_png(const std::string& path, const Image& img, int bits) {
   p.version = PNG_IMAGE_VERSION;
   p.width = img.width;
   p.height = img.height;
+  // Speed over size (libpng picks cheaper filters and zlib effort): sequences write two images
+  // a frame, and the default compression costs more than the GPU work.
+  p.flags |= PNG_IMAGE_FLAG_FAST;
   uint32_t c = img.channels;
   p.format = c == 1   ? PNG_FORMAT_GRAY
              : c == 2 ? PNG_FORMAT_GA
