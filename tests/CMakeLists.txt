@@ -76,7 +76,7 @@ gtest_discover_tests(hostmath_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hostm
 
 # The command line's pieces (fx9_commands): frame lists and pictures without GL, the stereo
 # rectifier on the real chessboard pairs through OSMesa.
-add_executable(tools_tests tools/preprocess_test.cpp)
+add_executable(tools_tests tools/preprocess_test.cpp tools/stereo_test.cpp)
 target_link_libraries(tools_tests PRIVATE fx9_commands fx9_stereo_data fx9_render_support fx9_warnings
   GTest::gtest_main)
 if(OpenCV_FOUND)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   fx9_tools::register_calibrate(app, exit_code);
   fx9_tools::register_corners(app, exit_code);
   fx9_tools::register_preprocess(app, exit_code);
+  fx9_tools::register_stereo(app, exit_code);
   try {
     std::vector<std::string> args = fx9_tools::translate_fxc_arguments(argc, argv);
     app.parse(args);

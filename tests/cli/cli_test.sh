@@ -63,7 +63,7 @@ check "-D defines reach #if" test $? -eq 0
 # Many effects at once: files and folders, a closing count, JSON, parallel jobs, the cache.
 "$fx9" check effects tests/fx/compat/bom.fx -j 2 >"$tmp/out" 2>"$tmp/err"
 check "check of a folder and a file exits 0" test $? -eq 0
-check "check closes with N of M effects clean" grep -qx "8 of 8 effects clean" "$tmp/out"
+check "check closes with N of M effects clean" grep -qx "9 of 9 effects clean" "$tmp/out"
 check "check of a folder finds the .fx files" grep -q "^effects/harris.fx: 2 of 2 techniques valid, 0 errors" "$tmp/out"
 check "the cache holds the compiled stages" test -n "$(ls -A "$tmp/cache/fx9")"
 "$fx9" check tests/fx/compat/bom.fx tests/fx/errors/unknown_render_state.fx --json >"$tmp/json" 2>"$tmp/err"
@@ -253,6 +253,20 @@ check "preprocess: two ways at once is an error" grep -q "exclude each other" "$
 check "preprocess: --alpha beyond 0..1 is an error" grep -q "alpha takes 0..1" "$tmp/err"
 "$fx9" preprocess --calib "$calib" data/left01.jpg data/right01.jpg -o "$tmp/alpha" --alpha 1 --no-proof 2>/dev/null
 check "preprocess --alpha 1 runs" test -s "$tmp/alpha/right_rect.png"
+
+# stereo: a colour-mapped disparity with a legend, scored against the ground truth.
+"$fx9" stereo data/aloeL.jpg data/aloeR.jpg --size 214x185 --disparities 36 -o "$tmp/disp.png" --colormap \
+  --raw "$tmp/disp.pfm" --gt data/aloeGT.png >"$tmp/out" 2>"$tmp/err"
+check "stereo exits 0" test $? -eq 0
+check "stereo writes the picture and the raw floats" test -s "$tmp/disp.png" -a -s "$tmp/disp.pfm"
+check "stereo --gt prints the bad-pixel rates" grep -q "^bad pixels (error > 1 px): .* %, (> 2 px): " "$tmp/out"
+"$fx9" stereo data/aloeL.jpg data/left01.jpg --disparities 16 -o "$tmp/none.png" 2>"$tmp/err"
+check "stereo: a pair of two sizes is an error" grep -q "a rectified pair has one size" "$tmp/err"
+"$fx9" stereo data/aloeL.jpg data/aloeR.jpg --size 64x48 --disparities 0 -o "$tmp/none.png" 2>"$tmp/err"
+check "stereo: --disparities 0 is an error" grep -q "disparities must lie in 1..63" "$tmp/err"
+"$fx9" stereo data/aloeL.jpg data/aloeR.jpg --size 64x48 --disparities 64 -o "$tmp/none.png" 2>"$tmp/err"
+check "stereo: disparities beyond the width are an error" grep -q "64 pixels wide), got 64" "$tmp/err"
+check "stereo: nothing written on failure" test ! -e "$tmp/none.png"
 
 # A truncated JPEG is an error naming the file, and nothing is written.
 head -c 20000 data/left01.jpg >"$tmp/cut.jpg"

@@ -14,6 +14,7 @@
 #include "harris_detector.h"
 #include "runtime/renderer.h"
 #include "stereo_data.h"
+#include "stereo_matcher.h"
 #include "stereo_rectifier.h"
 
 namespace {
@@ -164,6 +165,57 @@ TEST_F(OpenCVOracle, HarrisCornersAreGoodFeaturesToTracksCorners) {
     // 26 of 30; the rest are corners OpenCV's quality and distance filters left out).
     EXPECT_GE(found, strongest * 8 / 10);
     EXPECT_LT(sum / double(found), 1.2);
+  }
+}
+
+TEST_F(OpenCVOracle, StereoBeatsStereoBMOnTheMiddleburyPairs) {
+  struct Case {
+    const char *left, *right, *gt;
+    uint32_t width, height;
+    int disparities;  // a multiple of 16, as StereoBM wants
+    double gt_scale;
+  } cases[] = {
+      {"aloeL.jpg", "aloeR.jpg", "aloeGT.png", 427, 370, 80, 255.0 / 3},
+      {"motorcycle_left.png", "motorcycle_right.png", "motorcycleGT.pfm", 741, 500, 64, 1.0}};
+  std::printf("%-20s %-16s %10s %10s %8s %18s\n", "pair", "method", "bad > 1px", "bad > 2px",
+              "density", "bad > 1px (est.)");
+  for (const Case& c : cases) {
+    rt::Image l = load(c.left), r = load(c.right), gt = load(c.gt);
+    if (l.width != c.width)
+      l = resize_image(l, c.width, c.height), r = resize_image(r, c.width, c.height);
+    StereoOptions o;
+    o.disparities = c.disparities;
+    std::string e;
+    auto matcher = StereoMatcher::create(*renderer_, FX9_EFFECTS_DIR, c.width, c.height, e);
+    ASSERT_TRUE(matcher) << e;
+    rt::Image ours;
+    ASSERT_EQ(matcher->match(l, r, o, ours), "");
+    DisparityQuality fx9 = disparity_quality(ours, gt, c.gt_scale);
+    // OpenCV on the same 8-bit grey images; its invalid pixels (< 0) count as bad, as ours would.
+    cv::Mat lg, rg;
+    to_cv_grey(l).convertTo(lg, CV_8U, 255.0);
+    to_cv_grey(r).convertTo(rg, CV_8U, 255.0);
+    auto score = [&](const cv::Mat& fixed16) {
+      rt::Image d(c.width, c.height, 1);
+      for (uint32_t y = 0; y < c.height; ++y)
+        for (uint32_t x = 0; x < c.width; ++x) {
+          short v = fixed16.at<short>(int(y), int(x));
+          d.at(x, y, 0) = v < 0 ? -1.0f : float(v) / 16.0f;
+        }
+      return disparity_quality(d, gt, c.gt_scale);
+    };
+    cv::Mat bm_out, sgbm_out;
+    cv::StereoBM::create(c.disparities, 9)->compute(lg, rg, bm_out);
+    cv::StereoSGBM::create(0, c.disparities, 5, 8 * 25, 32 * 25, 1, 63, 10, 100, 2,
+                           cv::StereoSGBM::MODE_SGBM)
+        ->compute(lg, rg, sgbm_out);
+    DisparityQuality bm = score(bm_out), sgbm = score(sgbm_out);
+    for (auto [name, q] : {std::pair{"fx9 (GPU)", fx9}, std::pair{"cv::StereoBM", bm},
+                           std::pair{"cv::StereoSGBM", sgbm}})
+      std::printf("%-20s %-16s %9.2f%% %9.2f%% %7.1f%% %17.2f%%\n", c.left, name, 100 * q.bad1,
+                  100 * q.bad2, 100 * q.density, 100 * q.bad1_estimated);
+    EXPECT_LT(fx9.bad1, bm.bad1) << c.left;
+    EXPECT_LT(fx9.bad2, bm.bad2) << c.left;
   }
 }
 

@@ -1,0 +1,126 @@
+// effects/stereo.fx through StereoMatcher: exact disparities on a synthetic random-dot pair
+// (planes crossing the four-disparity packing), and bad-pixel rates on the real Middlebury
+// pairs against their ground truth.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "runtime/renderer.h"
+#include "stereo_data.h"
+#include "stereo_matcher.h"
+
+namespace {
+
+using namespace fx9_tools;
+
+class Stereo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string e;
+    device_ = rt::create_device(rt::DeviceKind::OSMesa, e);
+    ASSERT_TRUE(device_) << e;
+    renderer_ = std::make_unique<rt::Renderer>(*device_);
+  }
+  rt::Image match(const rt::Image& l, const rt::Image& r, const StereoOptions& o) {
+    std::string e;
+    auto m = StereoMatcher::create(*renderer_, FX9_EFFECTS_DIR, l.width, l.height, e);
+    EXPECT_TRUE(m) << e;
+    rt::Image d;
+    if (m) {
+      EXPECT_EQ(m->match(l, r, o, d), "");
+    }
+    return d;
+  }
+  rt::Image load(const std::string& name) {
+    rt::Image image;
+    EXPECT_EQ(rt::read_image(fx9test::data_path(name), image), "");
+    return image;
+  }
+  std::unique_ptr<rt::Device> device_;
+  std::unique_ptr<rt::Renderer> renderer_;
+};
+
+// Random dots; the right view sees the background at disparity 7 and a square at 13 (both the
+// last or first of a packed plane, so sub-pixel refinement needs its neighbour from the next or
+// previous plane).
+TEST_F(Stereo, RandomDotPlanesComeBackExactly) {
+  const uint32_t w = 96, h = 64;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0, 1);
+  rt::Image left(w, h, 1), right(w, h, 1);
+  for (float& v : left.data) v = u(rng);
+  auto truth = [&](uint32_t x, uint32_t y) {
+    return (x >= 40 && x < 70 && y >= 20 && y < 44) ? 12 : 7;
+  };
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) right.at(x, y, 0) = u(rng);
+  // Right pixel x shows the left pixel x + d of the surface seen there (front-most wins).
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x)
+      for (int d : {12, 7}) {
+        uint32_t xl = x + uint32_t(d);
+        if (xl < w && truth(xl, y) == d) {
+          right.at(x, y, 0) = left.at(xl, y, 0);
+          break;
+        }
+      }
+  StereoOptions o;
+  o.disparities = 16, o.radius = 2;
+  rt::Image d = match(left, right, o);
+  ASSERT_EQ(d.width, w);
+  int wrong = 0, checked = 0;
+  for (uint32_t y = 4; y + 4 < h; ++y)
+    for (uint32_t x = 20; x + 4 < w; ++x) {
+      // Away from the square's edges, where windows straddle two depths.
+      bool near_edge = x + 4 >= 40 && x <= 74 && y + 4 >= 20 && y <= 48 &&
+                       !(x >= 44 && x < 66 && y >= 24 && y < 40);
+      if (near_edge) continue;
+      ++checked;
+      wrong += std::abs(d.at(x, y, 0) - float(truth(x, y))) > 0.25f;
+    }
+  EXPECT_GT(checked, 3000);
+  EXPECT_EQ(wrong, 0) << "of " << checked;
+}
+
+TEST_F(Stereo, MiddleburyAloeAndMotorcycleAgainstGroundTruth) {
+  struct Case {
+    const char *left, *right, *gt;
+    uint32_t width, height;
+    int disparities;
+    double gt_scale, max_bad1, max_bad2;
+  } cases[] = {
+      // Aloe at a third (1282x1110 -> 427x370), its 8-bit GT likewise (x 255 / 3).
+      {"aloeL.jpg", "aloeR.jpg", "aloeGT.png", 427, 370, 72, 255.0 / 3, 0.12, 0.09},
+      {"motorcycle_left.png", "motorcycle_right.png", "motorcycleGT.pfm", 741, 500, 64, 1.0, 0.14,
+       0.12},
+  };
+  for (const Case& c : cases) {
+    rt::Image l = load(c.left), r = load(c.right), gt = load(c.gt);
+    if (l.width != c.width)
+      l = resize_image(l, c.width, c.height), r = resize_image(r, c.width, c.height);
+    StereoOptions o;
+    o.disparities = c.disparities;
+    DisparityQuality q = disparity_quality(match(l, r, o), gt, c.gt_scale);
+    std::printf("%s: bad > 1 px %.2f %%, > 2 px %.2f %%, mean error %.2f px (%zu pixels with GT)\n",
+                c.left, 100 * q.bad1, 100 * q.bad2, q.mean_error, q.pixels);
+    EXPECT_LT(q.bad1, c.max_bad1) << c.left;
+    EXPECT_LT(q.bad2, c.max_bad2) << c.left;
+    EXPECT_GT(q.pixels, size_t(c.width * c.height * 9 / 10));
+  }
+}
+
+TEST_F(Stereo, BadInputIsAnError) {
+  rt::Image l(32, 16, 1), r(32, 16, 1), d;
+  std::string e;
+  auto m = StereoMatcher::create(*renderer_, FX9_EFFECTS_DIR, 32, 16, e);
+  ASSERT_TRUE(m) << e;
+  StereoOptions o;
+  o.disparities = 0;
+  EXPECT_NE(m->match(l, r, o, d).find("disparities must lie in 1..31"), std::string::npos);
+  o.disparities = 32;
+  EXPECT_NE(m->match(l, r, o, d).find("32 pixels wide"), std::string::npos);
+  o.disparities = 8;
+  EXPECT_NE(m->match(rt::Image(16, 16, 1), r, o, d).find("made for 32x16"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,69 @@
+// Dense stereo matching of a rectified pair on the GPU through effects/stereo.fx: matching
+// cost planes (four disparities each), box aggregation, winner-takes-all for both views with
+// sub-pixel refinement, the left-right check and hole filling. Every plane stays resident; the
+// result is read back once.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/effect.h"
+#include "runtime/image.h"
+#include "runtime/texture.h"
+
+namespace fx9_tools {
+
+struct StereoOptions {
+  int disparities = 64;      // 0 .. disparities - 1
+  int radius = 4;            // box window (2 r + 1)^2
+  float consistency = 1.0f;  // left-right check, pixels
+  bool fill = true;          // false: rejected pixels stay -1
+};
+
+class StereoMatcher {
+ public:
+  // Loads `effects_dir`/stereo.fx for images of width x height; null and `error` on failure.
+  static std::unique_ptr<StereoMatcher> create(rt::Renderer& renderer,
+                                               const std::string& effects_dir, uint32_t width,
+                                               uint32_t height, std::string& error);
+  // The left image's disparities (one channel, pixels; -1 where rejected and not filled).
+  std::string match(const rt::Image& left, const rt::Image& right, const StereoOptions& options,
+                    rt::Image& disparity);
+  // The passes once more on the last pair, nothing read back (for timing).
+  std::string rerun();
+
+  rt::Effect& effect() { return *effect_; }
+
+ private:
+  StereoMatcher() = default;
+  std::string run();
+  std::string draw(const char* technique, rt::Texture& target);
+  std::string bind(const char* parameter, rt::Texture* texture);
+
+  rt::Renderer* renderer_ = nullptr;
+  std::unique_ptr<rt::Effect> effect_;
+  uint32_t width_ = 0, height_ = 0;
+  StereoOptions options_;
+  std::unique_ptr<rt::Texture> left_, right_, scratch_[2], winner_[2], disparity_[4];
+  std::vector<std::unique_ptr<rt::Texture>> planes_;
+};
+
+// Area-averaged downscale (each output pixel the mean of the input pixels it covers), or
+// bilinear upscale; what the stereo tools and tests resize real images with.
+rt::Image resize_image(const rt::Image& image, uint32_t width, uint32_t height);
+
+// Bad-pixel rates against a ground-truth disparity image (Middlebury: 0 = unknown) whose values
+// times `gt_scale` are disparities of `disparity`'s size; GT pixels are taken at the nearest
+// position. Pixels without an estimate (< 0) count as bad in bad1 / bad2.
+struct DisparityQuality {
+  double bad1 = 0, bad2 = 0;  // fractions of pixels with ground truth, error > 1 and > 2 px
+  double mean_error = 0;      // of the estimated pixels
+  double density = 0;         // fraction of GT pixels with an estimate (>= 0)
+  double bad1_estimated = 0;  // error > 1 px among the estimated pixels only
+  size_t pixels = 0;
+};
+DisparityQuality disparity_quality(const rt::Image& disparity, const rt::Image& gt,
+                                   double gt_scale);
+
+}  // namespace fx9_tools
