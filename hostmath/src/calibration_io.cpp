@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -60,15 +61,18 @@ Result<Eigen::MatrixXd> read_matrix(const std::string& path, const tinyxml2::XML
 }  // namespace
 
 Result<StorageEntries> read_opencv_storage(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return Error{path + ": error: a folder, not a calibration file"};
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return Error{path + ": error: cannot open the file"};
-  std::string text;
   // Calibrations are a few kilobytes; a huge file is not one (and would only cost memory).
-  constexpr size_t kMaxStorageBytes = 64u << 20;
-  text.resize(kMaxStorageBytes + 1);
-  in.read(text.data(), std::streamsize(text.size()));
-  text.resize(size_t(in.gcount()));
-  if (text.size() > kMaxStorageBytes) return Error{path + ": error: larger than 64 MiB, not a calibration file"};
+  constexpr std::streamoff kMaxStorageBytes = 64 << 20;
+  std::streamoff bytes = in.tellg();
+  if (bytes < 0) return Error{path + ": error: cannot read the file"};
+  if (bytes > kMaxStorageBytes) return Error{path + ": error: larger than 64 MiB, not a calibration file"};
+  std::string text(size_t(bytes), '\0');
+  in.seekg(0);
+  if (!in.read(text.data(), bytes)) return Error{path + ": error: cannot read the file"};
   // cv::FileStorage picks the form by content too: YAML starts with its directive or "---".
   if (text.rfind("%YAML", 0) == 0 || text.rfind("---", 0) == 0) return parse_opencv_yaml(path, std::move(text));
   tinyxml2::XMLDocument doc;
