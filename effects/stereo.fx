@@ -1,6 +1,9 @@
 // Local stereo matching on the GPU in the style of the aLive framework the thesis fed (Lu,
-// Rogmans et al.): a rectified pair in, a dense left disparity map out.
+// Rogmans et al.): a rectified pair in, dense left and right disparity maps out.
 //
+//   aLive_PrepareView        each view once: its colour, and in alpha the horizontal gradient
+//                            of its grey value (central difference), so the cost pass fetches
+//                            one texel per view and disparity.
 //   aLive_MatchingCost       per pixel and disparity d: the truncated absolute difference of
 //                            colour blended with that of the horizontal gradient,
 //                            C(x, d) = (1 - g) min(|L(x) - R(x - d)|, Tc) + g min(|L'(x) - R'(x - d)|, Tg)
@@ -14,7 +17,8 @@
 //                            C_R(x, d) = C_L(x + d, d), so no second cost volume is built.
 //   aLive_Refine             sub-pixel disparity from the parabola through the three costs.
 //   aLive_ConsistencyCheck   left-right check: a left disparity survives when the right view's
-//                            disparity at x - d agrees within `consistency` pixels.
+//                            disparity at x - d agrees within `consistency` pixels
+//                            (aLive_ConsistencyCheckRight: the right view's, against x + d).
 //   aLive_FillHoles          each rejected pixel takes the smaller (farther) of the nearest
 //                            accepted disparities to its left and right on the scanline:
 //                            occlusions belong to the background.
@@ -55,17 +59,25 @@ float2 uvOf(float2 p) { return (p + 0.5) * texelSize; }
 float2 pixelOf(VS_OUTPUT_STD v) { return v.texelCoordinate * imageSize - 0.5; }
 
 float greyAt(sampler s, float2 p) { return dot(tex2Dlod(s, float4(uvOf(p), 0, 0)).rgb, float3(0.299, 0.587, 0.114)); }
-float gradientAt(sampler s, float2 p) { return 0.5 * (greyAt(s, p + float2(1, 0)) - greyAt(s, p - float2(1, 0))); }
+
+PS_OUTPUT_STD ps_prepareView(VS_OUTPUT_STD v)
+{
+    PS_OUTPUT_STD o;
+    float2 p = pixelOf(v);
+    float gradient = 0.5 * (greyAt(clampSampler0, p + float2(1, 0)) - greyAt(clampSampler0, p - float2(1, 0)));
+    o.computedValue = float4(tex2D(clampSampler0, v.texelCoordinate).rgb, gradient);
+    return o;
+}
 
 float matchingCost(float2 p, float d)
 {
     float2 q = p - float2(d, 0);
     if (d >= disparityCount) return kNoCost;
     if (q.x < 0) return colourTruncation * (1 - gradientWeight) + gradientTruncation * gradientWeight;
-    float3 difference = abs(tex2Dlod(leftSampler, float4(uvOf(p), 0, 0)).rgb -
-                            tex2Dlod(rightSampler, float4(uvOf(q), 0, 0)).rgb);
-    float colour = min(dot(difference, float3(1, 1, 1)) / 3, colourTruncation);
-    float gradient = min(abs(gradientAt(leftSampler, p) - gradientAt(rightSampler, q)), gradientTruncation);
+    // Prepared views: colour in rgb, gradient in a.
+    float4 difference = abs(tex2Dlod(leftSampler, float4(uvOf(p), 0, 0)) - tex2Dlod(rightSampler, float4(uvOf(q), 0, 0)));
+    float colour = min(dot(difference.rgb, float3(1, 1, 1)) / 3, colourTruncation);
+    float gradient = min(difference.a, gradientTruncation);
     return (1 - gradientWeight) * colour + gradientWeight * gradient;
 }
 
@@ -164,6 +176,18 @@ PS_OUTPUT_STD ps_consistencyCheck(VS_OUTPUT_STD v)
     return o;
 }
 
+PS_OUTPUT_STD ps_consistencyCheckRight(VS_OUTPUT_STD v)
+{
+    PS_OUTPUT_STD o;
+    float2 p = pixelOf(v);
+    float d = tex2D(rightDisparitySampler, v.texelCoordinate).x;
+    float2 q = float2(floor(p.x + d + 0.5), p.y);
+    bool inside = q.x <= imageSize.x - 1;
+    float dl = inside ? tex2Dlod(leftDisparitySampler, float4(uvOf(q), 0, 0)).x : -1;
+    o.computedValue = float4(inside && abs(d - dl) <= consistency ? d : -1, 0, 0, 1);
+    return o;
+}
+
 PS_OUTPUT_STD ps_fillHoles(VS_OUTPUT_STD v)
 {
     PS_OUTPUT_STD o;
@@ -188,6 +212,7 @@ PS_OUTPUT_STD ps_fillHoles(VS_OUTPUT_STD v)
 
 #define STEREO_TECHNIQUE(name, ps) technique name { pass P0 { \
     VertexShader = compile vs_3_0 vs_std(); PixelShader = compile ps_3_0 ps(); } }
+STEREO_TECHNIQUE(aLive_PrepareView, ps_prepareView)
 STEREO_TECHNIQUE(aLive_MatchingCost, ps_matchingCost)
 STEREO_TECHNIQUE(aLive_AggregateH, ps_aggregateH)
 STEREO_TECHNIQUE(aLive_AggregateV, ps_aggregateV)
@@ -195,4 +220,5 @@ STEREO_TECHNIQUE(aLive_WinnerLeft, ps_winnerLeft)
 STEREO_TECHNIQUE(aLive_WinnerRight, ps_winnerRight)
 STEREO_TECHNIQUE(aLive_Refine, ps_refine)
 STEREO_TECHNIQUE(aLive_ConsistencyCheck, ps_consistencyCheck)
+STEREO_TECHNIQUE(aLive_ConsistencyCheckRight, ps_consistencyCheckRight)
 STEREO_TECHNIQUE(aLive_FillHoles, ps_fillHoles)

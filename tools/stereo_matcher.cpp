@@ -24,6 +24,7 @@ std::unique_ptr<StereoMatcher> StereoMatcher::create(rt::Renderer& renderer,
   for (auto& t : m->scratch_) t = texture(rt::Format::A32B32G32R32F);
   for (auto& t : m->winner_) t = texture(rt::Format::A32B32G32R32F);
   for (auto& t : m->disparity_) t = texture(rt::Format::A32B32G32R32F);
+  for (auto& t : m->prepared_) t = texture(rt::Format::A32B32G32R32F);
   m->left_ = texture(rt::Format::A32B32G32R32F);
   m->right_ = texture(rt::Format::A32B32G32R32F);
   return m;
@@ -73,7 +74,7 @@ std::string StereoMatcher::match(const rt::Image& left, const rt::Image& right,
   if (!s) return "stereo.fx: " + s.message;
   e = run();
   if (!e.empty()) return e;
-  renderer_->set_render_target(0, disparity_[o.fill ? 3 : 2].get());
+  renderer_->set_render_target(0, &disparity_texture(0));
   disparity = renderer_->read_target(0).with_channels(4);
   rt::Image one(width_, height_, 1);
   for (size_t i = 0; i < one.data.size(); ++i) one.data[i] = disparity.data[4 * i];
@@ -89,8 +90,13 @@ std::string StereoMatcher::run() {
   rt::Effect& fx = *effect_;
   rt::Handle base = fx.parameter_by_name(rt::kNoHandle, "disparityBase");
   const size_t planes = size_t(options_.disparities + 3) / 4;
-  std::string e = bind("leftImage", left_.get());
-  if (e.empty()) e = bind("rightImage", right_.get());
+  // Each view once into colour + gradient.
+  std::string e = bind("inputImage", right_.get());
+  if (e.empty()) e = draw("aLive_PrepareView", *prepared_[1]);
+  if (e.empty()) e = bind("inputImage", left_.get());
+  if (e.empty()) e = draw("aLive_PrepareView", *prepared_[0]);
+  if (e.empty()) e = bind("leftImage", prepared_[0].get());
+  if (e.empty()) e = bind("rightImage", prepared_[1].get());
   // Cost planes: cost -> box H -> box V, four disparities a plane.
   for (size_t p = 0; p < planes && e.empty(); ++p) {
     if (!fx.set_float(base, float(4 * p))) return "stereo.fx: disparityBase";
@@ -117,8 +123,12 @@ std::string StereoMatcher::run() {
   if (e.empty()) e = bind("leftDisparity", disparity_[0].get());
   if (e.empty()) e = bind("rightDisparity", disparity_[1].get());
   if (e.empty()) e = draw("aLive_ConsistencyCheck", *disparity_[2]);
-  if (e.empty() && options_.fill) e = bind("leftDisparity", disparity_[2].get());
-  if (e.empty() && options_.fill) e = draw("aLive_FillHoles", *disparity_[3]);
+  if (e.empty() && options_.right_view) e = draw("aLive_ConsistencyCheckRight", *disparity_[4]);
+  // Filling reads its map as leftDisparity, whichever view it is.
+  for (int view = 0; view < (options_.right_view ? 2 : 1) && e.empty() && options_.fill; ++view) {
+    e = bind("leftDisparity", disparity_[view ? 4 : 2].get());
+    if (e.empty()) e = draw("aLive_FillHoles", *disparity_[view ? 5 : 3]);
+  }
   return e;
 }
 

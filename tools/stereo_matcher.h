@@ -19,6 +19,7 @@ struct StereoOptions {
   int radius = 4;            // box window (2 r + 1)^2
   float consistency = 1.0f;  // left-right check, pixels
   bool fill = true;          // false: rejected pixels stay -1
+  bool right_view = false;   // also check and fill the right view's map (view synthesis wants it)
 };
 
 class StereoMatcher {
@@ -34,6 +35,12 @@ class StereoMatcher {
   std::string rerun();
 
   rt::Effect& effect() { return *effect_; }
+  // After match(): the final disparity map of view 0 (left) or 1 (right, with right_view) and
+  // the view's uploaded image, resident for passes that follow (view synthesis).
+  rt::Texture& disparity_texture(int view) {
+    return *disparity_[view == 0 ? (options_.fill ? 3 : 2) : (options_.fill ? 5 : 4)];
+  }
+  rt::Texture& image_texture(int view) { return view == 0 ? *left_ : *right_; }
 
  private:
   StereoMatcher() = default;
@@ -45,7 +52,8 @@ class StereoMatcher {
   std::unique_ptr<rt::Effect> effect_;
   uint32_t width_ = 0, height_ = 0;
   StereoOptions options_;
-  std::unique_ptr<rt::Texture> left_, right_, scratch_[2], winner_[2], disparity_[4];
+  // disparity_: 0/1 the left/right winners, 2 left checked, 3 left filled, 4/5 the right's.
+  std::unique_ptr<rt::Texture> left_, right_, prepared_[2], scratch_[2], winner_[2], disparity_[6];
   std::vector<std::unique_ptr<rt::Texture>> planes_;
 };
 

@@ -1,3 +1,74 @@
+// ==== technique aLive_PrepareView, pass P0: vertex (vs_3_0 vs_std)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    vec2 _imageSize;
+    vec2 texelSize;
+    float disparityBase;
+    float disparityCount;
+    float colourTruncation;
+    float gradientTruncation;
+    float gradientWeight;
+    int aggregationRadius;
+    float consistency;
+    int holeSearch;
+} _75;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    vec4 _104 = a_POSITION0;
+    vec2 _169 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec4 _209 = _104;
+    _209.x = _169.x;
+    _209.y = _169.y;
+    gl_Position = _209;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+}
+
+// ==== technique aLive_PrepareView, pass P0: pixel (ps_3_0 ps_prepareView)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    vec2 _imageSize;
+    vec2 texelSize;
+    float disparityBase;
+    float disparityCount;
+    float colourTruncation;
+    float gradientTruncation;
+    float gradientWeight;
+    int aggregationRadius;
+    float consistency;
+    int holeSearch;
+} _55;
+
+layout(binding = 0) uniform sampler2D clampSampler0;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _243 = dFdy(v_TEXCOORD0);
+    vec2 _246 = (v_TEXCOORD0 - (_243 * 0.0078125)).xy;
+    vec2 _302 = fma(_246, _55._imageSize, vec2(-0.5));
+    float _281 = 0.5 * (dot(textureLod(clampSampler0, (_302 + vec2(1.5, 0.5)) * _55.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(clampSampler0, (_302 + vec2(-0.5, 0.5)) * _55.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)));
+    vec4 _285 = texture(clampSampler0, _246);
+    int _390 = int(_55.fx9_AlphaTest.x);
+    if (!((_390 == 0) || (((_390 - 1) & ((_281 < _55.fx9_AlphaTest.y) ? 1 : ((_281 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = vec4(_285.xyz, _281);
+}
+
 // ==== technique aLive_MatchingCost, pass P0: vertex (vs_3_0 vs_std)
 #version 450
 
@@ -47,7 +118,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _64;
+} _52;
 
 layout(binding = 2) uniform sampler2D leftSampler;
 layout(binding = 3) uniform sampler2D rightSampler;
@@ -57,85 +128,89 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _393 = dFdy(v_TEXCOORD0);
-    vec2 _455 = fma((v_TEXCOORD0 - (_393 * 0.0078125)).xy, _64._imageSize, vec2(-0.5));
-    float _1823;
+    vec4 _328 = dFdy(v_TEXCOORD0);
+    vec2 _390 = fma((v_TEXCOORD0 - (_328 * 0.0078125)).xy, _52._imageSize, vec2(-0.5));
+    float _975;
     do
     {
-        vec2 _476 = _455 - vec2(_64.disparityBase, 0.0);
-        if (_64.disparityBase >= _64.disparityCount)
+        vec2 _407 = _390 - vec2(_52.disparityBase, 0.0);
+        if (_52.disparityBase >= _52.disparityCount)
         {
-            _1823 = 1000000.0;
+            _975 = 1000000.0;
             break;
         }
-        if (_476.x < 0.0)
+        if (_407.x < 0.0)
         {
-            _1823 = fma(_64.colourTruncation, 1.0 - _64.gradientWeight, _64.gradientTruncation * _64.gradientWeight);
+            _975 = fma(_52.colourTruncation, 1.0 - _52.gradientWeight, _52.gradientTruncation * _52.gradientWeight);
             break;
         }
-        _1823 = fma(1.0 - _64.gradientWeight, min(dot(abs(textureLod(leftSampler, (_455 + vec2(0.5)) * _64.texelSize, 0.0).xyz - textureLod(rightSampler, (_476 + vec2(0.5)) * _64.texelSize, 0.0).xyz), vec3(1.0)) * 0.3333333432674407958984375, _64.colourTruncation), _64.gradientWeight * min(abs(fma(0.5, dot(textureLod(leftSampler, (_455 + vec2(1.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(leftSampler, (_455 + vec2(-0.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)), (dot(textureLod(rightSampler, (_476 + vec2(1.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(rightSampler, (_476 + vec2(-0.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625))) * (-0.5))), _64.gradientTruncation));
+        vec4 _464 = abs(textureLod(leftSampler, (_390 + vec2(0.5)) * _52.texelSize, 0.0) - textureLod(rightSampler, (_407 + vec2(0.5)) * _52.texelSize, 0.0));
+        _975 = fma(1.0 - _52.gradientWeight, min(dot(_464.xyz, vec3(1.0)) * 0.3333333432674407958984375, _52.colourTruncation), _52.gradientWeight * min(_464.w, _52.gradientTruncation));
         break;
     } while(false);
-    float _431 = _64.disparityBase + 1.0;
-    float _1824;
+    float _366 = _52.disparityBase + 1.0;
+    float _976;
     do
     {
-        vec2 _801 = _455 - vec2(_431, 0.0);
-        if (_431 >= _64.disparityCount)
+        vec2 _537 = _390 - vec2(_366, 0.0);
+        if (_366 >= _52.disparityCount)
         {
-            _1824 = 1000000.0;
+            _976 = 1000000.0;
             break;
         }
-        if (_801.x < 0.0)
+        if (_537.x < 0.0)
         {
-            _1824 = fma(_64.colourTruncation, 1.0 - _64.gradientWeight, _64.gradientTruncation * _64.gradientWeight);
+            _976 = fma(_52.colourTruncation, 1.0 - _52.gradientWeight, _52.gradientTruncation * _52.gradientWeight);
             break;
         }
-        _1824 = fma(1.0 - _64.gradientWeight, min(dot(abs(textureLod(leftSampler, (_455 + vec2(0.5)) * _64.texelSize, 0.0).xyz - textureLod(rightSampler, (_801 + vec2(0.5)) * _64.texelSize, 0.0).xyz), vec3(1.0)) * 0.3333333432674407958984375, _64.colourTruncation), _64.gradientWeight * min(abs(fma(0.5, dot(textureLod(leftSampler, (_455 + vec2(1.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(leftSampler, (_455 + vec2(-0.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)), (dot(textureLod(rightSampler, (_801 + vec2(1.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(rightSampler, (_801 + vec2(-0.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625))) * (-0.5))), _64.gradientTruncation));
+        vec4 _594 = abs(textureLod(leftSampler, (_390 + vec2(0.5)) * _52.texelSize, 0.0) - textureLod(rightSampler, (_537 + vec2(0.5)) * _52.texelSize, 0.0));
+        _976 = fma(1.0 - _52.gradientWeight, min(dot(_594.xyz, vec3(1.0)) * 0.3333333432674407958984375, _52.colourTruncation), _52.gradientWeight * min(_594.w, _52.gradientTruncation));
         break;
     } while(false);
-    float _436 = _64.disparityBase + 2.0;
-    float _1825;
+    float _371 = _52.disparityBase + 2.0;
+    float _977;
     do
     {
-        vec2 _1126 = _455 - vec2(_436, 0.0);
-        if (_436 >= _64.disparityCount)
+        vec2 _667 = _390 - vec2(_371, 0.0);
+        if (_371 >= _52.disparityCount)
         {
-            _1825 = 1000000.0;
+            _977 = 1000000.0;
             break;
         }
-        if (_1126.x < 0.0)
+        if (_667.x < 0.0)
         {
-            _1825 = fma(_64.colourTruncation, 1.0 - _64.gradientWeight, _64.gradientTruncation * _64.gradientWeight);
+            _977 = fma(_52.colourTruncation, 1.0 - _52.gradientWeight, _52.gradientTruncation * _52.gradientWeight);
             break;
         }
-        _1825 = fma(1.0 - _64.gradientWeight, min(dot(abs(textureLod(leftSampler, (_455 + vec2(0.5)) * _64.texelSize, 0.0).xyz - textureLod(rightSampler, (_1126 + vec2(0.5)) * _64.texelSize, 0.0).xyz), vec3(1.0)) * 0.3333333432674407958984375, _64.colourTruncation), _64.gradientWeight * min(abs(fma(0.5, dot(textureLod(leftSampler, (_455 + vec2(1.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(leftSampler, (_455 + vec2(-0.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)), (dot(textureLod(rightSampler, (_1126 + vec2(1.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(rightSampler, (_1126 + vec2(-0.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625))) * (-0.5))), _64.gradientTruncation));
+        vec4 _724 = abs(textureLod(leftSampler, (_390 + vec2(0.5)) * _52.texelSize, 0.0) - textureLod(rightSampler, (_667 + vec2(0.5)) * _52.texelSize, 0.0));
+        _977 = fma(1.0 - _52.gradientWeight, min(dot(_724.xyz, vec3(1.0)) * 0.3333333432674407958984375, _52.colourTruncation), _52.gradientWeight * min(_724.w, _52.gradientTruncation));
         break;
     } while(false);
-    float _441 = _64.disparityBase + 3.0;
-    float _1826;
+    float _376 = _52.disparityBase + 3.0;
+    float _978;
     do
     {
-        vec2 _1451 = _455 - vec2(_441, 0.0);
-        if (_441 >= _64.disparityCount)
+        vec2 _797 = _390 - vec2(_376, 0.0);
+        if (_376 >= _52.disparityCount)
         {
-            _1826 = 1000000.0;
+            _978 = 1000000.0;
             break;
         }
-        if (_1451.x < 0.0)
+        if (_797.x < 0.0)
         {
-            _1826 = fma(_64.colourTruncation, 1.0 - _64.gradientWeight, _64.gradientTruncation * _64.gradientWeight);
+            _978 = fma(_52.colourTruncation, 1.0 - _52.gradientWeight, _52.gradientTruncation * _52.gradientWeight);
             break;
         }
-        _1826 = fma(1.0 - _64.gradientWeight, min(dot(abs(textureLod(leftSampler, (_455 + vec2(0.5)) * _64.texelSize, 0.0).xyz - textureLod(rightSampler, (_1451 + vec2(0.5)) * _64.texelSize, 0.0).xyz), vec3(1.0)) * 0.3333333432674407958984375, _64.colourTruncation), _64.gradientWeight * min(abs(fma(0.5, dot(textureLod(leftSampler, (_455 + vec2(1.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(leftSampler, (_455 + vec2(-0.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)), (dot(textureLod(rightSampler, (_1451 + vec2(1.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(rightSampler, (_1451 + vec2(-0.5, 0.5)) * _64.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625))) * (-0.5))), _64.gradientTruncation));
+        vec4 _854 = abs(textureLod(leftSampler, (_390 + vec2(0.5)) * _52.texelSize, 0.0) - textureLod(rightSampler, (_797 + vec2(0.5)) * _52.texelSize, 0.0));
+        _978 = fma(1.0 - _52.gradientWeight, min(dot(_854.xyz, vec3(1.0)) * 0.3333333432674407958984375, _52.colourTruncation), _52.gradientWeight * min(_854.w, _52.gradientTruncation));
         break;
     } while(false);
-    int _1766 = int(_64.fx9_AlphaTest.x);
-    if (!((_1766 == 0) || (((_1766 - 1) & ((_1826 < _64.fx9_AlphaTest.y) ? 1 : ((_1826 == _64.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    int _921 = int(_52.fx9_AlphaTest.x);
+    if (!((_921 == 0) || (((_921 - 1) & ((_978 < _52.fx9_AlphaTest.y) ? 1 : ((_978 == _52.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_1823, _1824, _1825, _1826);
+    fx9_Color0 = vec4(_975, _976, _977, _978);
 }
 
 // ==== technique aLive_AggregateH, pass P0: vertex (vs_3_0 vs_std)
@@ -724,6 +799,80 @@ void main()
         discard;
     }
     fx9_Color0 = vec4((_287 && (abs(_275 - (_287 ? textureLod(rightDisparitySampler, (vec2(_281, _329.y) + vec2(0.5)) * _47.texelSize, 0.0).x : (-1.0))) <= _47.consistency)) ? _275 : (-1.0), 0.0, 0.0, 1.0);
+}
+
+// ==== technique aLive_ConsistencyCheckRight, pass P0: vertex (vs_3_0 vs_std)
+#version 450
+
+layout(binding = 0, std140) uniform fx9_VSGlobals
+{
+    vec4 fx9_RenderTargetSize;
+    vec2 _imageSize;
+    vec2 texelSize;
+    float disparityBase;
+    float disparityCount;
+    float colourTruncation;
+    float gradientTruncation;
+    float gradientWeight;
+    int aggregationRadius;
+    float consistency;
+    int holeSearch;
+} _75;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec4 v_TEXCOORD0;
+
+void main()
+{
+    vec4 _104 = a_POSITION0;
+    vec2 _169 = _104.xy + (vec2(_75.fx9_RenderTargetSize.z, _75.fx9_RenderTargetSize.w * (-0.984375)) * _104.w);
+    vec4 _209 = _104;
+    _209.x = _169.x;
+    _209.y = _169.y;
+    gl_Position = _209;
+    v_TEXCOORD0 = vec4(a_TEXCOORD0, 0.0, 1.0);
+}
+
+// ==== technique aLive_ConsistencyCheckRight, pass P0: pixel (ps_3_0 ps_consistencyCheckRight)
+#version 450
+
+layout(binding = 1, std140) uniform fx9_PSGlobals
+{
+    vec4 fx9_AlphaTest;
+    vec2 _imageSize;
+    vec2 texelSize;
+    float disparityBase;
+    float disparityCount;
+    float colourTruncation;
+    float gradientTruncation;
+    float gradientWeight;
+    int aggregationRadius;
+    float consistency;
+    int holeSearch;
+} _47;
+
+layout(binding = 8) uniform sampler2D rightDisparitySampler;
+layout(binding = 7) uniform sampler2D leftDisparitySampler;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 fx9_Color0;
+
+void main()
+{
+    vec4 _244 = dFdy(v_TEXCOORD0);
+    vec2 _247 = (v_TEXCOORD0 - (_244 * 0.0078125)).xy;
+    vec2 _335 = fma(_247, _47._imageSize, vec2(-0.5));
+    vec4 _277 = texture(rightDisparitySampler, _247);
+    float _278 = _277.x;
+    float _284 = floor((_335.x + _278) + 0.5);
+    bool _293 = _284 <= (_47._imageSize.x - 1.0);
+    int _362 = int(_47.fx9_AlphaTest.x);
+    if (!((_362 == 0) || (((_362 - 1) & ((1.0 < _47.fx9_AlphaTest.y) ? 1 : ((1.0 == _47.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    {
+        discard;
+    }
+    fx9_Color0 = vec4((_293 && (abs(_278 - (_293 ? textureLod(leftDisparitySampler, (vec2(_284, _335.y) + vec2(0.5)) * _47.texelSize, 0.0).x : (-1.0))) <= _47.consistency)) ? _278 : (-1.0), 0.0, 0.0, 1.0);
 }
 
 // ==== technique aLive_FillHoles, pass P0: vertex (vs_3_0 vs_std)
