@@ -1,6 +1,7 @@
-// fx9 stereo: a dense disparity map of a rectified pair on the GPU (effects/stereo.fx), written
-// as a picture a person can read (a colour map with a legend, or grey scaled to the search
-// range), optionally as raw floats, and scored against a ground truth when one is given.
+// fx9 stereo and fx9 synthesize. stereo: a dense disparity map of a rectified pair on the GPU
+// (effects/stereo.fx), written as a picture a person can read (a colour map with a legend, or grey
+// scaled to the search range), optionally as raw floats, and scored against a ground truth when one
+// is given.
 //   fx9 stereo data/aloeL.jpg data/aloeR.jpg --size 427x370 --disparities 72 -o disparity.png
 //   --colormap
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "canvas.h"
 #include "commands.h"
 #include "stereo_matcher.h"
+#include "view_synthesizer.h"
 
 namespace fx9_tools {
 
@@ -73,34 +75,42 @@ rt::Image colour_picture(const rt::Image& d, int disparities) {
   return canvas.image();
 }
 
+// Reads, checks and (with --size) resizes a rectified pair; "" or the error.
+std::string load_pair(const StereoArgs& a, rt::Image& left, rt::Image& right, uint32_t& width,
+                      uint32_t& height) {
+  std::string e = rt::read_image(a.left, left);
+  if (e.empty()) e = rt::read_image(a.right, right);
+  if (!e.empty()) return e;
+  if (left.width != right.width || left.height != right.height)
+    return a.left + " is " + std::to_string(left.width) + "x" + std::to_string(left.height) + ", " +
+           a.right + " " + std::to_string(right.width) + "x" + std::to_string(right.height) +
+           ": a rectified pair has one size";
+  width = left.width, height = left.height;
+  if (!a.size.empty() && !parse_size(a.size, width, height, e)) return e;
+  if (a.disparities < 1 || uint32_t(a.disparities) >= width)
+    return "--disparities must lie in 1.." + std::to_string(width - 1) +
+           " (the processed image is " + std::to_string(width) + " pixels wide), got " +
+           std::to_string(a.disparities);
+  if (a.radius < 0 || a.radius > 16) return "--radius takes 0..16";
+  if (width != left.width || height != left.height)
+    left = resize_image(left, width, height), right = resize_image(right, width, height);
+  return "";
+}
+
 int stereo(const StereoArgs& a) {
   rt::DeviceKind kind;
   if (!rt::parse_device_kind(a.device, kind))
     return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
   if (a.output.empty() && a.raw.empty())
     return fail("give -o disparity.png and/or --raw disparity.pfm");
-  rt::Image left, right;
-  std::string e = rt::read_image(a.left, left);
-  if (e.empty()) e = rt::read_image(a.right, right);
+  rt::Image left, right, gt;
+  uint32_t width = 0, height = 0;
+  std::string e = load_pair(a, left, right, width, height);
   if (!e.empty()) return fail(e);
-  if (left.width != right.width || left.height != right.height)
-    return fail(a.left + " is " + std::to_string(left.width) + "x" + std::to_string(left.height) +
-                ", " + a.right + " " + std::to_string(right.width) + "x" +
-                std::to_string(right.height) + ": a rectified pair has one size");
-  uint32_t width = left.width, height = left.height;
-  if (!a.size.empty() && !parse_size(a.size, width, height, e)) return fail(e);
-  if (a.disparities < 1 || uint32_t(a.disparities) >= width)
-    return fail("--disparities must lie in 1.." + std::to_string(width - 1) +
-                " (the processed image is " + std::to_string(width) + " pixels wide), got " +
-                std::to_string(a.disparities));
-  if (a.radius < 0 || a.radius > 16) return fail("--radius takes 0..16");
-  rt::Image gt;
   if (!a.gt.empty()) {
     e = rt::read_image(a.gt, gt);
     if (!e.empty()) return fail(e);
   }
-  if (width != left.width || height != left.height)
-    left = resize_image(left, width, height), right = resize_image(right, width, height);
 
   auto device = rt::create_device(kind, e);
   if (!device) return fail("cannot create the " + a.device + " device: " + e);
@@ -166,35 +176,128 @@ int stereo(const StereoArgs& a) {
   return 0;
 }
 
+struct SynthesizeArgs {
+  StereoArgs pair;
+  float alpha = 0.5f;
+  std::string from = "both", reference;
+};
+
+int synthesize(const SynthesizeArgs& s) {
+  const StereoArgs& a = s.pair;
+  rt::DeviceKind kind;
+  if (!rt::parse_device_kind(a.device, kind))
+    return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
+  if (a.output.empty()) return fail("give -o view.png");
+  if (!(s.alpha >= 0 && s.alpha <= 1))
+    return fail("--alpha takes 0..1 (0 the left camera, 1 the right)");
+  if (s.from != "both" && s.from != "left" && s.from != "right")
+    return fail("--from takes both, left or right, got '" + s.from + "'");
+  rt::Image left, right, reference;
+  uint32_t width = 0, height = 0;
+  std::string e = load_pair(a, left, right, width, height);
+  if (!e.empty()) return fail(e);
+  if (!s.reference.empty()) {
+    if (!(e = rt::read_image(s.reference, reference)).empty()) return fail(e);
+    if (reference.width != width || reference.height != height)
+      reference = resize_image(reference, width, height);
+  }
+  auto device = rt::create_device(kind, e);
+  if (!device) return fail("cannot create the " + a.device + " device: " + e);
+  rt::Renderer renderer(*device);
+  auto matcher = StereoMatcher::create(renderer, a.effects_dir, width, height, e);
+  auto synthesizer =
+      matcher ? ViewSynthesizer::create(renderer, a.effects_dir, width, height, e) : nullptr;
+  if (!synthesizer) {
+    std::cerr << e;
+    return 1;
+  }
+  StereoOptions o;
+  o.disparities = a.disparities, o.radius = a.radius, o.consistency = a.consistency,
+  o.right_view = true;
+  rt::Image disparity;
+  if (!(e = matcher->match(left, right, o, disparity)).empty()) return fail(e);
+  SynthesisOptions so;
+  so.alpha = s.alpha, so.use_left = s.from != "right", so.use_right = s.from != "left";
+  if (!(e = synthesizer->render(*matcher, a.disparities, so)).empty()) return fail(e);
+  rt::Image view = synthesizer->read_back();
+  std::cerr << "fx9 synthesize: " << width << "x" << height << ", view at alpha " << s.alpha
+            << " from " << (s.from == "both" ? "both cameras" : s.from + " camera") << "\n";
+  if (!s.reference.empty())
+    std::printf(
+        "PSNR against %s: %.2f dB (the %u columns either side a camera cannot see left out)\n",
+        s.reference.c_str(), psnr(view, reference, uint32_t(a.disparities)),
+        unsigned(a.disparities));
+  if (a.time) {
+    constexpr int kFrames = 10;
+    std::vector<double> wall;
+    for (int f = 0; f < kFrames; ++f) {
+      auto t0 = std::chrono::steady_clock::now();
+      e = matcher->rerun();
+      if (e.empty()) e = synthesizer->render(*matcher, a.disparities, so);
+      if (!e.empty()) return fail(e);
+      device->gl().Finish();
+      wall.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(wall.begin(), wall.end());
+    std::cerr << "fx9: " << device->description()
+              << "\n  matching + synthesis: " << wall[kFrames / 2] << " ms, "
+              << 1000.0 / wall[kFrames / 2] << " fps (median wall clock of " << kFrames
+              << ", GPU finished)\n";
+  }
+  if (!(e = rt::write_image(a.output, view)).empty()) return fail(e);
+  return 0;
+}
+
+void add_pair_options(CLI::App* cmd, StereoArgs& a) {
+  cmd->add_option("left", a.left, "left image (rectified)")->required();
+  cmd->add_option("right", a.right, "right image (rectified)")->required();
+  cmd->add_option("--disparities", a.disparities, "search 0..N-1 pixels (default 64)");
+  cmd->add_option("--radius", a.radius, "box window radius, 0..16 (default 4: 9x9)");
+  cmd->add_option("--consistency", a.consistency,
+                  "left-right check tolerance in pixels (default 1)");
+  cmd->add_option("--size", a.size,
+                  "process at WxH (area-averaged; disparities are in its pixels)");
+  cmd->add_flag("--time", a.time, "print GPU times and the frame rate");
+  cmd->add_option("--device", a.device, "osmesa (default) or egl");
+  cmd->add_option("--effects", a.effects_dir, "folder holding stereo.fx and synthesis.fx");
+}
+
 }  // namespace
+
+void register_synthesize(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<SynthesizeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "synthesize", "a view between the two cameras of a rectified pair, on the GPU");
+  add_pair_options(cmd, args->pair);
+  cmd->add_option("-o,--output", args->pair.output, "the synthesized view (.png)");
+  cmd->add_option("--alpha", args->alpha,
+                  "the view's position: 0 the left camera, 1 the right (default 0.5)");
+  cmd->add_option("--from", args->from,
+                  "both (default), left or right: which cameras the view is made from");
+  cmd->add_option("--reference", args->reference,
+                  "an image of the same view (e.g. the right image at --alpha 1 "
+                  "--from left): print the PSNR");
+  cmd->callback([args, &exit_code] { exit_code = synthesize(*args); });
+}
 
 void register_stereo(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<StereoArgs>();
   CLI::App* cmd =
       app.add_subcommand("stereo", "dense disparity of a rectified stereo pair on the GPU");
-  cmd->add_option("left", args->left, "left image (rectified)")->required();
-  cmd->add_option("right", args->right, "right image (rectified)")->required();
+  add_pair_options(cmd, *args);
   cmd->add_option("-o,--output", args->output,
                   "disparity picture (.png): grey over the search range, or --colormap");
   cmd->add_flag("--colormap", args->colormap,
                 "a colour map with a legend in pixels (rejected pixels black)");
   cmd->add_option("--raw", args->raw, "the disparities as floats in pixels (.pfm)");
-  cmd->add_option("--disparities", args->disparities, "search 0..N-1 pixels (default 64)");
-  cmd->add_option("--radius", args->radius, "box window radius, 0..16 (default 4: 9x9)");
-  cmd->add_option("--consistency", args->consistency,
-                  "left-right check tolerance in pixels (default 1)");
   cmd->add_flag("--no-fill", args->no_fill,
                 "leave pixels that fail the left-right check out (black, -1 raw)");
-  cmd->add_option("--size", args->size,
-                  "process at WxH (area-averaged; disparities are in its pixels)");
   cmd->add_option("--gt", args->gt,
                   "ground-truth disparity image (Middlebury: 8-bit, 0 unknown): print bad pixels");
   cmd->add_option(
       "--gt-scale", args->gt_scale,
       "processed-image disparity per GT unit (default width / GT width, x 255 for 8-bit files)");
-  cmd->add_flag("--time", args->time, "print per-technique GPU times and the frame rate");
-  cmd->add_option("--device", args->device, "osmesa (default) or egl");
-  cmd->add_option("--effects", args->effects_dir, "folder holding stereo.fx");
   cmd->callback([args, &exit_code] { exit_code = stereo(*args); });
 }
 

@@ -63,7 +63,7 @@ check "-D defines reach #if" test $? -eq 0
 # Many effects at once: files and folders, a closing count, JSON, parallel jobs, the cache.
 "$fx9" check effects tests/fx/compat/bom.fx -j 2 >"$tmp/out" 2>"$tmp/err"
 check "check of a folder and a file exits 0" test $? -eq 0
-check "check closes with N of M effects clean" grep -qx "9 of 9 effects clean" "$tmp/out"
+check "check closes with N of M effects clean" grep -qx "10 of 10 effects clean" "$tmp/out"
 check "check of a folder finds the .fx files" grep -q "^effects/harris.fx: 2 of 2 techniques valid, 0 errors" "$tmp/out"
 check "the cache holds the compiled stages" test -n "$(ls -A "$tmp/cache/fx9")"
 "$fx9" check tests/fx/compat/bom.fx tests/fx/errors/unknown_render_state.fx --json >"$tmp/json" 2>"$tmp/err"
@@ -267,6 +267,15 @@ check "stereo: --disparities 0 is an error" grep -q "disparities must lie in 1..
 "$fx9" stereo data/aloeL.jpg data/aloeR.jpg --size 64x48 --disparities 64 -o "$tmp/none.png" 2>"$tmp/err"
 check "stereo: disparities beyond the width are an error" grep -q "64 pixels wide), got 64" "$tmp/err"
 check "stereo: nothing written on failure" test ! -e "$tmp/none.png"
+
+"$fx9" synthesize data/aloeL.jpg data/aloeR.jpg --size 214x185 --disparities 36 --alpha 1 --from left \
+  --reference data/aloeR.jpg -o "$tmp/view.png" >"$tmp/out" 2>"$tmp/err"
+check "synthesize exits 0" test $? -eq 0
+check "synthesize writes the view" test -s "$tmp/view.png"
+check "synthesize --reference prints the PSNR" grep -q "^PSNR against data/aloeR.jpg: .* dB" "$tmp/out"
+"$fx9" synthesize data/aloeL.jpg data/aloeR.jpg --size 64x48 --disparities 16 --alpha 1.5 -o "$tmp/none.png" 2>"$tmp/err"
+check "synthesize: --alpha beyond 0..1 is an error" grep -q "alpha takes 0..1" "$tmp/err"
+check "synthesize: nothing written on failure" test ! -e "$tmp/none.png"
 
 # A truncated JPEG is an error naming the file, and nothing is written.
 head -c 20000 data/left01.jpg >"$tmp/cut.jpg"

@@ -8,6 +8,7 @@
 #include "runtime/renderer.h"
 #include "stereo_data.h"
 #include "stereo_matcher.h"
+#include "view_synthesizer.h"
 
 namespace {
 
@@ -107,6 +108,44 @@ TEST_F(Stereo, MiddleburyAloeAndMotorcycleAgainstGroundTruth) {
     EXPECT_LT(q.bad2, c.max_bad2) << c.left;
     EXPECT_GT(q.pixels, size_t(c.width * c.height * 9 / 10));
   }
+}
+
+// The left camera's view warped to the right camera (alpha 1) against the real right image;
+// what the left camera cannot see (the disparity range at the right edge) is left out.
+TEST_F(Stereo, SynthesizedViewAtAlphaOneLooksLikeTheRightImage) {
+  const uint32_t w = 427, h = 370;
+  const int n = 72;
+  rt::Image l = resize_image(load("aloeL.jpg"), w, h), r = resize_image(load("aloeR.jpg"), w, h);
+  std::string e;
+  auto matcher = StereoMatcher::create(*renderer_, FX9_EFFECTS_DIR, w, h, e);
+  ASSERT_TRUE(matcher) << e;
+  auto synthesizer = ViewSynthesizer::create(*renderer_, FX9_EFFECTS_DIR, w, h, e);
+  ASSERT_TRUE(synthesizer) << e;
+  StereoOptions o;
+  o.disparities = n, o.right_view = true;
+  rt::Image d;
+  ASSERT_EQ(matcher->match(l, r, o, d), "");
+  SynthesisOptions so;
+  so.alpha = 1, so.use_right = false;
+  ASSERT_EQ(synthesizer->render(*matcher, n, so), "");
+  double warped = psnr(synthesizer->read_back(), r, n), unwarped = psnr(l, r, n);
+  // Both cameras at alpha 1 give the right image back (its own pixels, unmoved).
+  so.use_right = true;
+  ASSERT_EQ(synthesizer->render(*matcher, n, so), "");
+  double both = psnr(synthesizer->read_back(), r, n);
+  // Halfway, from both: between the two, closer to each than they are to each other.
+  so.alpha = 0.5f;
+  ASSERT_EQ(synthesizer->render(*matcher, n, so), "");
+  rt::Image middle = synthesizer->read_back();
+  std::printf(
+      "alpha 1 from the left camera vs the right image: %.2f dB (the left image itself: %.2f dB); "
+      "from both: %.2f dB; alpha 0.5 vs left %.2f dB, vs right %.2f dB\n",
+      warped, unwarped, both, psnr(middle, l, n), psnr(middle, r, n));
+  EXPECT_GT(warped, 22.0);
+  EXPECT_GT(warped, unwarped + 6.0);
+  EXPECT_GT(both, 35.0);  // measured 40.3: bilinear resampling where the left view is nearer
+  EXPECT_GT(psnr(middle, l, n), unwarped);
+  EXPECT_GT(psnr(middle, r, n), unwarped);
 }
 
 TEST_F(Stereo, BadInputIsAnError) {
