@@ -52,5 +52,6 @@ void register_corners(CLI::App& app, int& exit_code);
 void register_preprocess(CLI::App& app, int& exit_code);
 void register_stereo(CLI::App& app, int& exit_code);
 void register_synthesize(CLI::App& app, int& exit_code);
+void register_bench(CLI::App& app, int& exit_code);
 
 }  // namespace fx9_tools

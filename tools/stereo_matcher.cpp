@@ -43,20 +43,12 @@ std::string StereoMatcher::draw(const char* technique, rt::Texture& target) {
   return e.empty() ? "" : std::string(technique) + ": " + e;
 }
 
-std::string StereoMatcher::match(const rt::Image& left, const rt::Image& right,
-                                 const StereoOptions& o, rt::Image& disparity) {
-  if (left.width != width_ || left.height != height_ || right.width != width_ ||
-      right.height != height_)
-    return "the matcher was made for " + std::to_string(width_) + "x" + std::to_string(height_) +
-           " images";
+std::string StereoMatcher::configure(const StereoOptions& o) {
   if (o.disparities < 1 || uint32_t(o.disparities) >= width_)
     return "disparities must lie in 1.." + std::to_string(width_ - 1) + " (the image is " +
            std::to_string(width_) + " pixels wide), got " + std::to_string(o.disparities);
   if (o.radius < 0 || o.radius > 16) return "the aggregation radius must lie in 0..16";
   options_ = o;
-  std::string e = left_->upload(left.with_channels(4));
-  if (e.empty()) e = right_->upload(right.with_channels(4));
-  if (!e.empty()) return e;
   size_t planes = size_t(o.disparities + 3) / 4;
   while (planes_.size() < planes)
     planes_.push_back(std::make_unique<rt::Texture>(renderer_->device(), rt::TextureType::Tex2D,
@@ -71,7 +63,20 @@ std::string StereoMatcher::match(const rt::Image& left, const rt::Image& right,
   if (s) s = fx.set_int(param("aggregationRadius"), o.radius);
   if (s) s = fx.set_float(param("consistency"), o.consistency);
   if (s) s = fx.set_int(param("holeSearch"), int(width_));
-  if (!s) return "stereo.fx: " + s.message;
+  return s ? "" : "stereo.fx: " + s.message;
+}
+
+std::string StereoMatcher::match(const rt::Image& left, const rt::Image& right,
+                                 const StereoOptions& o, rt::Image& disparity) {
+  if (left.width != width_ || left.height != height_ || right.width != width_ ||
+      right.height != height_)
+    return "the matcher was made for " + std::to_string(width_) + "x" + std::to_string(height_) +
+           " images";
+  std::string e = configure(o);
+  if (e.empty()) e = left_->upload(left.with_channels(4));
+  if (e.empty()) e = right_->upload(right.with_channels(4));
+  if (!e.empty()) return e;
+  inputs_[0] = left_.get(), inputs_[1] = right_.get();
   e = run();
   if (!e.empty()) return e;
   renderer_->set_render_target(0, &disparity_texture(0));
@@ -80,6 +85,17 @@ std::string StereoMatcher::match(const rt::Image& left, const rt::Image& right,
   for (size_t i = 0; i < one.data.size(); ++i) one.data[i] = disparity.data[4 * i];
   disparity = std::move(one);
   return "";
+}
+
+std::string StereoMatcher::match_resident(rt::Texture& left, rt::Texture& right, const StereoOptions& o) {
+  if (left.width() != width_ || left.height() != height_ || right.width() != width_ ||
+      right.height() != height_)
+    return "the matcher was made for " + std::to_string(width_) + "x" + std::to_string(height_) +
+           " images";
+  std::string e = configure(o);
+  if (!e.empty()) return e;
+  inputs_[0] = &left, inputs_[1] = &right;
+  return run();
 }
 
 std::string StereoMatcher::rerun() {
@@ -91,9 +107,9 @@ std::string StereoMatcher::run() {
   rt::Handle base = fx.parameter_by_name(rt::kNoHandle, "disparityBase");
   const size_t planes = size_t(options_.disparities + 3) / 4;
   // Each view once into colour + gradient.
-  std::string e = bind("inputImage", right_.get());
+  std::string e = bind("inputImage", inputs_[1]);
   if (e.empty()) e = draw("aLive_PrepareView", *prepared_[1]);
-  if (e.empty()) e = bind("inputImage", left_.get());
+  if (e.empty()) e = bind("inputImage", inputs_[0]);
   if (e.empty()) e = draw("aLive_PrepareView", *prepared_[0]);
   if (e.empty()) e = bind("leftImage", prepared_[0].get());
   if (e.empty()) e = bind("rightImage", prepared_[1].get());

@@ -31,6 +31,9 @@ class StereoMatcher {
   // The left image's disparities (one channel, pixels; -1 where rejected and not filled).
   std::string match(const rt::Image& left, const rt::Image& right, const StereoOptions& options,
                     rt::Image& disparity);
+  // The same on a pair already on the GPU (say, the rectifier's targets): nothing uploaded,
+  // nothing read back; the maps stay in disparity_texture().
+  std::string match_resident(rt::Texture& left, rt::Texture& right, const StereoOptions& options);
   // The passes once more on the last pair, nothing read back (for timing).
   std::string rerun();
 
@@ -40,13 +43,14 @@ class StereoMatcher {
   rt::Texture& disparity_texture(int view) {
     return *disparity_[view == 0 ? (options_.fill ? 3 : 2) : (options_.fill ? 5 : 4)];
   }
-  rt::Texture& image_texture(int view) { return view == 0 ? *left_ : *right_; }
+  rt::Texture& image_texture(int view) { return *inputs_[view]; }
 
  private:
   StereoMatcher() = default;
   std::string run();
   std::string draw(const char* technique, rt::Texture& target);
   std::string bind(const char* parameter, rt::Texture* texture);
+  std::string configure(const StereoOptions& options);
 
   rt::Renderer* renderer_ = nullptr;
   std::unique_ptr<rt::Effect> effect_;
@@ -55,6 +59,7 @@ class StereoMatcher {
   // disparity_: 0/1 the left/right winners, 2 left checked, 3 left filled, 4/5 the right's.
   std::unique_ptr<rt::Texture> left_, right_, prepared_[2], scratch_[2], winner_[2], disparity_[6];
   std::vector<std::unique_ptr<rt::Texture>> planes_;
+  rt::Texture* inputs_[2] = {nullptr, nullptr};  // left_ / right_, or a resident pair
 };
 
 // Area-averaged downscale (each output pixel the mean of the input pixels it covers), or

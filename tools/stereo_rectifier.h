@@ -39,6 +39,8 @@ class StereoRectifier {
   std::string render(int camera);
   // The last render of the camera, RGB.
   rt::Image read_back(int camera);
+  // The camera's rectified image where render() left it (for passes that follow on the GPU).
+  rt::Texture& target(int camera) { return *target_[size_t(camera)]; }
 
   rt::Effect& effect() { return *effect_; }
   uint32_t width() const { return width_; }

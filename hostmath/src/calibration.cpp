@@ -333,6 +333,23 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<Vec3>& object,
   return out;
 }
 
+StereoCalibration scale_calibration(const StereoCalibration& stereo, ImageSize size) {
+  StereoCalibration out = stereo;
+  const double sx = double(size.width) / stereo.first.size.width;
+  const double sy = double(size.height) / stereo.first.size.height;
+  Mat3 S;
+  S << sx, 0, 0.5 * sx - 0.5, 0, sy, 0.5 * sy - 0.5, 0, 0, 1;
+  for (CameraCalibration* c : {&out.first, &out.second}) {
+    c->K = S * c->K;
+    c->size = size;
+    c->rms *= (sx + sy) / 2;
+  }
+  out.rms *= (sx + sy) / 2;
+  auto F = fundamental_from_essential(out.E, out.first.K, out.second.K);
+  if (F) out.F = *F;
+  return out;
+}
+
 Result<Rectification> rectify_calibrated(const StereoCalibration& stereo) {
   return rectify_fusiello(projection_matrix(stereo.first.K, Pose{}),
                           projection_matrix(stereo.second.K, stereo.relative), stereo.first.size);

@@ -277,6 +277,23 @@ check "synthesize --reference prints the PSNR" grep -q "^PSNR against data/aloeR
 check "synthesize: --alpha beyond 0..1 is an error" grep -q "alpha takes 0..1" "$tmp/err"
 check "synthesize: nothing written on failure" test ! -e "$tmp/none.png"
 
+# bench: a smoke run at a tiny size; it runs and its JSON parses (never its speed).
+"$fx9" bench --size 64x48 --runs 2 --warmup 0 --disparities 8 --calib "$calib" --json "$tmp/bench.json" \
+  >"$tmp/out" 2>"$tmp/err"
+check "bench exits 0" test $? -eq 0
+check "bench prints the thesis's figures beside its own" grep -q "preprocessing stand-alone, fps .* 3691.0" "$tmp/out"
+check "bench --json is JSON with every figure" python3 -c "
+import json
+d = json.load(open('$tmp/bench.json'))
+names = [f['name'] for f in d['figures']]
+assert 'copy floor' in names and 'pipeline with preprocessing' in names, names
+assert d['size'] == [64, 48] and d['pipeline']['fps_with_preprocessing'] > 0, d
+"
+"$fx9" bench --size 64x48 --runs 1 --warmup 0 --disparities 8 --calib "$calib" --compare "$tmp/bench.json" >"$tmp/out" 2>&1
+check "bench --compare prints the change" grep -q "copy floor .* -> " "$tmp/out"
+"$fx9" bench --size 64x48 --disparities 64 2>"$tmp/err" >/dev/null
+check "bench: disparities beyond the width are an error" grep -q "disparities must lie in 1..63" "$tmp/err"
+
 # A truncated JPEG is an error naming the file, and nothing is written.
 head -c 20000 data/left01.jpg >"$tmp/cut.jpg"
 "$fx9" run effects/grey.fx --tex inputImage="$tmp/cut.jpg" -o "$tmp/cut.png" 2>"$tmp/err"

@@ -178,6 +178,30 @@ TEST(StereoData, AlphaZeroShowsOnlyValidPixelsAlphaOneKeepsThemAll) {
                                   fx9test::kImageSize, 1.5).ok());
 }
 
+TEST(StereoData, AScaledCalibrationFitsTheResampledCorners) {
+  // The corners of the 640x480 views, moved to 450x375 pixels (centres kept), must fit the
+  // scaled calibration's epipolar geometry as the originals fit the original.
+  const auto& s = stereo_calibration();
+  StereoCalibration half = scale_calibration(s, {450, 375});
+  const double sx = 450.0 / 640, sy = 375.0 / 480;
+  auto scaled = [&](const Vec2& p) { return Vec2((p.x() + 0.5) * sx - 0.5, (p.y() + 0.5) * sy - 0.5); };
+  const auto& c = detected_stereo_corners();
+  double original = 0, resampled = 0;
+  size_t n = 0;
+  for (size_t v = 0; v < c.left.size(); ++v)
+    for (size_t i = 0; i < c.left[v].size(); ++i, ++n) {
+      auto a = undistort_pixel(s.first.K, s.first.distortion, c.left[v][i]);
+      auto b = undistort_pixel(s.second.K, s.second.distortion, c.right[v][i]);
+      auto a2 = undistort_pixel(half.first.K, half.first.distortion, scaled(c.left[v][i]));
+      auto b2 = undistort_pixel(half.second.K, half.second.distortion, scaled(c.right[v][i]));
+      ASSERT_TRUE(a.ok() && b.ok() && a2.ok() && b2.ok());
+      original += epipolar_line_distance(s.F, *a, *b);
+      resampled += epipolar_line_distance(half.F, *a2, *b2);
+    }
+  EXPECT_EQ(half.first.size.width, 450);
+  EXPECT_NEAR(resampled / n, original / n * (sx + sy) / 2, 0.02);  // px, shrunk with the image
+}
+
 TEST(StereoData, NccMatchesCornersBothWays) {
   // Thesis 5.4 on the rectified Middlebury Aloe pair (data/aloeL.jpg, aloeR.jpg): corners of
   // each image matched by NCC with the two-way check, searched over the whole disparity range

@@ -55,6 +55,11 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<Vec3>& object,
                                            const std::vector<std::vector<Vec2>>& views2,
                                            ImageSize size);
 
+// The same cameras for their images resampled to `size` (each axis on its own, pixel centres
+// kept: x' + 1/2 = s (x + 1/2)): K scales, lenses, the rig and the board poses do not change;
+// F follows the new K, the reprojection errors scale with the mean of the two factors.
+StereoCalibration scale_calibration(const StereoCalibration& stereo, ImageSize size);
+
 // The rectification of a stereo calibration: P1 = K1 [I | 0], P2 = K2 [R | T].
 Result<Rectification> rectify_calibrated(const StereoCalibration& stereo);
 
