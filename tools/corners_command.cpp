@@ -16,6 +16,7 @@
 
 #include "canvas.h"
 #include "commands.h"
+#include "frame_timing.h"
 #include "harris_detector.h"
 #include "fx9/atomic_file.h"
 #include "runtime/chain.h"
@@ -80,30 +81,15 @@ int corners(const CornersArgs& a) {
   if (a.time) {
     // Warm (the first run compiled the shaders); then frames with the GPU finished after each.
     constexpr int kFrames = 20;
-    rt::Effect& effect = detector->effect();
-    effect.set_timing(true);
-    std::vector<double> frame_ms;
-    std::map<std::string, double> gpu_ms;
-    for (int f = 0; f < kFrames; ++f) {
-      auto t0 = std::chrono::steady_clock::now();
-      err = detector->rerun();
-      if (!err.empty()) return fail(err);
-      device->gl().Finish();
-      frame_ms.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      for (const rt::PassTiming& t : effect.take_timings()) gpu_ms[t.technique] += t.milliseconds;
-    }
-    effect.set_timing(false);
-    std::sort(frame_ms.begin(), frame_ms.end());
-    double median = frame_ms[kFrames / 2];
+    FrameTiming t;
+    err = time_frames(*device, {&detector->effect()}, kFrames, [&] { return detector->rerun(); }, t);
+    if (!err.empty()) return fail(err);
     std::cerr << "fx9: " << device->description() << "\n";
     for (const std::string& step : detector->steps())
-      std::cerr << "  " << step << ": " << gpu_ms[step] / kFrames
-                << " ms (GPU timer query, mean)\n";
-    std::cerr << "  pipeline: " << median << " ms per frame, " << 1000.0 / median
-              << " fps (median wall clock of " << kFrames << " frames, GPU finished, " << width
-              << "x" << height << "; on llvmpipe the timer queries see flushes, the wall clock the "
-              << "work)\n";
+      std::cerr << "  " << step << ": " << t.gpu_ms[step] << " ms (GPU timer query, mean)\n";
+    std::cerr << "  pipeline: " << t.median_ms() << " ms per frame, " << 1000.0 / t.median_ms()
+              << " fps (median wall clock of " << kFrames << " frames, GPU finished, " << width << "x"
+              << height << "; on llvmpipe the timer queries see flushes, the wall clock the work)\n";
   }
 
   double sx = double(input.width) / width, sy = double(input.height) / height;

@@ -20,6 +20,7 @@
 
 #include "commands.h"
 #include "frame_sequence.h"
+#include "frame_timing.h"
 #include "rectification_proof.h"
 #include "stereo_rectifier.h"
 #include "stereo_setup.h"
@@ -152,30 +153,18 @@ std::string write_frame(const OutputNames& names, const rt::Image& left, const r
 // Per-pass GPU times and the stereo pairs per second with both images resident.
 std::string print_timing(rt::Device& device, StereoRectifier& rectifier, RectifyMode mode) {
   constexpr int kFrames = 20;
-  rt::Effect& fx = rectifier.effect();
-  fx.set_timing(true);
-  std::vector<double> wall;
-  std::map<std::string, double> gpu;
-  for (int f = 0; f < kFrames; ++f) {
-    auto t0 = Clock::now();
-    for (int k = 0; k < 2; ++k) {
-      std::string e = rectifier.render(k);
-      if (!e.empty()) return e;
-    }
-    device.gl().Finish();
-    wall.push_back(ms_since(t0));
-    for (const rt::PassTiming& t : fx.take_timings()) gpu[t.technique] += t.milliseconds;
-  }
-  fx.set_timing(false);
-  std::sort(wall.begin(), wall.end());
+  FrameTiming t;
+  std::string e = time_frames(device, {&rectifier.effect()}, kFrames, [&] {
+    std::string err = rectifier.render(0);
+    return err.empty() ? rectifier.render(1) : err;
+  }, t);
+  if (!e.empty()) return e;
   std::cerr << "fx9: " << device.description() << "\n";
-  for (const auto& [technique, ms] : gpu)
-    std::cerr << "  " << technique << ": " << ms / (2 * kFrames)
-              << " ms per image (GPU timer query, mean)\n";
-  std::cerr << "  " << rectify_mode_name(mode) << ", both images: " << wall[kFrames / 2] << " ms, "
-            << 1000.0 / wall[kFrames / 2] << " stereo pairs/s (median wall clock of " << kFrames
-            << ", textures resident, GPU finished, "
-            << size_text(rectifier.width(), rectifier.height())
+  for (const auto& [technique, ms] : t.gpu_ms)
+    std::cerr << "  " << technique << ": " << ms / 2 << " ms per image (GPU timer query, mean)\n";
+  std::cerr << "  " << rectify_mode_name(mode) << ", both images: " << t.median_ms() << " ms, "
+            << 1000.0 / t.median_ms() << " stereo pairs/s (median wall clock of " << kFrames
+            << ", textures resident, GPU finished, " << size_text(rectifier.width(), rectifier.height())
             << "; on llvmpipe the timer queries see flushes, the wall clock the work)\n";
   return "";
 }

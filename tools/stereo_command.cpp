@@ -12,6 +12,7 @@
 #include <map>
 
 #include "canvas.h"
+#include "frame_timing.h"
 #include "commands.h"
 #include "stereo_matcher.h"
 #include "view_synthesizer.h"
@@ -142,29 +143,14 @@ int stereo(const StereoArgs& a) {
   }
   if (a.time) {
     constexpr int kFrames = 10;
-    rt::Effect& fx = matcher->effect();
-    fx.set_timing(true);
-    std::vector<double> wall;
-    std::map<std::string, double> gpu;
-    for (int f = 0; f < kFrames; ++f) {
-      auto t0 = std::chrono::steady_clock::now();
-      e = matcher->rerun();
-      if (!e.empty()) return fail(e);
-      device->gl().Finish();
-      wall.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      for (const rt::PassTiming& t : fx.take_timings()) gpu[t.technique] += t.milliseconds;
-    }
-    fx.set_timing(false);
-    std::sort(wall.begin(), wall.end());
+    FrameTiming t;
+    e = time_frames(*device, {&matcher->effect()}, kFrames, [&] { return matcher->rerun(); }, t);
+    if (!e.empty()) return fail(e);
     std::cerr << "fx9: " << device->description() << "\n";
-    for (const auto& [technique, ms] : gpu)
-      std::cerr << "  " << technique << ": " << ms / kFrames
-                << " ms per frame (GPU timer queries, all its passes)\n";
-    std::cerr << "  matching: " << wall[kFrames / 2] << " ms, " << 1000.0 / wall[kFrames / 2]
-              << " fps (median wall clock of " << kFrames
-              << ", GPU finished; on llvmpipe the timer queries see "
-              << "flushes, the wall clock the work)\n";
+    for (const auto& [technique, ms] : t.gpu_ms)
+      std::cerr << "  " << technique << ": " << ms << " ms per frame (GPU timer queries, all its passes)\n";
+    std::cerr << "  matching: " << t.median_ms() << " ms, " << 1000.0 / t.median_ms() << " fps (median wall clock of "
+              << kFrames << ", GPU finished; on llvmpipe the timer queries see flushes, the wall clock the work)\n";
   }
   if (!a.raw.empty() && !(e = rt::write_image(a.raw, disparity)).empty()) return fail(e);
   if (!a.output.empty()) {
@@ -229,21 +215,14 @@ int synthesize(const SynthesizeArgs& s) {
         unsigned(a.disparities));
   if (a.time) {
     constexpr int kFrames = 10;
-    std::vector<double> wall;
-    for (int f = 0; f < kFrames; ++f) {
-      auto t0 = std::chrono::steady_clock::now();
-      e = matcher->rerun();
-      if (e.empty()) e = synthesizer->render(*matcher, a.disparities, so);
-      if (!e.empty()) return fail(e);
-      device->gl().Finish();
-      wall.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    }
-    std::sort(wall.begin(), wall.end());
-    std::cerr << "fx9: " << device->description()
-              << "\n  matching + synthesis: " << wall[kFrames / 2] << " ms, "
-              << 1000.0 / wall[kFrames / 2] << " fps (median wall clock of " << kFrames
-              << ", GPU finished)\n";
+    FrameTiming t;
+    e = time_frames(*device, {&matcher->effect(), &synthesizer->effect()}, kFrames, [&] {
+      std::string err = matcher->rerun();
+      return err.empty() ? synthesizer->render(*matcher, a.disparities, so) : err;
+    }, t);
+    if (!e.empty()) return fail(e);
+    std::cerr << "fx9: " << device->description() << "\n  matching + synthesis: " << t.median_ms() << " ms, "
+              << 1000.0 / t.median_ms() << " fps (median wall clock of " << kFrames << ", GPU finished)\n";
   }
   if (!(e = rt::write_image(a.output, view)).empty()) return fail(e);
   return 0;
