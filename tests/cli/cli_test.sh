@@ -291,6 +291,9 @@ assert d['size'] == [64, 48] and d['pipeline']['fps_with_preprocessing'] > 0, d
 "
 "$fx9" bench --size 64x48 --runs 1 --warmup 0 --disparities 8 --calib "$calib" --compare "$tmp/bench.json" >"$tmp/out" 2>&1
 check "bench --compare prints the change" grep -q "copy floor .* -> " "$tmp/out"
+"$fx9" bench --device egl --size 64x48 --runs 1 --warmup 0 --disparities 8 --calib "$calib" --json "$tmp/egl.json" \
+  >"$tmp/out" 2>&1
+check "bench runs on EGL too" python3 -c "import json; assert json.load(open('$tmp/egl.json'))['device'].startswith('EGL')"
 "$fx9" bench --size 64x48 --disparities 64 2>"$tmp/err" >/dev/null
 check "bench: disparities beyond the width are an error" grep -q "disparities must lie in 1..63" "$tmp/err"
 
