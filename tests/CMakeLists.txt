@@ -33,6 +33,7 @@ set_tests_properties(cli_tests PROPERTIES LABELS cli)
 add_library(fx9_render_support STATIC support/render_fixture.cpp)
 target_include_directories(fx9_render_support PUBLIC support)
 target_link_libraries(fx9_render_support PUBLIC runtime GTest::gtest PRIVATE fx9_warnings)
+target_compile_definitions(fx9_render_support PRIVATE FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(runtime_tests
   runtime/conventions_test.cpp

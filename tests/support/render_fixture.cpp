@@ -14,6 +14,19 @@ void RenderTest::SetUp() {
   renderer_ = std::make_unique<rt::Renderer>(*device_);
 }
 
+void OSMesaTest::SetUp() {
+  std::string error;
+  device_ = rt::create_device(rt::DeviceKind::OSMesa, error);
+  ASSERT_TRUE(device_) << "no OSMesa device: " << error;
+  renderer_ = std::make_unique<rt::Renderer>(*device_);
+}
+
+rt::Image OSMesaTest::load(const std::string& data_file) {
+  rt::Image image;
+  EXPECT_EQ(rt::read_image(std::string(FX9_SOURCE_DIR) + "/data/" + data_file, image), "");
+  return image;
+}
+
 std::unique_ptr<rt::Effect> RenderTest::effect(const std::string& source) {
   std::string errors;
   fx::CompileOptions options;

@@ -36,6 +36,17 @@ class RenderTest : public ::testing::TestWithParam<rt::DeviceKind> {
 
 std::string device_name(const ::testing::TestParamInfo<rt::DeviceKind>& info);
 
+// One OSMesa device and renderer, for tests of whole pipelines (the tools' rectifier, matcher,
+// synthesizer) that need a context but not both device kinds; `load` reads an image of data/.
+class OSMesaTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  rt::Image load(const std::string& data_file);
+
+  std::unique_ptr<rt::Device> device_;
+  std::unique_ptr<rt::Renderer> renderer_;
+};
+
 // Compares against a float reference: passes when no channel differs by more than
 // `max_error`, except for at most `max_bad_fraction` of the pixels. On failure writes
 // <name>.actual.pfm/.png, <name>.expected.*, <name>.diff.* into FX9_TEST_OUTPUT (or the cwd)

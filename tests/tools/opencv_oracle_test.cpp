@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "harris_detector.h"
+#include "render_fixture.h"
 #include "runtime/renderer.h"
 #include "stereo_data.h"
 #include "stereo_matcher.h"
@@ -28,22 +29,7 @@ cv::Mat to_cv_grey(const rt::Image& image) {
   return m;
 }
 
-class OpenCVOracle : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string e;
-    device_ = rt::create_device(rt::DeviceKind::OSMesa, e);
-    ASSERT_TRUE(device_) << e;
-    renderer_ = std::make_unique<rt::Renderer>(*device_);
-  }
-  rt::Image load(const std::string& name) {
-    rt::Image image;
-    EXPECT_EQ(rt::read_image(fx9test::data_path(name), image), "");
-    return image;
-  }
-  std::unique_ptr<rt::Device> device_;
-  std::unique_ptr<rt::Renderer> renderer_;
-};
+using OpenCVOracle = fx9_test::OSMesaTest;
 
 TEST_F(OpenCVOracle, UndistortRectifyMatchesInitUndistortRectifyMapAndRemap) {
   hostmath::StereoCalibrationFile c;

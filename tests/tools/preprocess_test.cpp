@@ -131,13 +131,10 @@ TEST(Canvas, DrawsLinesAndText) {
   EXPECT_GT(lit, 60);
 }
 
-class Rectifier : public ::testing::Test {
+class Rectifier : public fx9_test::OSMesaTest {
  protected:
   void SetUp() override {
-    std::string e;
-    device_ = rt::create_device(rt::DeviceKind::OSMesa, e);
-    ASSERT_TRUE(device_) << e;
-    renderer_ = std::make_unique<rt::Renderer>(*device_);
+    fx9_test::OSMesaTest::SetUp();
     calibration_.stereo = fx9test::stereo_calibration();
     auto r = hostmath::rectify_calibrated(calibration_.stereo);
     ASSERT_TRUE(r.ok()) << r.error();
@@ -157,8 +154,6 @@ class Rectifier : public ::testing::Test {
       out[k] = r->read_back(k);
     }
   }
-  std::unique_ptr<rt::Device> device_;
-  std::unique_ptr<rt::Renderer> renderer_;
   hostmath::StereoCalibrationFile calibration_;
 };
 

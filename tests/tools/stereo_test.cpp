@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "render_fixture.h"
 #include "runtime/renderer.h"
 #include "stereo_data.h"
 #include "stereo_matcher.h"
@@ -14,14 +15,8 @@ namespace {
 
 using namespace fx9_tools;
 
-class Stereo : public ::testing::Test {
+class Stereo : public fx9_test::OSMesaTest {
  protected:
-  void SetUp() override {
-    std::string e;
-    device_ = rt::create_device(rt::DeviceKind::OSMesa, e);
-    ASSERT_TRUE(device_) << e;
-    renderer_ = std::make_unique<rt::Renderer>(*device_);
-  }
   rt::Image match(const rt::Image& l, const rt::Image& r, const StereoOptions& o) {
     std::string e;
     auto m = StereoMatcher::create(*renderer_, FX9_EFFECTS_DIR, l.width, l.height, e);
@@ -32,13 +27,6 @@ class Stereo : public ::testing::Test {
     }
     return d;
   }
-  rt::Image load(const std::string& name) {
-    rt::Image image;
-    EXPECT_EQ(rt::read_image(fx9test::data_path(name), image), "");
-    return image;
-  }
-  std::unique_ptr<rt::Device> device_;
-  std::unique_ptr<rt::Renderer> renderer_;
 };
 
 // Random dots; the right view sees the background at disparity 7 and a square at 13 (both the
