@@ -127,17 +127,8 @@ int bench(const BenchArgs& a) {
     if (!c) return fail(c.error());
     calibration = *c;
   } else {
-    std::vector<std::string> images;
-    for (const char* id :
-         {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
-      for (const char* side : {"left", "right"})
-        images.push_back(std::string(FX9_DATA_DIR) + "/" + side + id + ".jpg");
     std::cerr << "bench: calibrating the bundled chessboard pairs (--calib FILE skips this)\n";
-    hostmath::CornerFile corners;
-    std::ostringstream log;
-    e = detect_board_pairs(images, {9, 6}, 25.0, corners, log);
-    if (!e.empty()) return fail(e);
-    auto c = calibrate_corners(corners);
+    auto c = calibrate_bundled_pairs();
     if (!c) return fail(c.error());
     calibration = *c;
   }

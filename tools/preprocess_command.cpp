@@ -51,26 +51,13 @@ std::string size_text(uint32_t w, uint32_t h) {
 }
 
 // The bundled chessboard pairs (data/, opencv-doc), calibrated, written to `path`.
+// The bundled chessboard pairs (data/, opencv-doc), calibrated, written to `path`.
 std::string calibrate_bundled(const std::string& path, hostmath::StereoCalibrationFile& out) {
-  std::vector<std::string> images;
-  for (const char* id :
-       {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
-    for (const char* side : {"left", "right"})
-      images.push_back(std::string(FX9_DATA_DIR) + "/" + side + id + ".jpg");
-  if (!fs::exists(images[0]))
-    return "the bundled data is not at " + std::string(FX9_DATA_DIR) +
-           "; give --calib FILE LEFT RIGHT";
-  std::cerr << "fx9 preprocess: calibrating the 13 bundled chessboard pairs (" << FX9_DATA_DIR
-            << ")\n";
-  hostmath::CornerFile corners;
-  std::ostringstream log;
-  std::string e = detect_board_pairs(images, {9, 6}, 25.0, corners, log);
-  if (!e.empty()) return e;
-  auto c = calibrate_corners(corners);
+  std::cerr << "fx9 preprocess: calibrating the 13 bundled chessboard pairs (" << FX9_DATA_DIR << ")\n";
+  auto c = calibrate_bundled_pairs();
   if (!c) return c.error();
   out = *c;
-  std::cerr << "fx9 preprocess: " << corners.first.size() << " views, reprojection error "
-            << out.stereo.rms << " px; wrote " << path << "\n";
+  std::cerr << "fx9 preprocess: reprojection error " << out.stereo.rms << " px; wrote " << path << "\n";
   return hostmath::write_stereo_calibration(path, out.stereo, out.rectification);
 }
 

@@ -1,6 +1,7 @@
 #include "stereo_setup.h"
 
 #include <filesystem>
+#include <sstream>
 
 #include "hostmath/chessboard.h"
 
@@ -73,6 +74,23 @@ hostmath::Result<hostmath::StereoCalibrationFile> calibrate_corners(
   auto r = hostmath::rectify_calibrated(*s);
   if (!r) return hostmath::Error{r.error()};
   return hostmath::StereoCalibrationFile{std::move(*s), *r};
+}
+
+hostmath::Result<hostmath::StereoCalibrationFile> calibrate_bundled_pairs() {
+  std::vector<std::string> images;
+  for (const char* id :
+       {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
+    for (const char* side : {"left", "right"})
+      images.push_back(std::string(FX9_DATA_DIR) + "/" + side + id + ".jpg");
+  std::error_code ec;
+  if (!std::filesystem::exists(images[0], ec))
+    return hostmath::Error{"the bundled data is not at " + std::string(FX9_DATA_DIR) +
+                           "; give --calib FILE"};
+  hostmath::CornerFile corners;
+  std::ostringstream log;
+  std::string e = detect_board_pairs(images, {9, 6}, 25.0, corners, log);
+  if (!e.empty()) return hostmath::Error{e};
+  return calibrate_corners(corners);
 }
 
 }  // namespace fx9_tools

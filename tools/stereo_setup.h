@@ -22,6 +22,10 @@ std::string detect_board_pairs(const std::vector<std::string>& images, hostmath:
 hostmath::Result<hostmath::StereoCalibrationFile> calibrate_corners(
     const hostmath::CornerFile& corners);
 
+// The stereo calibration of the 13 chessboard pairs bundled in data/ (opencv-doc's left/right
+// 01..14 without 10: 9x6 inner corners, 25 mm squares); fails when data/ is not there.
+hostmath::Result<hostmath::StereoCalibrationFile> calibrate_bundled_pairs();
+
 // An image file as a grey image for the host-side detectors.
 hostmath::GreyImage to_grey(const rt::Image& image);
 
