@@ -168,8 +168,7 @@ int bench(const BenchArgs& a) {
                     rt::Status st = copy->set_texture(
                         copy->parameter_by_name(rt::kNoHandle, "inputImage"), &src);
                     if (!st) return st.message;
-                    std::string err = renderer.set_render_target(0, &copy_dst);
-                    if (err.empty()) err = draw_technique(*copy, copy->technique_by_name("Copy"));
+                    std::string err = draw_technique_into(renderer, *copy, "Copy", copy_dst);
                     if (!err.empty()) return err;
                   }
                   return "";

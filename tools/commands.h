@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,8 @@
 
 namespace rt {
 class Effect;
+class Renderer;
+class Texture;
 }
 
 namespace fx9_tools {
@@ -38,6 +41,14 @@ int fail(const std::string& message);
 // Every pass of `technique` drawn as a D3D9 screen quad into the renderer's current target:
 // "" or what failed (fx9 run and fx9 corners chain techniques with it).
 std::string draw_technique(rt::Effect& effect, int32_t technique);
+// The technique named `technique` drawn into `target` (render target 0, checked first); the
+// error names the technique.
+std::string draw_technique_into(rt::Renderer& renderer, rt::Effect& effect, const char* technique,
+                                rt::Texture& target);
+// One of the bundled effects (`effects_dir`/`file`, its #includes found beside it); null and
+// `error` (the diagnostics) when it does not compile.
+std::unique_ptr<rt::Effect> load_bundled_effect(rt::Renderer& renderer, const std::string& effects_dir,
+                                                const std::string& file, std::string& error);
 
 // --size WxH: sides of 1..kMaxSide; false (and `error` says why) otherwise.
 constexpr unsigned kMaxSide = 16384;

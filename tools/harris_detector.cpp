@@ -3,29 +3,16 @@
 #include <algorithm>
 
 #include "commands.h"
+#include "hostmath/matching.h"
 
 namespace fx9_tools {
-
-namespace {
-
-// The peak of the parabola through three samples at -1, 0, 1 (0 when they are flat).
-double parabola_peak(double left, double centre, double right) {
-  double curvature = left - 2 * centre + right;
-  if (curvature >= 0) return 0;  // not a maximum: keep the pixel
-  return std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
-}
-
-}  // namespace
 
 std::unique_ptr<HarrisDetector> HarrisDetector::create(rt::Renderer& renderer,
                                                        const std::string& effects_dir,
                                                        std::string& error) {
   std::unique_ptr<HarrisDetector> d(new HarrisDetector);
   d->renderer_ = &renderer;
-  fx::CompileOptions options;
-  options.preprocess.include_dirs = {effects_dir};
-  d->effect_ =
-      rt::Effect::create_from_file(renderer, effects_dir + "/harris_pipeline.fx", options, error);
+  d->effect_ = load_bundled_effect(renderer, effects_dir, "harris_pipeline.fx", error);
   return d->effect_ ? std::move(d) : nullptr;
 }
 
@@ -70,8 +57,8 @@ std::string HarrisDetector::detect(const rt::Image& image, const HarrisOptions& 
       if (selected_.at(x, y, 0) < 0.5f) continue;
       double c = response_.at(x, y, 0), dx = 0, dy = 0;
       if (o.subpixel && x > 0 && y > 0 && x + 1 < width && y + 1 < height) {
-        dx = parabola_peak(response_.at(x - 1, y, 0), c, response_.at(x + 1, y, 0));
-        dy = parabola_peak(response_.at(x, y - 1, 0), c, response_.at(x, y + 1, 0));
+        dx = hostmath::parabola_peak(response_.at(x - 1, y, 0), c, response_.at(x + 1, y, 0));
+        dy = hostmath::parabola_peak(response_.at(x, y - 1, 0), c, response_.at(x, y + 1, 0));
       }
       out.push_back({(x + 0.5 + dx) * sx - 0.5, (y + 0.5 + dy) * sy - 0.5, c});
     }

@@ -2,9 +2,8 @@
 // numbered sequences, or two folders) and a calibration in; undistorted + rectified images out,
 // and proof.png, the picture that shows the rows line up.
 //   fx9 preprocess --calib stereo.xml left.png right.png -o out/
-//   fx9 preprocess --calib stereo.xml cam1/frame_%05d.png cam2/frame_%05d.png -o out/ --frames
-//   0:500 fx9 preprocess      (no arguments: calibrates the bundled chessboard pairs, runs on pair
-//   01)
+//   fx9 preprocess --calib stereo.xml cam1/%05d.png cam2/%05d.png -o out/ --frames 0:500
+//   fx9 preprocess    (no arguments: calibrates the bundled chessboard pairs, runs on pair 01)
 // Frames are decoded on one thread and written on another while the GPU works on the current
 // one; its textures stay resident, so a sequence runs at the slowest of the three.
 #include <unistd.h>
@@ -50,7 +49,6 @@ std::string size_text(uint32_t w, uint32_t h) {
   return std::to_string(w) + "x" + std::to_string(h);
 }
 
-// The bundled chessboard pairs (data/, opencv-doc), calibrated, written to `path`.
 // The bundled chessboard pairs (data/, opencv-doc), calibrated, written to `path`.
 std::string calibrate_bundled(const std::string& path, hostmath::StereoCalibrationFile& out) {
   std::cerr << "fx9 preprocess: calibrating the 13 bundled chessboard pairs (" << FX9_DATA_DIR << ")\n";

@@ -15,12 +15,6 @@ namespace {
 constexpr int kHalfWindow = 7;
 constexpr int kBand = 34;  // title band height, pixels
 
-// Peak offset of the parabola through (-1, a), (0, b), (1, c), in [-0.5, 0.5].
-double parabola_offset(double a, double b, double c) {
-  double curvature = a - 2 * b + c;
-  return curvature < 0 ? std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5) : 0.0;
-}
-
 // The right-image position near `guess` whose window correlates best with the left one's.
 // Fails (correlation -2) when the best lies on the edge of the +-1 px window.
 hostmath::Vec2 refine(const hostmath::GreyImage& l, const hostmath::Vec2& pl,
@@ -39,8 +33,8 @@ hostmath::Vec2 refine(const hostmath::GreyImage& l, const hostmath::Vec2& pl,
     correlation = -2;
     return guess;
   }
-  double ox = parabola_offset(ncc(bx - step, by), best, ncc(bx + step, by)) * step;
-  double oy = parabola_offset(ncc(bx, by - step), best, ncc(bx, by + step)) * step;
+  double ox = hostmath::parabola_peak(ncc(bx - step, by), best, ncc(bx + step, by)) * step;
+  double oy = hostmath::parabola_peak(ncc(bx, by - step), best, ncc(bx, by + step)) * step;
   correlation = best;
   return guess + hostmath::Vec2(bx + ox, by + oy);
 }
@@ -59,20 +53,19 @@ RowCheck check_rows(const rt::Image& left, const rt::Image& right, double max_dy
   options.min_dx = -0.5 * l.width;  // right x = left x - disparity, disparity >= 0
   options.max_dx = 2;
   options.min_margin = 0.02;
+  std::vector<double> dys;  // |dy| of each match
   for (const auto& m : hostmath::match_corners_ncc(l, corners_l, r, corners_r, options)) {
     RowMatch rm;
     rm.left = corners_l[size_t(m.first)];
     rm.right = refine(l, rm.left, r, corners_r[size_t(m.second)], rm.correlation);
     if (rm.correlation < options.min_correlation) continue;
-    double dy = std::abs(rm.right.y() - rm.left.y());
-    out.mean_dy += dy;
-    out.max_dy = std::max(out.max_dy, dy);
+    dys.push_back(std::abs(rm.right.y() - rm.left.y()));
+    out.max_dy = std::max(out.max_dy, dys.back());
     out.matches.push_back(rm);
   }
-  if (out.matches.empty()) return out;
-  out.mean_dy /= double(out.matches.size());
-  std::vector<double> dys;
-  for (const RowMatch& m : out.matches) dys.push_back(std::abs(m.right.y() - m.left.y()));
+  if (dys.empty()) return out;
+  for (double dy : dys) out.mean_dy += dy;
+  out.mean_dy /= double(dys.size());
   std::nth_element(dys.begin(), dys.begin() + long(dys.size() / 2), dys.end());
   out.median_dy = dys[dys.size() / 2];
   return out;

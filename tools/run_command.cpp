@@ -311,6 +311,21 @@ std::string draw_technique(rt::Effect& effect, int32_t technique) {
   return s ? "" : s.message;
 }
 
+std::string draw_technique_into(rt::Renderer& renderer, rt::Effect& effect, const char* technique,
+                                rt::Texture& target) {
+  std::string e = renderer.set_render_target(0, &target);
+  if (e.empty()) e = renderer.check_framebuffer();
+  if (e.empty()) e = draw_technique(effect, effect.technique_by_name(technique));
+  return e.empty() ? "" : std::string(technique) + ": " + e;
+}
+
+std::unique_ptr<rt::Effect> load_bundled_effect(rt::Renderer& renderer, const std::string& effects_dir,
+                                                const std::string& file, std::string& error) {
+  fx::CompileOptions options;
+  options.preprocess.include_dirs = {effects_dir};
+  return rt::Effect::create_from_file(renderer, effects_dir + "/" + file, options, error);
+}
+
 void register_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd =

@@ -13,9 +13,7 @@ std::unique_ptr<StereoMatcher> StereoMatcher::create(rt::Renderer& renderer,
   std::unique_ptr<StereoMatcher> m(new StereoMatcher);
   m->renderer_ = &renderer;
   m->width_ = width, m->height_ = height;
-  fx::CompileOptions options;
-  options.preprocess.include_dirs = {effects_dir};
-  m->effect_ = rt::Effect::create_from_file(renderer, effects_dir + "/stereo.fx", options, error);
+  m->effect_ = load_bundled_effect(renderer, effects_dir, "stereo.fx", error);
   if (!m->effect_) return nullptr;
   const rt::Device& device = renderer.device();
   auto texture = [&](rt::Format f) {
@@ -37,10 +35,7 @@ std::string StereoMatcher::bind(const char* parameter, rt::Texture* texture) {
 }
 
 std::string StereoMatcher::draw(const char* technique, rt::Texture& target) {
-  std::string e = renderer_->set_render_target(0, &target);
-  if (e.empty()) e = renderer_->check_framebuffer();
-  if (e.empty()) e = draw_technique(*effect_, effect_->technique_by_name(technique));
-  return e.empty() ? "" : std::string(technique) + ": " + e;
+  return draw_technique_into(*renderer_, *effect_, technique, target);
 }
 
 std::string StereoMatcher::configure(const StereoOptions& o) {

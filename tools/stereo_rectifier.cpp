@@ -52,9 +52,7 @@ std::unique_ptr<StereoRectifier> StereoRectifier::create(
   r->calibration_ = calibration;
   r->width_ = uint32_t(calibration.stereo.first.size.width);
   r->height_ = uint32_t(calibration.stereo.first.size.height);
-  fx::CompileOptions options;
-  options.preprocess.include_dirs = {effects_dir};
-  r->effect_ = rt::Effect::create_from_file(renderer, effects_dir + "/rectify.fx", options, error);
+  r->effect_ = load_bundled_effect(renderer, effects_dir, "rectify.fx", error);
   if (!r->effect_) return nullptr;
   const rt::Device& device = renderer.device();
   for (int k = 0; k < 2; ++k) {
@@ -133,15 +131,10 @@ std::string StereoRectifier::render(int camera) {
       break;
   }
   for (const Step& step : steps) {
-    rt::Handle technique = fx.technique_by_name(step.technique);
-    if (technique == rt::kNoHandle)
-      return std::string("rectify.fx has no technique ") + step.technique;
     rt::Status s = fx.set_texture(input, step.source);
     if (!s) return s.message;
-    e = renderer_->set_render_target(0, step.target);
-    if (e.empty()) e = renderer_->check_framebuffer();
-    if (e.empty()) e = draw_technique(fx, int32_t(technique));
-    if (!e.empty()) return std::string(step.technique) + ": " + e;
+    e = draw_technique_into(*renderer_, fx, step.technique, *step.target);
+    if (!e.empty()) return e;
   }
   return "";
 }

@@ -14,10 +14,7 @@ std::unique_ptr<ViewSynthesizer> ViewSynthesizer::create(rt::Renderer& renderer,
   std::unique_ptr<ViewSynthesizer> s(new ViewSynthesizer);
   s->renderer_ = &renderer;
   s->width_ = width, s->height_ = height;
-  fx::CompileOptions options;
-  options.preprocess.include_dirs = {effects_dir};
-  s->effect_ =
-      rt::Effect::create_from_file(renderer, effects_dir + "/synthesis.fx", options, error);
+  s->effect_ = load_bundled_effect(renderer, effects_dir, "synthesis.fx", error);
   if (!s->effect_) return nullptr;
   const rt::Device& device = renderer.device();
   s->warped_ = std::make_unique<rt::Texture>(device, rt::TextureType::Tex2D,

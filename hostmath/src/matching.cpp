@@ -95,6 +95,12 @@ std::vector<Vec2> detect_corners(const GreyImage& image, int max_corners, double
   return out;
 }
 
+double parabola_peak(double before, double centre, double after) {
+  double curvature = before - 2 * centre + after;
+  if (curvature >= 0) return 0;
+  return std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5);
+}
+
 std::vector<CornerMatch> match_corners_ncc(const GreyImage& image1, const std::vector<Vec2>& corners1,
                                            const GreyImage& image2, const std::vector<Vec2>& corners2,
                                            const MatchOptions& o) {

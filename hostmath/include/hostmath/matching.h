@@ -38,6 +38,10 @@ std::vector<CornerMatch> match_corners_ncc(const GreyImage& image1, const std::v
                                            const GreyImage& image2, const std::vector<Vec2>& corners2,
                                            const MatchOptions& options = {});
 
+// Sub-pixel peak of three samples at -1, 0, 1: the offset of the parabola's apex, clamped to
+// [-0.5, 0.5]; 0 when they do not curve downwards (no maximum).
+double parabola_peak(double before, double centre, double after);
+
 // NCC in [-1, 1] of the windows around p1 and p2 (bilinear samples); -2 when a window leaves
 // the image or is flat.
 double window_correlation(const GreyImage& image1, const Vec2& p1, const GreyImage& image2,
