@@ -83,7 +83,7 @@ target_link_libraries(tools_tests PRIVATE fx9_commands fx9_stereo_data fx9_rende
 if(OpenCV_FOUND)
   target_sources(tools_tests PRIVATE tools/opencv_oracle_test.cpp)
   target_include_directories(tools_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-  target_link_libraries(tools_tests PRIVATE ${OpenCV_LIBS})
+  target_link_libraries(tools_tests PRIVATE fx9_opencv_rectifier ${OpenCV_LIBS})
 endif()
 gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools
   ENVIRONMENT "LP_NUM_THREADS=2")

@@ -7,7 +7,7 @@ add_library(fx9_commands STATIC
   arguments.cpp translate_command.cpp run_command.cpp calibrate_command.cpp corners_command.cpp harris_detector.cpp
   preprocess_command.cpp canvas.cpp frame_sequence.cpp stereo_rectifier.cpp stereo_setup.cpp
   rectification_proof.cpp stereo_matcher.cpp stereo_command.cpp view_synthesizer.cpp
-  bench_command.cpp frame_timing.cpp)
+  bench_command.cpp bench_plot.cpp frame_timing.cpp gl_rectifier.cpp)
 target_include_directories(fx9_commands PUBLIC .)
 target_link_libraries(fx9_commands PUBLIC fx runtime hostmath fx9_base CLI11::CLI11 PkgConfig::CAIRO
   PRIVATE fx9_warnings)
@@ -15,6 +15,24 @@ target_link_libraries(fx9_commands PUBLIC fx runtime hostmath fx9_base CLI11::CL
 # preprocess with no arguments runs on the bundled pairs in data/.
 target_compile_definitions(fx9_commands PUBLIC FX9_EFFECTS_DIR="${PROJECT_SOURCE_DIR}/effects"
   FX9_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# OpenCV's CPU remap of the same calibration (fx9_opencv_rectifier), built where OpenCV is
+# installed (scripts/setup --oracles): fx9 bench states the GPU paths against it, the OpenCV
+# oracle tests check it; without OpenCV the bench leaves that row out and says so.
+option(FX9_BENCH_OPENCV "compare fx9 bench with OpenCV's CPU remap when OpenCV is found" ON)
+find_package(OpenCV QUIET COMPONENTS core imgproc calib3d)
+if(OpenCV_FOUND)
+  add_library(fx9_opencv_rectifier STATIC opencv_rectifier.cpp)
+  target_include_directories(fx9_opencv_rectifier PUBLIC .)
+  target_include_directories(fx9_opencv_rectifier SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(fx9_opencv_rectifier PUBLIC hostmath runtime PRIVATE ${OpenCV_LIBS}
+    fx9_warnings)
+  if(FX9_BENCH_OPENCV)
+    target_link_libraries(fx9_commands PRIVATE fx9_opencv_rectifier)
+    target_compile_definitions(fx9_commands PRIVATE FX9_HAVE_OPENCV=1)
+    message(STATUS "fx9: OpenCV ${OpenCV_VERSION} found: fx9 bench compares with its CPU remap")
+  endif()
+endif()
 
 add_executable(fx9 main.cpp)
 target_link_libraries(fx9 PRIVATE fx9_commands fx9_warnings)

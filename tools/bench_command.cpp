@@ -1,8 +1,11 @@
 // fx9 bench: the thesis's measurement on this machine. Stand-alone preprocessing (distortion
 // correction + rectification of both images, three ways), the full free-viewpoint pipeline
 // (stereo matching + view synthesis) with and without it, and the frame-rate drop, beside the
-// thesis's figures; with the llvmpipe copy floor as the yardstick of what any pass costs.
-//   fx9 bench [--size 450x375] [--runs 20] [--json bench.json] [--compare old.json]
+// thesis's figures; with the llvmpipe copy floor as the yardstick of what any pass costs, and
+// the fused pass written by hand in GL (fx9's runtime overhead) and OpenCV's CPU remap (where
+// built with OpenCV) as ratios.
+//   fx9 bench [--size 450x375] [--runs 20] [--json bench.json] [--plot bench.png]
+//             [--compare old.json] [--device osmesa|egl]
 // Every figure is a wall-clock time with the GPU finished (glFinish), min / median / max over
 // --runs after --warmup; per-technique GPU times come from timer queries (on llvmpipe those
 // see flushes, not rasterisation, so the wall clock is the figure to quote).
@@ -17,8 +20,13 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "bench_plot.h"
 #include "commands.h"
 #include "fx9/atomic_file.h"
+#include "gl_rectifier.h"
+#ifdef FX9_HAVE_OPENCV
+#include "opencv_rectifier.h"
+#endif
 #include "stereo_matcher.h"
 #include "stereo_rectifier.h"
 #include "stereo_setup.h"
@@ -31,7 +39,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct BenchArgs {
-  std::string size = "450x375", json, compare, calibration;
+  std::string size = "450x375", json, compare, calibration, plot;
   std::string device = "osmesa";
   std::string effects_dir = FX9_EFFECTS_DIR;
   int runs = 20, warmup = 3, disparities = 64;
@@ -90,6 +98,12 @@ class Bench {
     return "";
   }
   const Figure& last() const { return figures_.back(); }
+  // The median of the figure named `name` (0 when there is none).
+  double median(const std::string& name) const {
+    for (const Figure& f : figures_)
+      if (f.name == name) return f.median;
+    return 0;
+  }
   const std::vector<Figure>& figures() const { return figures_; }
 
  private:
@@ -97,6 +111,22 @@ class Bench {
   int runs_, warmup_;
   std::vector<Figure> figures_;
 };
+
+// How far two 8-bit renders of the same picture lie apart, in grey levels over every channel.
+struct LevelDifference {
+  double sum = 0, max = 0;
+  size_t count = 0;
+  void add(const rt::Image& a, const rt::Image& b) {
+    for (size_t i = 0; i < std::min(a.data.size(), b.data.size()); ++i) {
+      double d = std::abs(double(a.data[i]) - double(b.data[i])) * 255.0;
+      sum += d, max = std::max(max, d), ++count;
+    }
+  }
+  double mean() const { return count ? sum / double(count) : 0; }
+};
+
+const char* const kHandWrittenGl = "preprocessing, fused, hand-written GL";
+const char* const kOpenCv = "preprocessing, OpenCV remap on the CPU";
 
 double fps(double ms) {
   return ms > 0 ? 1000.0 / ms : 0;
@@ -112,6 +142,7 @@ int bench(const BenchArgs& a) {
   if (a.runs < 1 || a.warmup < 0) return fail("--runs takes 1 or more, --warmup 0 or more");
   if (a.disparities < 1 || uint32_t(a.disparities) >= width)
     return fail("--disparities must lie in 1.." + std::to_string(width - 1));
+  if (!a.plot.empty() && !(e = gnuplot_missing()).empty()) return fail(e);
   nlohmann::json old;
   if (!a.compare.empty()) {
     std::ifstream in(a.compare);
@@ -176,25 +207,66 @@ int bench(const BenchArgs& a) {
   if (!e.empty()) return fail(e);
   const double floor_ms = b.last().median;
 
-  // Stand-alone preprocessing of both images, three ways, textures resident.
-  std::unique_ptr<StereoRectifier> fused;
+  // Stand-alone preprocessing of both images, textures resident: fx9's three ways, the fused one
+  // written by hand in GL, and OpenCV's remap on the CPU; in turn, run after run.
+  std::unique_ptr<StereoRectifier> rectifiers[3];
+  std::vector<Bench::Job> jobs;
   for (RectifyMode mode : {RectifyMode::Fused, RectifyMode::TwoPass, RectifyMode::Map}) {
-    auto r = StereoRectifier::create(renderer, a.effects_dir, calibration, mode, e);
+    auto& r = rectifiers[int(mode)];
+    r = StereoRectifier::create(renderer, a.effects_dir, calibration, mode, e);
     if (!r) return fail(e);
     for (int k = 0; k < 2; ++k)
       if (!(e = r->upload(k, raw[k])).empty()) return fail(e);
     r->effect().set_timing(true);
-    e = b.measure(std::string("preprocessing, ") + rectify_mode_name(mode),
-                  "distortion correction + rectification of both images, textures resident", [&] {
-                    std::string err = r->render(0);
-                    return err.empty() ? r->render(1) : err;
-                  });
-    if (!e.empty()) return fail(e);
+    jobs.push_back({std::string("preprocessing, ") + rectify_mode_name(mode),
+                    "distortion correction + rectification of both images, textures resident",
+                    [&r] {
+                      std::string err = r->render(0);
+                      return err.empty() ? r->render(1) : err;
+                    }});
+  }
+  auto by_hand = GlRectifier::create(*device, calibration, e);
+  if (!by_hand) return fail(e);
+  for (int k = 0; k < 2; ++k) by_hand->upload(k, raw[k]);
+  jobs.push_back({kHandWrittenGl, "the fused pass written directly in GL 4.5, textures resident",
+                  [&] {
+                    std::string err = by_hand->render(0);
+                    if (err.empty()) err = by_hand->render(1);
+                    renderer.invalidate_gl_state();  // the hand-written pass changed GL state
+                    return err;
+                  }});
+#ifdef FX9_HAVE_OPENCV
+  OpenCvRectifier opencv(calibration);
+  for (int k = 0; k < 2; ++k) opencv.set_image(k, raw[k]);
+  jobs.push_back({kOpenCv, "cv::remap of both images on the CPU (" + OpenCvRectifier::description() +
+                               "), maps made once",
+                  [&] {
+                    opencv.rectify(0);
+                    opencv.rectify(1);
+                    return std::string();
+                  }});
+#endif
+  if (!(e = b.measure_interleaved(jobs)).empty()) return fail(e);
+  for (auto& r : rectifiers) {
     take_gpu(r->effect(), a.runs + a.warmup);
     r->effect().set_timing(false);
-    if (mode == RectifyMode::Fused) fused = std::move(r);
   }
-  const double standalone_ms = b.figures()[1].median;
+  std::unique_ptr<StereoRectifier>& fused = rectifiers[int(RectifyMode::Fused)];
+  const double standalone_ms = b.median("preprocessing, fused");
+  // The paths agree (what makes their times comparable): largest difference from fx9's fused
+  // output in grey levels; OpenCV's fixed-point maps round positions to 1/32 pixel.
+  std::map<std::string, LevelDifference> agreement;
+  for (int k = 0; k < 2; ++k) {
+    if (!(e = fused->render(k)).empty()) return fail(e);
+    rt::Image ours = fused->read_back(k);
+    if (!(e = by_hand->render(k)).empty()) return fail(e);
+    renderer.invalidate_gl_state();
+    agreement[kHandWrittenGl].add(ours, by_hand->read_back(k));
+#ifdef FX9_HAVE_OPENCV
+    opencv.rectify(k);
+    agreement[kOpenCv].add(ours, opencv.result(k));
+#endif
+  }
   e = b.measure("preprocessing, fused, with upload + readback",
                 "both images uploaded, rectified and read back", [&] {
                   for (int k = 0; k < 2; ++k) {
@@ -245,7 +317,8 @@ int bench(const BenchArgs& a) {
     for (const rt::PassTiming& t : fx->take_timings())
       gpu_ms[t.technique] += t.milliseconds / (2 * (a.runs + a.warmup));
   fused->effect().take_timings();
-  const double without_ms = b.figures()[b.figures().size() - 2].median, with_ms = b.last().median;
+  const double without_ms = b.median("pipeline without preprocessing"),
+               with_ms = b.median("pipeline with preprocessing");
   const double drop = 100.0 * (fps(without_ms) - fps(with_ms)) / fps(without_ms);
 
   // The table.
@@ -282,6 +355,26 @@ int bench(const BenchArgs& a) {
         spread);
   std::printf(
       "(thesis: GeForce 7900 GTX, 450x375; its pipeline was aLive's matching + synthesis)\n");
+
+  // The same preprocessing done other ways, as ratios of the fused effect's median.
+  std::printf("\n%-46s %12s %22s\n", "against fx9's fused effect", "fx9 / this",
+              "output vs fx9 (levels)");
+  nlohmann::json ratios;
+  for (const char* other : {kHandWrittenGl, kOpenCv}) {
+    double ms = b.median(other);
+    if (ms <= 0) {
+      std::printf("%-46s %12s\n", other, "not built (no OpenCV)");
+      continue;
+    }
+    const LevelDifference& d = agreement[other];
+    std::printf("%-46s %11.2fx %10.2f mean %4.0f max\n", other, standalone_ms / ms, d.mean(), d.max);
+    ratios[other] = {{"fx9_fused_over_this", standalone_ms / ms},
+                     {"mean_levels_apart", d.mean()},
+                     {"max_levels_apart", d.max}};
+  }
+  std::printf(
+      "  (hand-written GL: fx9's runtime overhead per pass is the ratio above 1; OpenCV: the\n"
+      "   CPU's own remap, no upload or readback, for what the GPU path competes with)\n");
   std::printf(
       "\nGPU time per technique (timer queries, mean per frame; llvmpipe: flushes, not the "
       "work):\n");
@@ -303,6 +396,7 @@ int bench(const BenchArgs& a) {
                               {"max_ms", f.max},
                               {"fps", fps(f.median)}});
   out["gpu_ms"] = gpu_ms;
+  out["against_fused"] = ratios;
   out["pipeline"] = {
       {"fps_without_preprocessing", fps(without_ms)},
       {"fps_with_preprocessing", fps(with_ms)},
@@ -324,6 +418,21 @@ int bench(const BenchArgs& a) {
   }
   if (!a.json.empty() && !fx9::write_file_atomically(a.json, out.dump(2) + "\n"))
     return fail("cannot write " + a.json);
+  if (!a.plot.empty()) {
+    std::vector<PlotBar> bars;
+    for (const Figure& f : b.figures()) {
+      unsigned rgb = f.name == "copy floor"                           ? 0x999999
+                     : f.name == kHandWrittenGl || f.name == kOpenCv ? 0xdd8833
+                     : f.name.rfind("pipeline", 0) == 0               ? 0x44aa77
+                                                                     : 0x4477aa;
+      bars.push_back({f.name, f.min, f.median, f.max, rgb});
+    }
+    char title[512];
+    std::snprintf(title, sizeof title, "fx9 bench, %ux%u, %d disparities\n%s, %s threads", width,
+                  height, a.disparities, device->description().c_str(), thread_text.c_str());
+    if (!(e = plot_bench(bars, title, a.plot)).empty()) return fail(e);
+    std::cerr << "bench: chart written to " << a.plot << "\n";
+  }
   return 0;
 }
 
@@ -342,6 +451,7 @@ void register_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--calib", args->calibration,
                   "a stereo calibration (default: calibrate the bundled pairs)");
   cmd->add_option("--json", args->json, "write every figure as JSON");
+  cmd->add_option("--plot", args->plot, "draw the figures as a PNG chart (needs gnuplot)");
   cmd->add_option("--compare", args->compare,
                   "an earlier --json file: print the change of each figure");
   cmd->add_option("--device", args->device, "osmesa (default) or egl");

@@ -279,7 +279,7 @@ check "synthesize: nothing written on failure" test ! -e "$tmp/none.png"
 
 # bench: a smoke run at a tiny size; it runs and its JSON parses (never its speed).
 "$fx9" bench --size 64x48 --runs 2 --warmup 0 --disparities 8 --calib "$calib" --json "$tmp/bench.json" \
-  >"$tmp/out" 2>"$tmp/err"
+  --plot "$tmp/bench.png" >"$tmp/out" 2>"$tmp/err"
 check "bench exits 0" test $? -eq 0
 check "bench prints the thesis's figures beside its own" grep -q "preprocessing stand-alone, fps .* 3691.0" "$tmp/out"
 check "bench --json is JSON with every figure" python3 -c "
@@ -288,7 +288,17 @@ d = json.load(open('$tmp/bench.json'))
 names = [f['name'] for f in d['figures']]
 assert 'copy floor' in names and 'pipeline with preprocessing' in names, names
 assert d['size'] == [64, 48] and d['pipeline']['fps_with_preprocessing'] > 0, d
+assert 'preprocessing, fused, hand-written GL' in names, names
+r = d['against_fused']['preprocessing, fused, hand-written GL']
+assert r['fx9_fused_over_this'] > 0 and r['max_levels_apart'] <= 1, r
 "
+check "bench --plot draws a PNG chart" python3 -c "
+d = open('$tmp/bench.png', 'rb').read()
+assert d[:8] == b'\\x89PNG\\r\\n\\x1a\\n' and len(d) > 10000, len(d)
+"
+PATH=/nonexistent "$fx9" bench --size 64x48 --disparities 8 --plot "$tmp/noplot.png" 2>"$tmp/err" >/dev/null
+check "bench --plot without gnuplot is an error before the run" grep -q "needs gnuplot" "$tmp/err"
+check "bench --plot without gnuplot writes nothing" test ! -e "$tmp/noplot.png"
 "$fx9" bench --size 64x48 --runs 1 --warmup 0 --disparities 8 --calib "$calib" --compare "$tmp/bench.json" >"$tmp/out" 2>&1
 check "bench --compare prints the change" grep -q "copy floor .* -> " "$tmp/out"
 "$fx9" bench --device egl --size 64x48 --runs 1 --warmup 0 --disparities 8 --calib "$calib" --json "$tmp/egl.json" \

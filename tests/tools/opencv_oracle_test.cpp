@@ -16,6 +16,7 @@
 #include "runtime/renderer.h"
 #include "stereo_data.h"
 #include "stereo_matcher.h"
+#include "opencv_rectifier.h"
 #include "stereo_rectifier.h"
 
 namespace {
@@ -38,39 +39,34 @@ TEST_F(OpenCVOracle, UndistortRectifyMatchesInitUndistortRectifyMapAndRemap) {
   std::string e;
   auto rectifier = StereoRectifier::create(*renderer_, FX9_EFFECTS_DIR, c, RectifyMode::Fused, e);
   ASSERT_TRUE(rectifier) << e;
+  // fx9 bench's CPU comparison: OpenCV's R_i and A_i through initUndistortRectifyMap, remap.
+  OpenCvRectifier opencv(c);
   for (int camera = 0; camera < 2; ++camera) {
-    const auto& cam = camera == 0 ? c.stereo.first : c.stereo.second;
-    rt::Image raw = load(camera == 0 ? "left01.jpg" : "right01.jpg");
+    rt::Image raw = load(camera == 0 ? "left01.jpg" : "right01.jpg").with_channels(3);
     ASSERT_EQ(rectifier->upload(camera, raw), "");
     ASSERT_EQ(rectifier->render(camera), "");
-    cv::Mat ours = to_cv_grey(rectifier->read_back(camera));
-    // OpenCV's R_i (camera frame -> rectified) and new camera matrix A_i give the same map.
-    hostmath::Mat3 R = camera == 0
-                           ? c.rectification.R
-                           : hostmath::Mat3(c.rectification.R * c.stereo.relative.R.transpose());
-    hostmath::Mat3 A = camera == 0 ? c.rectification.A1 : c.rectification.A2;
-    cv::Mat K, Rc, Ac;
-    cv::eigen2cv(cam.K, K), cv::eigen2cv(R, Rc), cv::eigen2cv(A, Ac);
-    cv::Mat D = (cv::Mat_<double>(1, 5) << cam.distortion.k1, cam.distortion.k2, cam.distortion.p1,
-                 cam.distortion.p2, cam.distortion.k3);
-    cv::Mat mapx, mapy, theirs;
-    cv::initUndistortRectifyMap(K, D, Rc, Ac, {640, 480}, CV_32FC1, mapx, mapy);
-    cv::Mat src = to_cv_grey(raw) * 255.0, src8;
-    src.convertTo(src8, CV_8U);
-    cv::remap(src8, theirs, mapx, mapy, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    rt::Image ours = rectifier->read_back(camera);
+    opencv.set_image(camera, raw);
+    opencv.rectify(camera);
+    rt::Image theirs = opencv.result(camera);
+    ASSERT_EQ(theirs.width, ours.width);
+    ASSERT_EQ(theirs.height, ours.height);
     // Pixels whose source lies a pixel inside the raw image (the border blends differently).
+    rt::Image map = backward_map(c, camera);
     long worst = 0, beyond_one = 0, n = 0;
-    for (int y = 0; y < 480; ++y)
-      for (int x = 0; x < 640; ++x) {
-        float sx = mapx.at<float>(y, x), sy = mapy.at<float>(y, x);
+    for (uint32_t y = 0; y < ours.height; ++y)
+      for (uint32_t x = 0; x < ours.width; ++x) {
+        float sx = map.at(x, y, 0), sy = map.at(x, y, 1);
         if (sx < 1 || sy < 1 || sx > 638 || sy > 478) continue;
-        long d =
-            std::labs(std::lround(ours.at<float>(y, x) * 255) - long(theirs.at<uint8_t>(y, x)));
-        worst = std::max(worst, d), beyond_one += d > 1, ++n;
+        for (uint32_t ch = 0; ch < 3; ++ch) {
+          long d = std::labs(std::lround(ours.at(x, y, ch) * 255) -
+                             std::lround(theirs.at(x, y, ch) * 255));
+          worst = std::max(worst, d), beyond_one += d > 1, ++n;
+        }
       }
     std::printf(
-        "camera %d: fused GPU pass vs initUndistortRectifyMap + remap: max %ld grey levels, "
-        "%.3f %% of %ld pixels beyond one\n",
+        "camera %d: fused GPU pass vs initUndistortRectifyMap + remap: max %ld levels, "
+        "%.3f %% of %ld values beyond one\n",
         camera, worst, 100.0 * double(beyond_one) / double(n), n);
     // OpenCV quantises remap positions to 1/32 px (INTER_BITS): up to ~2.4 levels at edges.
     EXPECT_LE(worst, 3);

@@ -12,6 +12,7 @@
 
 #include "canvas.h"
 #include "frame_sequence.h"
+#include "gl_rectifier.h"
 #include "hostmath/chessboard.h"
 #include "rectification_proof.h"
 #include "render_fixture.h"
@@ -218,6 +219,35 @@ TEST_F(Rectifier, TheThreeWaysAgree) {
     EXPECT_LE(d.mean_levels, 1.0);
     EXPECT_LE(d.beyond_one, 0.20);
   }
+}
+
+// fx9 bench's yardstick for the runtime's overhead is only fair if it draws the same picture.
+TEST_F(Rectifier, HandWrittenGlDrawsWhatTheEffectDraws) {
+  rt::Image fused[2];
+  rectify(RectifyMode::Fused, "01", fused);
+  std::string e;
+  auto by_hand = GlRectifier::create(*device_, calibration_, e);
+  ASSERT_TRUE(by_hand) << e;
+  for (int k = 0; k < 2; ++k) {
+    rt::Image raw = load(k == 0 ? "left01.jpg" : "right01.jpg");
+    by_hand->upload(k, raw);
+    ASSERT_EQ(by_hand->render(k), "");
+    rt::Image ours = by_hand->read_back(k);
+    ASSERT_EQ(ours.width, fused[k].width);
+    // The same formulas in float, the same bilinear fetch: a level of rounding at most, and
+    // the image the right way up (a flip would differ by tens of levels almost everywhere).
+    Difference d = grey_difference(fused[k], ours, std::vector<bool>(ours.data.size(), true));
+    std::printf("camera %d: hand-written GL vs the effect: max %ld, mean %.4f levels\n", k,
+                d.max_levels, d.mean_levels);
+    EXPECT_LE(d.max_levels, 1);
+  }
+  // The renderer draws correctly after the hand-written pass changed GL state behind it.
+  renderer_->invalidate_gl_state();
+  rt::Image again[2];
+  rectify(RectifyMode::Fused, "01", again);
+  EXPECT_EQ(grey_difference(fused[0], again[0], std::vector<bool>(again[0].data.size(), true))
+                .max_levels,
+            0);
 }
 
 // Least-squares line through points: the RMS distance of the points from it.
