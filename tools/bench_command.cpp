@@ -428,7 +428,7 @@ int bench(const BenchArgs& a) {
       bars.push_back({f.name, f.min, f.median, f.max, rgb});
     }
     char title[512];
-    std::snprintf(title, sizeof title, "fx9 bench, %ux%u, %d disparities\n%s, %s threads", width,
+    std::snprintf(title, sizeof title, "fx9 bench, %ux%u, %d disparities\n%s, rasteriser threads %s", width,
                   height, a.disparities, device->description().c_str(), thread_text.c_str());
     if (!(e = plot_bench(bars, title, a.plot)).empty()) return fail(e);
     std::cerr << "bench: chart written to " << a.plot << "\n";

@@ -108,7 +108,7 @@ std::string plot_bench(const std::vector<PlotBar>& bars, const std::string& titl
          << "plot " << quoted((dir / "bars.dat").string()) << " using (sqrt(" << left << "*$2)):6:("
          << left << "):2:($6-0.35):($6+0.35):5:ytic(1) with boxxyerror lc rgb variable, \\\n"
          << "  '' using 2:6:3:4 with xerrorbars lc rgb '#222222' pt -1, \\\n"
-         << "  '' using 4:6:(sprintf('  %.3g ms  (%.4g fps)', $2, 1000/$2)) with labels left "
+         << "  '' using 4:6:(sprintf('  %.3g ms  (%.1f fps)', $2, 1000/$2)) with labels left "
             "noenhanced\n";
   {
     std::ofstream(dir / "bars.dat") << data.str();
