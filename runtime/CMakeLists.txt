@@ -24,7 +24,8 @@ add_library(runtime
   src/sampler_binding.cpp
   src/draw_call.cpp
   src/effect.cpp
-  src/shader.cpp)
+  src/shader.cpp
+  src/gl_state.cpp)
 target_include_directories(runtime PUBLIC include PRIVATE src)
 target_link_libraries(runtime
   PUBLIC fx fx9_image

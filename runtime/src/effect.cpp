@@ -45,6 +45,7 @@ struct Effect::Impl {
   std::vector<size_t> technique_first_pass;
   GLuint ubo[2] = {0, 0};
   std::optional<RenderStates> saved;
+  std::optional<GlState> application_gl;  // the application's GL state, between Begin and End
   SamplerOverrides pass_sampler_overrides;
   uint64_t commit_stamp = 0;  // the renderer stamp of the last commit (device constants after it win)
   std::vector<std::pair<GLuint, PassTiming>> queries;
@@ -57,6 +58,11 @@ Effect::Effect(Renderer& renderer) : renderer_(renderer), impl_(std::make_unique
 
 Effect::~Effect() {
   const Gl& g = renderer_.gl();
+  if (begun_ && !renderer_.device().owns_context()) {  // destroyed between Begin and End
+    renderer_.hold_gl(false);
+    if (impl_->application_gl) restore_gl_state(g, *impl_->application_gl);
+  }
+  auto kept = renderer_.keep_application_state();
   for (auto& pass : impl_->passes)
     for (auto& [key, prog] : pass.programs)
       if (prog.program) g.DeleteProgram(prog.program);
@@ -289,6 +295,13 @@ Status Effect::begin(uint32_t* passes, uint32_t flags) {
     impl_->saved = renderer_.states();
   else
     impl_->saved.reset();
+  if (!renderer_.device().owns_context()) {
+    // The application's context: its GL state comes back in End; fx9's is set again now.
+    impl_->application_gl.reset();
+    if (!(flags & kDoNotSaveState)) impl_->application_gl = capture_gl_state(renderer_.gl());
+    renderer_.reclaim_gl();
+    renderer_.hold_gl(true);
+  }
   if (passes)
     *passes =
         uint32_t(compiled_->techniques[size_t(current_technique_ - kTechniqueBase)].passes.size());
@@ -363,6 +376,11 @@ Status Effect::end() {
     renderer_.apply_states();
   }
   renderer_.gl().UseProgram(0);
+  if (!renderer_.device().owns_context()) {
+    renderer_.hold_gl(false);
+    if (impl_->application_gl) restore_gl_state(renderer_.gl(), *impl_->application_gl);
+    impl_->application_gl.reset();
+  }
   return Status::success();
 }
 

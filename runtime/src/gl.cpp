@@ -50,14 +50,16 @@ std::string Device::initialise_gl(void* (*get_proc)(const char*)) {
   GLint major = 0, minor = 0;
   gl_.GetIntegerv(GL_MAJOR_VERSION, &major);
   gl_.GetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major == 0) return "no GL context is current on this thread";
   if (major * 10 + minor < 45)
     return "fx9 needs OpenGL 4.5; the context is " + std::to_string(major) + "." +
            std::to_string(minor);
   description_ += reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
   description_ += ", ";
   description_ += reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
-  // D3D9: origin top-left (memory row 0 is the top row), clip z in [0, w].
-  gl_.ClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
+  // D3D9: origin top-left (memory row 0 is the top row), clip z in [0, w]. An application's
+  // context keeps its own; effects set these in Begin (Effect::begin).
+  if (owns_context()) gl_.ClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
   std::string errors = take_gl_errors(gl_);
   if (!errors.empty()) return "setting up the context failed: " + errors;
   return "";

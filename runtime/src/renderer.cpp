@@ -62,7 +62,20 @@ float RenderStates::get_float(uint32_t id) const {
   return f;
 }
 
+std::optional<ScopedGlState> Renderer::keep_application_state() const {
+  return keep_gl_state_if(!device_.owns_context() && holding_gl_ == 0, gl());
+}
+
+void Renderer::reclaim_gl() {
+  gl().ClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
+  bind_framebuffer();
+  apply_viewport(viewport_);
+  apply_scissor_rect(scissor_.left, scissor_.top, scissor_.right, scissor_.bottom);
+  invalidate_gl_state();
+}
+
 Renderer::Renderer(Device& device) : device_(device) {
+  auto kept = keep_application_state();
   const Gl& g = gl();
   g.GenFramebuffers(1, &fbo_);
   g.GenVertexArrays(1, &vao_);
@@ -97,6 +110,7 @@ void Renderer::bind_framebuffer() {
 }
 
 std::string Renderer::set_render_target(uint32_t index, Texture* target) {
+  auto kept = keep_application_state();
   if (index >= 4) return "render target index " + std::to_string(index) + " is not 0..3";
   if (target && target->type() != TextureType::Tex2D) return "a render target must be a 2D texture";
   if (index == 0 && !target) return "render target 0 cannot be removed";
@@ -107,6 +121,7 @@ std::string Renderer::set_render_target(uint32_t index, Texture* target) {
 }
 
 std::string Renderer::set_depth_stencil(uint32_t width, uint32_t height) {
+  auto kept = keep_application_state();
   const Gl& g = gl();
   if (depth_rb_) g.DeleteRenderbuffers(1, &depth_rb_);
   depth_rb_ = 0;
@@ -131,6 +146,11 @@ std::string Renderer::check_framebuffer() {
 }
 
 void Renderer::set_viewport(const Viewport& v) {
+  auto kept = keep_application_state();
+  apply_viewport(v);
+}
+
+void Renderer::apply_viewport(const Viewport& v) {
   viewport_ = v;
   // With GL_UPPER_LEFT the window origin is the top-left corner, as D3D9's viewport X, Y.
   gl().Viewport(GLint(v.x), GLint(v.y), GLsizei(v.width), GLsizei(v.height));
@@ -138,6 +158,11 @@ void Renderer::set_viewport(const Viewport& v) {
 }
 
 void Renderer::set_scissor_rect(uint32_t left, uint32_t top, uint32_t right, uint32_t bottom) {
+  auto kept = keep_application_state();
+  apply_scissor_rect(left, top, right, bottom);
+}
+
+void Renderer::apply_scissor_rect(uint32_t left, uint32_t top, uint32_t right, uint32_t bottom) {
   scissor_ = {left, top, right, bottom};
   gl().Scissor(GLint(left), GLint(top), GLsizei(right > left ? right - left : 0),
                GLsizei(bottom > top ? bottom - top : 0));
@@ -149,6 +174,7 @@ void Renderer::clear(uint32_t flags, uint32_t color, float z, uint32_t stencil) 
 
 void Renderer::clear_float(uint32_t flags, const std::array<float, 4>& color, float z,
                            uint32_t stencil) {
+  auto kept = keep_application_state();
   const Gl& g = gl();
   g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
   // D3D9 clears the viewport rectangle (and the scissor rect when scissoring is on), ignoring
@@ -305,7 +331,59 @@ void Renderer::apply_states() {
   }
 }
 
+std::string Renderer::present(const Texture& image, uint32_t x, uint32_t y,
+                              uint32_t window_height) {
+  return blit_window(image, x, y, window_height, true);
+}
+
+std::string Renderer::capture_window(Texture& image, uint32_t x, uint32_t y,
+                                     uint32_t window_height) {
+  return blit_window(image, x, y, window_height, false);
+}
+
+std::string Renderer::blit_window(const Texture& image, uint32_t x, uint32_t y,
+                                  uint32_t window_height, bool to_window) {
+  if (image.type() != TextureType::Tex2D) return "only a 2D texture goes to or from the window";
+  if (y + image.height() > window_height)
+    return "the image (" + std::to_string(image.height()) + " rows from row " + std::to_string(y) +
+           ") does not fit the window's " + std::to_string(window_height) + " rows";
+  auto kept = keep_application_state();
+  const Gl& g = gl();
+  GLuint fbo = 0;
+  g.GenFramebuffers(1, &fbo);
+  g.BindFramebuffer(to_window ? GL_READ_FRAMEBUFFER : GL_DRAW_FRAMEBUFFER, fbo);
+  g.FramebufferTexture2D(to_window ? GL_READ_FRAMEBUFFER : GL_DRAW_FRAMEBUFFER,
+                         GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, image.id(), 0);
+  g.BindFramebuffer(to_window ? GL_DRAW_FRAMEBUFFER : GL_READ_FRAMEBUFFER, 0);
+  if (to_window) {
+    g.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  } else {
+    const GLenum attachment = GL_COLOR_ATTACHMENT0;
+    g.DrawBuffers(1, &attachment);
+  }
+  // Bytes as they are (fx9's 8-bit textures are sRGB-capable storage, read raw by default); no
+  // scissor or masks in a blit's way.
+  g.Disable(GL_FRAMEBUFFER_SRGB);
+  g.Disable(GL_SCISSOR_TEST);
+  g.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  // Texture row 0 is the top row; the window's row 0 is its bottom: swapped ends flip.
+  const GLint w = GLint(image.width()), h = GLint(image.height());
+  const GLint x0 = GLint(x), top = GLint(window_height - y), bottom = top - h;
+  if (to_window)
+    g.BlitFramebuffer(0, 0, w, h, x0, top, x0 + w, bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  else
+    g.BlitFramebuffer(x0, top, x0 + w, bottom, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  g.DeleteFramebuffers(1, &fbo);
+  invalidate_gl_state();
+  if (!kept) {  // fx9's own context: back to its framebuffer and raster state
+    bind_framebuffer();
+    apply_states();
+  }
+  return take_gl_errors(g);
+}
+
 Image Renderer::read_target(uint32_t index) {
+  auto kept = keep_application_state();
   Texture* t = targets_.at(index);
   if (!t) return {};
   const Gl& g = gl();

@@ -119,6 +119,9 @@ Status Shader::draw(bool clip_space) {
 }
 
 Status Shader::draw_vertices(const QuadVertex* vertices, size_t count, bool strip) {
+  // Outside an effect in an application's context: fx9's state for this draw, then theirs back.
+  auto kept = renderer_.keep_application_state();
+  if (kept) renderer_.reclaim_gl();
   StageBinding binding[2];
   for (int i = 0; i < 2; ++i) {
     StageState& st = impl_->stages[i];

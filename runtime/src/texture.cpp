@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fx/token.h"
+#include "runtime/gl_state.h"
 
 namespace rt {
 
@@ -39,6 +40,7 @@ bool parse_format(const std::string& name, Format& f) {
 Texture::Texture(const Device& device, TextureType type, Format format, uint32_t width,
                  uint32_t height, uint32_t depth, uint32_t levels)
     : gl_(device.gl()),
+      application_context_(!device.owns_context()),
       type_(type),
       format_(format),
       width_(width),
@@ -48,6 +50,7 @@ Texture::Texture(const Device& device, TextureType type, Format format, uint32_t
   uint32_t full = 1;
   while ((largest >> full) > 0) ++full;
   levels_ = levels == 0 ? full : std::min(levels, full);
+  auto kept = keep_gl_state_if(application_context_, gl_);
   const FormatInfo& fi = decode_format(format);
   gl_.GenTextures(1, &id_);
   GLenum t = target();
@@ -89,6 +92,7 @@ GLenum Texture::target() const {
 }
 
 std::string Texture::upload(const Image& image, uint32_t level, uint32_t face) {
+  auto kept = keep_gl_state_if(application_context_, gl_);
   uint32_t w = std::max(1u, width_ >> level), h = std::max(1u, height_ >> level);
   if (level >= levels_) return "mip level " + std::to_string(level) + " does not exist";
   uint32_t rows = type_ == TextureType::Tex3D ? h * std::max(1u, depth_ >> level) : h;
@@ -119,6 +123,7 @@ std::string Texture::upload(const Image& image, uint32_t level, uint32_t face) {
 }
 
 Image Texture::download(uint32_t level, uint32_t face) const {
+  auto kept = keep_gl_state_if(application_context_, gl_);
   const FormatInfo& fi = decode_format(format_);
   uint32_t w = std::max(1u, width_ >> level), h = std::max(1u, height_ >> level);
   Image out(w, h * (type_ == TextureType::Tex3D ? std::max(1u, depth_ >> level) : 1), fi.channels);
@@ -132,6 +137,7 @@ Image Texture::download(uint32_t level, uint32_t face) const {
 }
 
 void Texture::generate_mipmaps() {
+  auto kept = keep_gl_state_if(application_context_, gl_);
   gl_.BindTexture(target(), id_);
   gl_.GenerateMipmap(target());
   gl_.BindTexture(target(), 0);

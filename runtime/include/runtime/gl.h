@@ -75,7 +75,11 @@ namespace rt {
   X(PFNGLVERTEXATTRIB4FPROC, VertexAttrib4f) X(PFNGLDRAWARRAYSPROC, DrawArrays)                 \
   X(PFNGLGENQUERIESPROC, GenQueries) X(PFNGLDELETEQUERIESPROC, DeleteQueries)                   \
   X(PFNGLBEGINQUERYPROC, BeginQuery) X(PFNGLENDQUERYPROC, EndQuery)                             \
-  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v) X(PFNGLHINTPROC, Hint)
+  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v) X(PFNGLHINTPROC, Hint)                 \
+  X(PFNGLGETFLOATVPROC, GetFloatv) X(PFNGLISENABLEDPROC, IsEnabled)                             \
+  X(PFNGLISENABLEDIPROC, IsEnabledi) X(PFNGLGETINTEGERI_VPROC, GetIntegeri_v)                   \
+  X(PFNGLGETINTEGER64I_VPROC, GetInteger64i_v) X(PFNGLGETVERTEXATTRIBFVPROC, GetVertexAttribfv) \
+  X(PFNGLBINDBUFFERRANGEPROC, BindBufferRange) X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)
 
 // clang-format on
 

@@ -7,7 +7,10 @@
 #include <cstdint>
 #include <string>
 
+#include <optional>
+
 #include "runtime/device.h"
+#include "runtime/gl_state.h"
 #include "runtime/texture.h"
 
 namespace rt {
@@ -103,6 +106,21 @@ class Renderer {
   // calls invalidate_gl_state() afterwards.
   void apply_states();
   void invalidate_gl_state() { applied_valid_ = false; }
+  // The window: copies `image` into the default framebuffer (GL's framebuffer 0) with its top-left
+  // corner at window pixel (x, y) counted from the top, as D3D9 counts, though GL's default
+  // framebuffer counts rows from the bottom; `window_height` is the window's height in pixels.
+  // capture_window copies the window's pixels there into `image` the same way (for effects that
+  // blend over what the application drew).
+  std::string present(const Texture& image, uint32_t x, uint32_t y, uint32_t window_height);
+  std::string capture_window(Texture& image, uint32_t x, uint32_t y, uint32_t window_height);
+  // In an application's context (Device::owns_context() false): a guard that puts back the GL
+  // state a call changes when it goes out of scope; empty for fx9's own contexts.
+  std::optional<ScopedGlState> keep_application_state() const;
+  // What fx9 draws with, set again after the application had the context: D3D9's clip
+  // conventions, fx9's framebuffer, viewport and scissor; the cached render states forgotten.
+  void reclaim_gl();
+  // Between an effect's Begin and End fx9 holds the context: calls change GL state directly.
+  void hold_gl(bool hold) { holding_gl_ += hold ? 1 : -1; }
 
   // Reads back render target `index` (the whole target).
   Image read_target(uint32_t index = 0);
@@ -114,6 +132,10 @@ class Renderer {
 
  private:
   void bind_framebuffer();
+  std::string blit_window(const Texture& image, uint32_t x, uint32_t y, uint32_t window_height,
+                          bool to_window);
+  void apply_viewport(const Viewport& v);
+  void apply_scissor_rect(uint32_t left, uint32_t top, uint32_t right, uint32_t bottom);
   Device& device_;
   GLuint fbo_ = 0, depth_rb_ = 0, vao_ = 0, vbo_ = 0;
   std::array<Texture*, 4> targets_{};
@@ -125,6 +147,7 @@ class Renderer {
   uint64_t stamp_ = 0;
   RenderStates applied_;  // what GL holds, when applied_valid_
   bool applied_valid_ = false;
+  int holding_gl_ = 0;
   struct {
     uint32_t left = 0, top = 0, right = 0, bottom = 0;
   } scissor_;

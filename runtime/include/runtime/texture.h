@@ -50,6 +50,7 @@ class Texture {
 
  private:
   const Gl& gl_;
+  bool application_context_;  // put the application's bindings back after each call
   GLuint id_ = 0;
   TextureType type_;
   Format format_;

@@ -1,0 +1,237 @@
+// fx9 inside an application's own GL context: the test creates an OSMesa context with a window-
+// sized colour buffer (fx9 creates none), sets GL state an application might have, and checks
+// that an effect draws D3D9's picture, that End() puts every piece of that state back, and that
+// present() puts the picture into the default framebuffer the right way up.
+#include <GL/osmesa.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "runtime/effect.h"
+#include "runtime/gl_state.h"
+
+namespace {
+
+void* osmesa_proc(const char* name) {
+  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+}
+
+constexpr uint32_t kWindowW = 64, kWindowH = 48, kW = 40, kH = 30;
+
+// Each pixel shows its D3D9 texture coordinate: u in red, v in green (v = 0 on the top row).
+const char* kGradient = R"(
+float4 vs(float4 p : POSITION, inout float2 uv : TEXCOORD0) : POSITION { return p; }
+float4 ps(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0.25, 1); }
+technique Gradient { pass P0 { VertexShader = compile vs_3_0 vs(); PixelShader = compile ps_3_0 ps();
+                               AlphaBlendEnable = false; ZEnable = false; CullMode = NONE; } }
+)";
+
+class ApplicationContext : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           4,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           5,
+                           0};
+    context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    ASSERT_TRUE(context_);
+    window_.assign(size_t(kWindowW) * kWindowH * 4, 0);
+    ASSERT_TRUE(OSMesaMakeCurrent(context_, window_.data(), GL_UNSIGNED_BYTE, kWindowW, kWindowH));
+    ASSERT_EQ(gl_.load(osmesa_proc), "");
+    set_application_state();
+  }
+  void TearDown() override {
+    if (context_) OSMesaDestroyContext(context_);
+  }
+
+  // State an application leaves between frames, none of it fx9's defaults.
+  void set_application_state() {
+    gl_.GenVertexArrays(1, &app_vao_);
+    gl_.BindVertexArray(app_vao_);
+    gl_.GenBuffers(1, &app_buffer_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, app_buffer_);
+    gl_.BufferData(GL_ARRAY_BUFFER, 1024, nullptr, GL_STATIC_DRAW);
+    gl_.BindBufferRange(GL_UNIFORM_BUFFER, 1, app_buffer_, 256, 512);
+    gl_.GenTextures(2, app_textures_);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindTexture(GL_TEXTURE_2D, app_textures_[0]);
+    gl_.ActiveTexture(GL_TEXTURE3);
+    gl_.BindTexture(GL_TEXTURE_2D, app_textures_[1]);
+    gl_.GenSamplers(1, &app_sampler_);
+    gl_.BindSampler(2, app_sampler_);
+    gl_.ActiveTexture(GL_TEXTURE5);
+    gl_.Viewport(3, 4, 20, 10);
+    gl_.Scissor(1, 2, 30, 20);
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Enable(GL_BLEND);
+    gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ZERO);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_GREATER);
+    gl_.Enable(GL_CULL_FACE);
+    gl_.CullFace(GL_FRONT);
+    gl_.ColorMaski(0, GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+    gl_.ClearColor(0.1f, 0.2f, 0.3f, 0.4f);
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    gl_.VertexAttrib4f(3, 1, 2, 3, 4);
+  }
+
+  // A few pieces read straight from GL, independent of capture_gl_state.
+  struct Spot {
+    GLint vao, array_buffer, active_texture, framebuffer, viewport[4], clip_origin;
+    GLboolean blend, depth_test;
+  };
+  Spot spot() const {
+    Spot s{};
+    gl_.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
+    gl_.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &s.array_buffer);
+    gl_.GetIntegerv(GL_ACTIVE_TEXTURE, &s.active_texture);
+    gl_.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.framebuffer);
+    gl_.GetIntegerv(GL_VIEWPORT, s.viewport);
+    gl_.GetIntegerv(GL_CLIP_ORIGIN, &s.clip_origin);
+    s.blend = gl_.IsEnabled(GL_BLEND);
+    s.depth_test = gl_.IsEnabled(GL_DEPTH_TEST);
+    return s;
+  }
+  void expect_application_spot(const Spot& s) const {
+    EXPECT_EQ(s.vao, GLint(app_vao_));
+    EXPECT_EQ(s.array_buffer, GLint(app_buffer_));
+    EXPECT_EQ(s.active_texture, GLint(GL_TEXTURE5));
+    EXPECT_EQ(s.framebuffer, 0);
+    EXPECT_EQ(s.viewport[0], 3);
+    EXPECT_EQ(s.viewport[3], 10);
+    EXPECT_EQ(s.clip_origin, GLint(GL_LOWER_LEFT));  // GL's default, which fx9 must not keep
+    EXPECT_TRUE(s.blend);
+    EXPECT_TRUE(s.depth_test);
+  }
+
+  // Draws the gradient into `target` with fx9 on the current context.
+  void draw_gradient(rt::Renderer& renderer, rt::Effect& fx, rt::Texture& target,
+                     uint32_t flags = 0) {
+    ASSERT_EQ(renderer.set_render_target(0, &target), "");
+    ASSERT_TRUE(fx.set_technique(fx.technique_by_name("Gradient")).ok);
+    uint32_t passes = 0;
+    ASSERT_TRUE(fx.begin(&passes, flags).ok);
+    ASSERT_TRUE(fx.begin_pass(0).ok);
+    rt::Status s = fx.draw_quad();
+    EXPECT_TRUE(s.ok) << s.message;
+    ASSERT_TRUE(fx.end_pass().ok);
+    ASSERT_TRUE(fx.end().ok);
+  }
+
+  OSMesaContext context_ = nullptr;
+  std::vector<uint8_t> window_;
+  rt::Gl gl_;
+  GLuint app_vao_ = 0, app_buffer_ = 0, app_textures_[2] = {}, app_sampler_ = 0;
+};
+
+TEST_F(ApplicationContext, NeedsAContext) {
+  std::string error;
+  EXPECT_FALSE(rt::create_device_for_current_context(nullptr, error));
+  EXPECT_NE(error.find("GetProcAddress"), std::string::npos) << error;
+}
+
+TEST_F(ApplicationContext, EffectDrawsD3D9sPictureAndEndPutsEveryStateBack) {
+  const rt::GlState before = rt::capture_gl_state(gl_);
+  std::string error;
+  auto device = rt::create_device_for_current_context(osmesa_proc, error);
+  ASSERT_TRUE(device) << error;
+  EXPECT_FALSE(device->owns_context());
+  EXPECT_EQ(device->description().rfind("application context: ", 0), 0u);
+  {
+    rt::Renderer renderer(*device);
+    auto fx = rt::Effect::create_from_memory(renderer, "gradient.fx", kGradient, {}, error);
+    ASSERT_TRUE(fx) << error;
+    rt::Texture target(*device, rt::TextureType::Tex2D, rt::Format::A32B32G32R32F, kW, kH);
+    EXPECT_EQ(rt::capture_gl_state(gl_).differences(before), "") << "after creating fx9's objects";
+
+    draw_gradient(renderer, *fx, target);
+    const rt::GlState after = rt::capture_gl_state(gl_);
+    EXPECT_EQ(after.differences(before), "");
+    EXPECT_TRUE(after == before);
+    expect_application_spot(spot());
+
+    // D3D9's picture despite the application's lower-left clip origin: texel centres at
+    // (i + 0.5) / size, row 0 on top. Float target: exact up to float rounding.
+    rt::Image img = target.download();
+    EXPECT_EQ(rt::capture_gl_state(gl_).differences(before), "") << "after download";
+    float worst = 0;
+    for (uint32_t y = 0; y < kH; ++y)
+      for (uint32_t x = 0; x < kW; ++x) {
+        worst = std::max(worst, std::abs(img.at(x, y, 0) - (x + 0.5f) / kW));
+        worst = std::max(worst, std::abs(img.at(x, y, 1) - (y + 0.5f) / kH));
+      }
+    EXPECT_LT(worst, 1e-5f);
+  }
+  EXPECT_EQ(rt::capture_gl_state(gl_).differences(before), "") << "after destroying them";
+}
+
+TEST_F(ApplicationContext, DoNotSaveStateLeavesFx9sState) {
+  const rt::GlState before = rt::capture_gl_state(gl_);
+  std::string error;
+  auto device = rt::create_device_for_current_context(osmesa_proc, error);
+  ASSERT_TRUE(device) << error;
+  rt::Renderer renderer(*device);
+  auto fx = rt::Effect::create_from_memory(renderer, "gradient.fx", kGradient, {}, error);
+  ASSERT_TRUE(fx) << error;
+  rt::Texture target(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH);
+  draw_gradient(renderer, *fx, target, rt::kDoNotSaveState);
+  // D3DXFX_DONOTSAVESTATE: the caller keeps what the effect set (D3D9's clip conventions here).
+  GLint origin = 0;
+  gl_.GetIntegerv(GL_CLIP_ORIGIN, &origin);
+  EXPECT_EQ(origin, GLint(GL_UPPER_LEFT));
+  EXPECT_FALSE(rt::capture_gl_state(gl_) == before);
+}
+
+TEST_F(ApplicationContext, PresentPutsRowZeroAtTheTopOfTheWindow) {
+  std::string error;
+  auto device = rt::create_device_for_current_context(osmesa_proc, error);
+  ASSERT_TRUE(device) << error;
+  rt::Renderer renderer(*device);
+  auto fx = rt::Effect::create_from_memory(renderer, "gradient.fx", kGradient, {}, error);
+  ASSERT_TRUE(fx) << error;
+  rt::Texture target(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH);
+  draw_gradient(renderer, *fx, target);
+  // The application's frame so far: the window cleared to grey level 7.
+  gl_.Disable(GL_SCISSOR_TEST);
+  gl_.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl_.ClearColor(7 / 255.0f, 7 / 255.0f, 7 / 255.0f, 1);
+  gl_.Clear(GL_COLOR_BUFFER_BIT);
+  const rt::GlState before = rt::capture_gl_state(gl_);
+  const uint32_t left = 5, top = 7;
+  ASSERT_EQ(renderer.present(target, left, top, kWindowH), "");
+  EXPECT_EQ(rt::capture_gl_state(gl_).differences(before), "");
+  gl_.Finish();
+  rt::Image picture = target.download();
+  // OSMesa's buffer holds GL's rows bottom first: window row r (from the top) is buffer row
+  // kWindowH - 1 - r. The picture is there byte for byte, the rest untouched.
+  int wrong = 0, untouched = 0;
+  for (uint32_t r = 0; r < kWindowH; ++r)
+    for (uint32_t x = 0; x < kWindowW; ++x) {
+      const uint8_t* px = &window_[(size_t(kWindowH - 1 - r) * kWindowW + x) * 4];
+      bool inside = x >= left && x < left + kW && r >= top && r < top + kH;
+      if (!inside) {
+        untouched += px[0] == 7 && px[1] == 7;
+        continue;
+      }
+      for (uint32_t c = 0; c < 3; ++c)
+        wrong += px[c] != std::lround(picture.at(x - left, r - top, c) * 255.0f);
+    }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(untouched, int(kWindowW * kWindowH - kW * kH));
+  // And back: what the window shows there, read into a texture, is the picture again.
+  rt::Texture copy(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH);
+  ASSERT_EQ(renderer.capture_window(copy, left, top, kWindowH), "");
+  rt::Image back = copy.download();
+  EXPECT_EQ(back.data, picture.data);
+  EXPECT_NE(renderer.present(target, 0, 40, kWindowH), "");  // 30 rows from row 40 do not fit
+}
+
+}  // namespace
