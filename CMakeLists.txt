@@ -51,11 +51,14 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Eigen3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(base)
 add_subdirectory(fx)
 add_subdirectory(hostmath)
 add_subdirectory(runtime)
 add_subdirectory(tools)
+
+include(cmake/install.cmake)
 
 if(FX9_TESTS)
   enable_testing()

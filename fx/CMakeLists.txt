@@ -16,7 +16,9 @@ add_library(fx
   src/d3d10_objects.cpp
   src/d3d10_states.cpp
   src/effect_compiler.cpp)
-target_include_directories(fx PUBLIC include PRIVATE src)
+target_include_directories(fx PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fx9> PRIVATE src)
+set_target_properties(fx PROPERTIES OUTPUT_NAME fx9_fx)
 # glslang's headers declare the HLSL entry points only with ENABLE_HLSL.
 target_compile_definitions(fx PRIVATE ENABLE_HLSL ENABLE_OPT=1)
 target_link_libraries(fx

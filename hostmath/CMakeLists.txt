@@ -12,7 +12,9 @@ add_library(hostmath
   src/opencv_yaml.cpp
   src/matching.cpp
   src/corner_file.cpp)
-target_include_directories(hostmath PUBLIC include)
+target_include_directories(hostmath PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fx9>)
+set_target_properties(hostmath PROPERTIES OUTPUT_NAME fx9_hostmath)
 find_package(tinyxml2 CONFIG REQUIRED)
 # OpenCV's YAML calibration files are read through libyaml.
 find_package(PkgConfig REQUIRED)

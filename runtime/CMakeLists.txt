@@ -8,7 +8,8 @@ find_package(JPEG REQUIRED)
 # Image files need no GL: a target of their own, so hostmath's tests and tools read images
 # without a GL context.
 add_library(fx9_image src/image.cpp)
-target_include_directories(fx9_image PUBLIC include)
+target_include_directories(fx9_image PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fx9>)
 target_link_libraries(fx9_image PRIVATE fx9_warnings PNG::PNG JPEG::JPEG)
 
 add_library(runtime
@@ -26,7 +27,9 @@ add_library(runtime
   src/effect.cpp
   src/shader.cpp
   src/gl_state.cpp)
-target_include_directories(runtime PUBLIC include PRIVATE src)
+target_include_directories(runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fx9> PRIVATE src)
+set_target_properties(runtime PROPERTIES OUTPUT_NAME fx9_runtime)
 target_link_libraries(runtime
   PUBLIC fx fx9_image
   PRIVATE fx9_warnings PkgConfig::OSMESA PkgConfig::EGL)

@@ -29,6 +29,16 @@ add_test(NAME cli_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_tests PROPERTIES LABELS cli)
 
+# The installed tree as a user meets it: cmake --install, a find_package(fx9) consumer
+# (examples/headless), the same through pkg-config, the installed tool. Not in sanitizer builds:
+# their static libraries need the consumer to link the sanitizer runtimes too.
+if(NOT FX9_SANITIZE AND NOT FX9_FUZZ)
+  add_test(NAME install_tests
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_tests PROPERTIES LABELS install ENVIRONMENT "LP_NUM_THREADS=2")
+endif()
+
 # Runtime tests render through OSMesa and EGL (llvmpipe on CI) and compare with CPU references.
 add_library(fx9_render_support STATIC support/render_fixture.cpp)
 target_include_directories(fx9_render_support PUBLIC support)

@@ -63,4 +63,12 @@ std::vector<std::string> translate_fxc_arguments(int argc, char** argv) {
   return out;
 }
 
+std::string bundled_effects_dir() {
+  std::error_code ec;
+  if (std::filesystem::is_directory(FX9_EFFECTS_DIR, ec)) return FX9_EFFECTS_DIR;
+  std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "fx9" / "effects";
+  return !ec && std::filesystem::is_directory(installed, ec) ? installed.string() : FX9_EFFECTS_DIR;
+}
+
 }  // namespace fx9_tools

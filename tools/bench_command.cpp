@@ -41,7 +41,7 @@ using Clock = std::chrono::steady_clock;
 struct BenchArgs {
   std::string size = "450x375", json, compare, calibration, plot;
   std::string device = "osmesa";
-  std::string effects_dir = FX9_EFFECTS_DIR;
+  std::string effects_dir = bundled_effects_dir();
   int runs = 20, warmup = 3, disparities = 64;
 };
 

@@ -50,6 +50,10 @@ std::string draw_technique_into(rt::Renderer& renderer, rt::Effect& effect, cons
 std::unique_ptr<rt::Effect> load_bundled_effect(rt::Renderer& renderer, const std::string& effects_dir,
                                                 const std::string& file, std::string& error);
 
+// The thesis effects: the source tree's effects/ when it is there (a build), else
+// share/fx9/effects beside the installed binary (cmake --install, the .deb).
+std::string bundled_effects_dir();
+
 // --size WxH: sides of 1..kMaxSide; false (and `error` says why) otherwise.
 constexpr unsigned kMaxSide = 16384;
 bool parse_size(const std::string& text, uint32_t& width, uint32_t& height, std::string& error);

@@ -32,7 +32,7 @@ struct CornersArgs {
   std::string size;
   std::string output;
   std::string overlay;
-  std::string effects_dir = FX9_EFFECTS_DIR;
+  std::string effects_dir = bundled_effects_dir();
   std::string nms = "circle";
   std::string gaussian = "exact";
   std::string device = "osmesa";

@@ -35,7 +35,7 @@ struct PreprocessArgs {
   std::vector<std::string> inputs;  // LEFT RIGHT
   std::string calibration, output, frames;
   std::string device = "osmesa";
-  std::string effects_dir = FX9_EFFECTS_DIR;
+  std::string effects_dir = bundled_effects_dir();
   bool fused = false, two_pass = false, map = false;
   bool scale = false, time = false, proof = false, no_proof = false;
   double alpha = -1;  // < 0: the calibration's rectified view (each image centre kept)

@@ -24,7 +24,7 @@ namespace {
 struct StereoArgs {
   std::string left, right, output, raw, size, gt;
   std::string device = "osmesa";
-  std::string effects_dir = FX9_EFFECTS_DIR;
+  std::string effects_dir = bundled_effects_dir();
   int disparities = 64, radius = 4;
   float consistency = 1.0f;
   double gt_scale = 0;  // 0: processed width / GT width (x 255 for 8-bit files)

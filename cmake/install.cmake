@@ -1,0 +1,36 @@
+# cmake --install: headers, the static (or -DBUILD_SHARED_LIBS=ON shared) libraries, the fx9
+# tool, the thesis effects, a CMake package (find_package(fx9 CONFIG) -> fx9::fx, fx9::runtime,
+# fx9::hostmath) and a pkg-config file. tests/install/ builds a consumer against the result.
+include(CMakePackageConfigHelpers)
+
+set_target_properties(fx PROPERTIES EXPORT_NAME fx)
+set_target_properties(runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(hostmath PROPERTIES EXPORT_NAME hostmath)
+set_target_properties(fx9_base PROPERTIES EXPORT_NAME base)
+set_target_properties(fx9_image PROPERTIES EXPORT_NAME image)
+set_target_properties(fx9_warnings PROPERTIES EXPORT_NAME warnings)
+
+install(TARGETS fx runtime hostmath fx9_base fx9_image fx9_warnings EXPORT fx9Targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS fx9 RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir base/include/ fx/include/ hostmath/include/ runtime/include/)
+  install(DIRECTORY ${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fx9)
+endforeach()
+install(DIRECTORY effects/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fx9/effects
+  FILES_MATCHING PATTERN "*.fx" PATTERN "*.fxh" PATTERN "README.md")
+
+set(FX9_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fx9)
+install(EXPORT fx9Targets NAMESPACE fx9:: DESTINATION ${FX9_CMAKE_DIR})
+configure_package_config_file(cmake/fx9Config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/fx9Config.cmake
+  INSTALL_DESTINATION ${FX9_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fx9ConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fx9Config.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/fx9ConfigVersion.cmake DESTINATION ${FX9_CMAKE_DIR})
+
+file(RELATIVE_PATH FX9_PC_TO_PREFIX "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig"
+  "${CMAKE_INSTALL_PREFIX}")
+configure_file(cmake/fx9.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fx9.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fx9.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

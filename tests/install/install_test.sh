@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# cmake --install into a scratch prefix, then what a user of the installed tree does: a CMake
+# project (examples/headless) through find_package(fx9 CONFIG), the same program through
+# pkg-config, and the installed fx9 tool. Usage: install_test.sh BUILD_DIR SOURCE_DIR
+set -uo pipefail
+build=$1 src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+check() {
+  local what=$1
+  shift
+  if "$@" >"$tmp/log" 2>&1; then echo "ok: $what"; else echo "FAIL: $what"; tail -20 "$tmp/log"; failures=$((failures + 1)); fi
+}
+prefix=$tmp/usr
+check "cmake --install into a scratch prefix" cmake --install "$build" --prefix "$prefix"
+check "headers, libraries, package files and effects are installed" test -f "$prefix/include/fx9/runtime/effect.h" \
+  -a -f "$prefix/lib/libfx9_runtime.a" -a -f "$prefix/lib/cmake/fx9/fx9Config.cmake" \
+  -a -f "$prefix/lib/pkgconfig/fx9.pc" -a -f "$prefix/share/fx9/effects/grey.fx"
+check "a consumer configures with find_package(fx9 CONFIG)" \
+  cmake -S "$src/examples/headless" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$prefix"
+check "the consumer builds against fx9::runtime and fx9::hostmath" cmake --build "$tmp/consumer"
+check "the consumer runs an installed effect and gets the formula's value" "$tmp/consumer/headless_example"
+export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
+check "pkg-config knows fx9" pkg-config --exists fx9
+check "the same program builds through pkg-config --static" bash -c "c++ -std=c++20 \
+  -DEFFECTS_DIR='\"$(pkg-config --variable=effectsdir fx9)\"' '$src/examples/headless/main.cpp' \
+  \$(pkg-config --cflags --libs --static fx9) -o '$tmp/pc_example'"
+check "and runs" "$tmp/pc_example"
+check "the installed fx9 tool runs" bash -c "'$prefix/bin/fx9' --version | grep -q '^fx9 '"
+# The installed tool compiles an installed effect.
+check "the installed tool compiles an installed effect" "$prefix/bin/fx9" check "$prefix/share/fx9/effects/grey.fx"
+exit $((failures > 0))
