@@ -49,7 +49,18 @@ class ApplicationContext : public ::testing::Test {
     set_application_state();
   }
   void TearDown() override {
+    fx_.reset(), renderer_.reset(), device_.reset();  // fx9's objects before the context
     if (context_) OSMesaDestroyContext(context_);
+  }
+
+  // fx9 on the test's context, with the gradient effect.
+  void start_fx9() {
+    std::string error;
+    device_ = rt::create_device_for_current_context(osmesa_proc, error);
+    ASSERT_TRUE(device_) << error;
+    renderer_ = std::make_unique<rt::Renderer>(*device_);
+    fx_ = rt::Effect::create_from_memory(*renderer_, "gradient.fx", kGradient, {}, error);
+    ASSERT_TRUE(fx_) << error;
   }
 
   // State an application leaves between frames, none of it fx9's defaults.
@@ -127,6 +138,9 @@ class ApplicationContext : public ::testing::Test {
   }
 
   OSMesaContext context_ = nullptr;
+  std::unique_ptr<rt::Device> device_;
+  std::unique_ptr<rt::Renderer> renderer_;
+  std::unique_ptr<rt::Effect> fx_;
   std::vector<uint8_t> window_;
   rt::Gl gl_;
   GLuint app_vao_ = 0, app_buffer_ = 0, app_textures_[2] = {}, app_sampler_ = 0;
@@ -175,12 +189,10 @@ TEST_F(ApplicationContext, EffectDrawsD3D9sPictureAndEndPutsEveryStateBack) {
 
 TEST_F(ApplicationContext, DoNotSaveStateLeavesFx9sState) {
   const rt::GlState before = rt::capture_gl_state(gl_);
-  std::string error;
-  auto device = rt::create_device_for_current_context(osmesa_proc, error);
-  ASSERT_TRUE(device) << error;
-  rt::Renderer renderer(*device);
-  auto fx = rt::Effect::create_from_memory(renderer, "gradient.fx", kGradient, {}, error);
-  ASSERT_TRUE(fx) << error;
+  ASSERT_NO_FATAL_FAILURE(start_fx9());
+  rt::Device* device = device_.get();
+  rt::Renderer& renderer = *renderer_;
+  rt::Effect* fx = fx_.get();
   rt::Texture target(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH);
   draw_gradient(renderer, *fx, target, rt::kDoNotSaveState);
   // D3DXFX_DONOTSAVESTATE: the caller keeps what the effect set (D3D9's clip conventions here).
@@ -191,12 +203,10 @@ TEST_F(ApplicationContext, DoNotSaveStateLeavesFx9sState) {
 }
 
 TEST_F(ApplicationContext, PresentPutsRowZeroAtTheTopOfTheWindow) {
-  std::string error;
-  auto device = rt::create_device_for_current_context(osmesa_proc, error);
-  ASSERT_TRUE(device) << error;
-  rt::Renderer renderer(*device);
-  auto fx = rt::Effect::create_from_memory(renderer, "gradient.fx", kGradient, {}, error);
-  ASSERT_TRUE(fx) << error;
+  ASSERT_NO_FATAL_FAILURE(start_fx9());
+  rt::Device* device = device_.get();
+  rt::Renderer& renderer = *renderer_;
+  rt::Effect* fx = fx_.get();
   rt::Texture target(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, kW, kH);
   draw_gradient(renderer, *fx, target);
   // The application's frame so far: the window cleared to grey level 7.
