@@ -34,3 +34,21 @@ file(RELATIVE_PATH FX9_PC_TO_PREFIX "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIB
   "${CMAKE_INSTALL_PREFIX}")
 configure_file(cmake/fx9.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fx9.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fx9.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# cpack -G DEB: one package with the tool, the libraries, headers and effects. The shared
+# libraries the tool needs come from dpkg-shlibdeps; building against the installed static
+# libraries needs the -dev packages of what fx9 links, listed here.
+set(CPACK_PACKAGE_NAME fx9)
+set(CPACK_PACKAGE_VENDOR "fx9")
+set(CPACK_PACKAGE_CONTACT "fx9 developers <fx9@example.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Direct3D 9 effects (.fx) on OpenGL")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION devel)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+  "glslang-dev, spirv-tools, libspirv-cross-c-shared-dev, libosmesa6-dev, libegl-dev, libeigen3-dev, nlohmann-json3-dev, libtinyxml2-dev, libyaml-dev, libpng-dev, libjpeg-dev, pkg-config")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # cmake --install into a scratch prefix, then what a user of the installed tree does: a CMake
 # project (examples/headless) through find_package(fx9 CONFIG), the same program through
-# pkg-config, and the installed fx9 tool. Usage: install_test.sh BUILD_DIR SOURCE_DIR
+# pkg-config, and the installed fx9 tool; then the .deb from cpack, unpacked and run.
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -uo pipefail
 build=$1 src=$2
 tmp=$(mktemp -d)
@@ -30,4 +31,12 @@ check "and runs" "$tmp/pc_example"
 check "the installed fx9 tool runs" bash -c "'$prefix/bin/fx9' --version | grep -q '^fx9 '"
 # The installed tool compiles an installed effect.
 check "the installed tool compiles an installed effect" "$prefix/bin/fx9" check "$prefix/share/fx9/effects/grey.fx"
+# The Debian package: built by cpack, unpacked into a scratch root (dpkg -x), run from there.
+check "cpack -G DEB builds the package" cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp/deb"
+deb=$(ls "$tmp"/deb/fx9_*.deb 2>/dev/null | head -1)
+check "the package depends on the Debian packages fx9 uses" bash -c "dpkg-deb -f '$deb' Depends | tee /dev/stderr \
+  | grep -q 'libosmesa6' && dpkg-deb -f '$deb' Depends | grep -q 'glslang-dev'"
+check "dpkg -x unpacks it" dpkg -x "$deb" "$tmp/root"
+check "fx9 --version runs from the unpacked package" bash -c "'$tmp/root/usr/bin/fx9' --version | grep -q '^fx9 '"
+check "the unpacked tool compiles the packaged effects" "$tmp/root/usr/bin/fx9" check "$tmp/root/usr/share/fx9/effects"
 exit $((failures > 0))
