@@ -10,6 +10,18 @@ set_target_properties(fx9_base PROPERTIES EXPORT_NAME base)
 set_target_properties(fx9_image PROPERTIES EXPORT_NAME image)
 set_target_properties(fx9_warnings PROPERTIES EXPORT_NAME warnings)
 
+# Shared (-DBUILD_SHARED_LIBS=ON): versioned sonames (libfx9_fx.so.0 -> .so.0.1.0) and only the
+# API namespaces exported (cmake/fx9.map).
+if(BUILD_SHARED_LIBS)
+  foreach(lib fx runtime hostmath fx9_base fx9_image)
+    set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION}
+      SOVERSION ${PROJECT_VERSION_MAJOR})
+    target_link_options(${lib} PRIVATE
+      "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/fx9.map")
+    set_property(TARGET ${lib} APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/fx9.map)
+  endforeach()
+endif()
+
 install(TARGETS fx runtime hostmath fx9_base fx9_image fx9_warnings EXPORT fx9Targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

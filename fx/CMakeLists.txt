@@ -15,7 +15,8 @@ add_library(fx
   src/translator.cpp
   src/d3d10_objects.cpp
   src/d3d10_states.cpp
-  src/effect_compiler.cpp)
+  src/effect_compiler.cpp
+  src/target_backends.cpp)
 target_include_directories(fx PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fx9> PRIVATE src)
 set_target_properties(fx PROPERTIES OUTPUT_NAME fx9_fx)
@@ -26,4 +27,4 @@ target_link_libraries(fx
   PRIVATE fx9_warnings fx9_base
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-static
-          spirv-cross-glsl spirv-cross-core)
+          spirv-cross-msl spirv-cross-hlsl spirv-cross-glsl spirv-cross-core)

@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "fx/effect_compiler.h"
+#include "fx/targets.h"
 #include "fx9/atomic_file.h"
 
 namespace fx9_tools {
@@ -76,9 +77,91 @@ struct TranslateArgs {
   bool ast = false;
   bool hlsl = false;
   std::string out_dir;
+  std::string target = "glsl450";
 };
 
+// The host's conventions as comments after a GLSL #version line (which must come first), or
+// at the top of other sources.
+std::string with_conventions(const fx::TargetStage& t) {
+  std::string header;
+  for (const std::string& c : t.host_conventions) header += "// fx9 host: " + c + "\n";
+  if (t.text.rfind("#version", 0) == 0) {
+    size_t eol = t.text.find('\n') + 1;
+    return t.text.substr(0, eol) + header + t.text.substr(eol);
+  }
+  return header + t.text;
+}
+
+// SPIR-V words as bytes, little-endian as the format stores them.
+std::string spirv_bytes(const std::vector<uint32_t>& words) {
+  std::string out;
+  for (uint32_t w : words)
+    for (int b = 0; b < 4; ++b) out += char((w >> (8 * b)) & 0xff);
+  return out;
+}
+
+// fx9 translate --target other than glsl450: every pass's stages cross-compiled, listed on
+// stdout or written to -o with the conventions in <effect>.json.
+int run_translate_target(const TranslateArgs& a, fx::Target target) {
+  if (target == fx::Target::Spirv && a.out_dir.empty())
+    return fail("--target spirv writes binary modules: give -o DIR");
+  fx::CompileOptions options = options_from(a.effect);
+  options.translate.use_cache = false;  // cached stages keep no SPIR-V
+  auto result = fx::compile_effect_file(a.effect.file, options);
+  std::cerr << result->format_diagnostics();
+  if (!result->ok()) return result->effect ? 1 : 2;
+  const fx::Effect& fx = *result->effect;
+  std::string stem = sanitize(std::filesystem::path(a.effect.file).stem().string());
+  nlohmann::json doc = {{"file", a.effect.file},
+                        {"target", fx::target_name(target)},
+                        {"passes", nlohmann::json::array()}};
+  std::vector<std::pair<std::string, std::string>> files;
+  std::string listing;
+  for (const fx::TechniqueResult& t : result->techniques) {
+    const fx::Technique* tech = fx.find_technique(t.name);
+    for (size_t p = 0; p < t.passes.size(); ++p) {
+      if (!t.passes[p]) continue;
+      std::string pass_name = tech ? tech->passes[p].name : std::to_string(p);
+      std::string base = stem + "." + sanitize(t.name) + "." + sanitize(pass_name);
+      nlohmann::json pj = {{"technique", t.name}, {"pass", pass_name}};
+      for (const fx::StageProgram* stage : {&t.passes[p]->vertex, &t.passes[p]->pixel}) {
+        std::string error;
+        auto out = fx::cross_compile(*stage, target, error);
+        if (!out)
+          return fail(a.effect.file + ": technique '" + t.name + "' pass '" + pass_name + "' " +
+                      (stage->stage == fx::Stage::Vertex ? "vertex" : "pixel") + " stage: " +
+                      error);
+        const char* key = stage->stage == fx::Stage::Vertex ? "vertex" : "pixel";
+        pj[key] = {{"file", base + out->extension}, {"host_conventions", out->host_conventions}};
+        files.push_back({base + out->extension,
+                         target == fx::Target::Spirv ? spirv_bytes(out->binary)
+                                                     : with_conventions(*out)});
+        listing += "// ---- technique " + t.name + ", pass " + pass_name + ", " + key + " (" +
+                   fx::target_name(target) + ") ----\n" + files.back().second + "\n";
+      }
+      doc["passes"].push_back(pj);
+    }
+  }
+  if (a.out_dir.empty()) {
+    std::cout << (a.json ? doc.dump(2) + "\n" : listing);
+    return 0;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(a.out_dir, ec);
+  files.push_back({stem + "." + fx::target_name(target) + ".json", doc.dump(2) + "\n"});
+  for (const auto& [name, data] : files) {
+    std::string path = (std::filesystem::path(a.out_dir) / name).string();
+    if (!fx9::write_file_atomically(path, data)) return fail("cannot write '" + path + "'");
+  }
+  std::cout << a.effect.file << ": " << files.size() << " files written to " << a.out_dir << "\n";
+  return 0;
+}
+
 int run_translate(const TranslateArgs& a) {
+  fx::Target target;
+  if (!fx::parse_target(a.target, target))
+    return fail("unknown --target '" + a.target + "' (expected " + fx::target_names() + ")");
+  if (target != fx::Target::Glsl450 && !a.ast && !a.hlsl) return run_translate_target(a, target);
   auto result = fx::compile_effect_file(a.effect.file, options_from(a.effect));
   std::cerr << result->format_diagnostics();
   if (!result->ok()) return result->effect ? 1 : 2;
@@ -140,6 +223,9 @@ void register_translate(CLI::App& app, int& exit_code) {
   cmd->add_flag("--hlsl", args->hlsl, "print the HLSL fx9 hands to glslang instead of GLSL");
   cmd->add_option("-o,--out-dir", args->out_dir,
                   "write <effect>.<technique>.<pass>.vert/.frag and .json here");
+  cmd->add_option("--target", args->target,
+                  "glsl450 (the runtime's, default), glsl330, es300, es100, spirv (Vulkan), msl "
+                  "or hlsl (Shader Model 5)");
   cmd->callback([args, &exit_code] { exit_code = run_translate(*args); });
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "spirv_backends.h"
+#include "spirv_interface.h"
 
 namespace fx {
 
@@ -61,11 +62,116 @@ std::string semantic_of(const spirv_cross::CompilerGLSL& c, spirv_cross::ID id) 
 
 }  // namespace
 
+uint32_t varying_location(const std::string& semantic) {
+  // Semantic name and index: TEXCOORD3 -> ("TEXCOORD", 3).
+  size_t digits = semantic.find_last_not_of("0123456789") + 1;
+  std::string name = semantic.substr(0, digits);
+  uint32_t index = digits < semantic.size() ? uint32_t(std::stoul(semantic.substr(digits))) : 0;
+  if (name == "TEXCOORD") return std::min(index, 15u);
+  if (name == "COLOR") return 16 + std::min(index, 3u);
+  static const char* kOthers[] = {"FOG", "PSIZE", "NORMAL", "TANGENT", "BINORMAL", "POSITION",
+                                  "BLENDWEIGHT", "BLENDINDICES", "DEPTH"};
+  for (uint32_t i = 0; i < std::size(kOthers); ++i)
+    if (name == kOthers[i]) return 20 + 4 * i + std::min(index, 3u);
+  return 60 + uint32_t(std::hash<std::string>{}(semantic) % 4);
+}
+
+StageReflection prepare_fx9_interface(
+    spirv_cross::CompilerGLSL& c, Stage stage,
+    const std::vector<std::pair<std::string, uint32_t>>& sampler_units, bool located_varyings) {
+  StageReflection r;
+  spirv_cross::ShaderResources res = c.get_shader_resources();
+  const bool vs = stage == Stage::Vertex;
+  for (const spirv_cross::Resource& ub : res.uniform_buffers) {
+    const spirv_cross::SPIRType& t = c.get_type(ub.base_type_id);
+    r.has_globals = true;
+    r.globals.name = vs ? "fx9_VSGlobals" : "fx9_PSGlobals";
+    r.globals.binding = vs ? 0 : 1;
+    r.globals.size = uint32_t(c.get_declared_struct_size(t));
+    reflect_members(c, t, r.globals.fields);
+    c.set_name(ub.base_type_id, r.globals.name);
+    c.unset_decoration(ub.id, spv::DecorationDescriptorSet);
+    c.set_decoration(ub.id, spv::DecorationBinding, r.globals.binding);
+  }
+  for (const spirv_cross::Resource& s : res.sampled_images) {
+    std::string name = c.get_name(s.id);
+    auto it = std::find_if(sampler_units.begin(), sampler_units.end(),
+                           [&](const auto& p) { return p.first == name; });
+    SamplerBinding b;
+    b.name = name;
+    b.unit = it == sampler_units.end() ? 0 : it->second;
+    const spirv_cross::SPIRType& t = c.get_type(s.type_id);
+    if (!t.array.empty()) b.array_size = t.array[0];
+    switch (t.image.dim) {
+      case spv::Dim1D:
+        b.glsl_type = "sampler1D";
+        break;
+      case spv::Dim3D:
+        b.glsl_type = "sampler3D";
+        break;
+      case spv::DimCube:
+        b.glsl_type = "samplerCube";
+        break;
+      default:
+        b.glsl_type = "sampler2D";
+        break;
+    }
+    c.unset_decoration(s.id, spv::DecorationDescriptorSet);
+    c.set_decoration(s.id, spv::DecorationBinding, b.unit);
+    r.samplers.push_back(b);
+  }
+  for (const spirv_cross::Resource& in : res.stage_inputs) {
+    std::string sem = semantic_of(c, in.id);
+    if (vs) {
+      StageInput a;
+      a.semantic = sem;
+      a.glsl_name = "a_" + sem;
+      a.location = c.get_decoration(in.id, spv::DecorationLocation);
+      a.components = c.get_type(in.type_id).vecsize;
+      c.set_name(in.id, a.glsl_name);
+      r.inputs.push_back(a);
+    } else {
+      Varying v{sem, "v_" + sem};
+      c.set_name(in.id, v.glsl_name);
+      if (located_varyings)
+        c.set_decoration(in.id, spv::DecorationLocation, varying_location(sem));
+      else
+        c.unset_decoration(in.id, spv::DecorationLocation);
+      r.varyings_in.push_back(v);
+    }
+  }
+  for (const spirv_cross::Resource& o2 : res.stage_outputs) {
+    std::string sem = semantic_of(c, o2.id);
+    if (vs) {
+      Varying v{sem, "v_" + sem};
+      c.set_name(o2.id, v.glsl_name);
+      if (located_varyings)
+        c.set_decoration(o2.id, spv::DecorationLocation, varying_location(sem));
+      else
+        c.unset_decoration(o2.id, spv::DecorationLocation);
+      r.varyings_out.push_back(v);
+    } else if (sem.rfind("COLOR", 0) == 0) {
+      uint32_t index = uint32_t(std::stoul(sem.substr(5)));
+      c.set_name(o2.id, "fx9_Color" + std::to_string(index));
+      c.set_decoration(o2.id, spv::DecorationLocation, index);
+      r.color_outputs.push_back(index);
+    }
+  }
+  for (const spirv_cross::BuiltInResource& b : res.builtin_outputs)
+    if (b.builtin == spv::BuiltInFragDepth) r.writes_depth = true;
+  std::sort(r.inputs.begin(), r.inputs.end(),
+            [](const auto& a, const auto& b) { return a.location < b.location; });
+  std::sort(r.color_outputs.begin(), r.color_outputs.end());
+  return r;
+}
+
 std::optional<GlslOutput> spirv_to_glsl(
     std::vector<uint32_t> spirv, Stage stage,
     const std::vector<std::pair<std::string, uint32_t>>& sampler_units, SourceLoc at,
     Diagnostics& diags) {
   try {
+    GlslOutput out;
+    out.spirv = spirv;
     spirv_cross::CompilerGLSL c(std::move(spirv));
     spirv_cross::CompilerGLSL::Options o = c.get_common_options();
     o.version = 450;
@@ -74,84 +180,7 @@ std::optional<GlslOutput> spirv_to_glsl(
     o.enable_420pack_extension = true;
     o.separate_shader_objects = false;
     c.set_common_options(o);
-    GlslOutput out;
-    StageReflection& r = out.reflection;
-    spirv_cross::ShaderResources res = c.get_shader_resources();
-    const bool vs = stage == Stage::Vertex;
-    for (const spirv_cross::Resource& ub : res.uniform_buffers) {
-      const spirv_cross::SPIRType& t = c.get_type(ub.base_type_id);
-      r.has_globals = true;
-      r.globals.name = vs ? "fx9_VSGlobals" : "fx9_PSGlobals";
-      r.globals.binding = vs ? 0 : 1;
-      r.globals.size = uint32_t(c.get_declared_struct_size(t));
-      reflect_members(c, t, r.globals.fields);
-      c.set_name(ub.base_type_id, r.globals.name);
-      c.unset_decoration(ub.id, spv::DecorationDescriptorSet);
-      c.set_decoration(ub.id, spv::DecorationBinding, r.globals.binding);
-    }
-    for (const spirv_cross::Resource& s : res.sampled_images) {
-      std::string name = c.get_name(s.id);
-      auto it = std::find_if(sampler_units.begin(), sampler_units.end(),
-                             [&](const auto& p) { return p.first == name; });
-      SamplerBinding b;
-      b.name = name;
-      b.unit = it == sampler_units.end() ? 0 : it->second;
-      const spirv_cross::SPIRType& t = c.get_type(s.type_id);
-      if (!t.array.empty()) b.array_size = t.array[0];
-      switch (t.image.dim) {
-        case spv::Dim1D:
-          b.glsl_type = "sampler1D";
-          break;
-        case spv::Dim3D:
-          b.glsl_type = "sampler3D";
-          break;
-        case spv::DimCube:
-          b.glsl_type = "samplerCube";
-          break;
-        default:
-          b.glsl_type = "sampler2D";
-          break;
-      }
-      c.unset_decoration(s.id, spv::DecorationDescriptorSet);
-      c.set_decoration(s.id, spv::DecorationBinding, b.unit);
-      r.samplers.push_back(b);
-    }
-    for (const spirv_cross::Resource& in : res.stage_inputs) {
-      std::string sem = semantic_of(c, in.id);
-      if (vs) {
-        StageInput a;
-        a.semantic = sem;
-        a.glsl_name = "a_" + sem;
-        a.location = c.get_decoration(in.id, spv::DecorationLocation);
-        a.components = c.get_type(in.type_id).vecsize;
-        c.set_name(in.id, a.glsl_name);
-        r.inputs.push_back(a);
-      } else {
-        Varying v{sem, "v_" + sem};
-        c.set_name(in.id, v.glsl_name);
-        c.unset_decoration(in.id, spv::DecorationLocation);
-        r.varyings_in.push_back(v);
-      }
-    }
-    for (const spirv_cross::Resource& o2 : res.stage_outputs) {
-      std::string sem = semantic_of(c, o2.id);
-      if (vs) {
-        Varying v{sem, "v_" + sem};
-        c.set_name(o2.id, v.glsl_name);
-        c.unset_decoration(o2.id, spv::DecorationLocation);
-        r.varyings_out.push_back(v);
-      } else if (sem.rfind("COLOR", 0) == 0) {
-        uint32_t index = uint32_t(std::stoul(sem.substr(5)));
-        c.set_name(o2.id, "fx9_Color" + std::to_string(index));
-        c.set_decoration(o2.id, spv::DecorationLocation, index);
-        r.color_outputs.push_back(index);
-      }
-    }
-    for (const spirv_cross::BuiltInResource& b : res.builtin_outputs)
-      if (b.builtin == spv::BuiltInFragDepth) r.writes_depth = true;
-    std::sort(r.inputs.begin(), r.inputs.end(),
-              [](const auto& a, const auto& b) { return a.location < b.location; });
-    std::sort(r.color_outputs.begin(), r.color_outputs.end());
+    out.reflection = prepare_fx9_interface(c, stage, sampler_units);
     out.glsl = c.compile();
     return out;
   } catch (const spirv_cross::CompilerError& e) {

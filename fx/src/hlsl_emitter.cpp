@@ -258,10 +258,12 @@ class Emitter {
     } else {
       w_.line("float4 fx9_AlphaTest;  // (D3DCMPFUNC or 0 = off, reference in 0..1, 0, 0)");
       // D3DCMPFUNC minus one is a mask of the outcomes it accepts: 1 less, 2 equal, 4 greater.
+      // The bit is tested in float arithmetic (exact for these small integers) so that targets
+      // without integer bitwise operations (GLSL ES 1.00) can express it.
       w_.line("bool fx9_alpha_pass(float a) {");
-      w_.line("  int f = int(fx9_AlphaTest.x); float r = fx9_AlphaTest.y;");
-      w_.line("  int outcome = a < r ? 1 : (a == r ? 2 : 4);");
-      w_.line("  return f == 0 || ((f - 1) & outcome) != 0;");
+      w_.line("  float f = fx9_AlphaTest.x; float r = fx9_AlphaTest.y;");
+      w_.line("  float outcome = a < r ? 1.0 : (a == r ? 2.0 : 4.0);");
+      w_.line("  return f == 0.0 || fmod(floor((f - 1.0) / outcome), 2.0) >= 1.0;");
       w_.line("}");
     }
     w_.line("float4 fx9_widen(float v) { return float4(v, 0, 0, 1); }");

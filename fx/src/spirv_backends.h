@@ -40,6 +40,7 @@ void warm_up_hlsl_compiler();
 struct GlslOutput {
   std::string glsl;
   StageReflection reflection;
+  std::vector<uint32_t> spirv;  // what SPIRV-Cross read (for the other targets, fx/targets.h)
 };
 
 // Emits GLSL with the interface fx9's runtime expects: uniform block fx9_VSGlobals (binding 0)

@@ -339,6 +339,7 @@ std::optional<StageProgram> compile_stage(
   if (!glsl) return std::nullopt;
   p.glsl = std::move(glsl->glsl);
   p.reflection = std::move(glsl->reflection);
+  p.spirv = std::move(glsl->spirv);
   annotate_fields(fx, p.reflection);
   if (opt.use_cache) {
     CacheEntry entry{p.glsl, p.reflection, local.list()};

@@ -49,6 +49,9 @@ struct StageProgram {
   std::string hlsl;      // what glslang compiled (for debugging)
   std::string glsl;      // GLSL 4.50 core
   StageReflection reflection;
+  // The legalized Vulkan 1.0 SPIR-V glslang made of `hlsl`, which the other targets are
+  // cross-compiled from (fx/targets.h); empty when the stage came from the cache.
+  std::vector<uint32_t> spirv;
   bool from_cache = false;
 };
 

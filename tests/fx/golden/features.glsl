@@ -63,7 +63,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 Tint;
     float SharedTime;
     vec4 Accumulator;
-} _46;
+} _45;
 
 layout(binding = 1) uniform samplerCube envSampler;
 layout(binding = 3) uniform sampler1D rampSampler;
@@ -76,21 +76,20 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _230 = dFdy(v_TEXCOORD0);
-    vec4 _237 = dFdy(v_TEXCOORD1);
-    vec3 _240 = (v_TEXCOORD1 - (_237 * 0.0078125)).xyz;
-    vec4 _244 = dFdy(v_COLOR0);
-    vec4 _275 = texture(envSampler, _240);
-    vec4 _279 = texture(rampSampler, clamp(dot(normalize(_240), _46.LightDir), 0.0, 1.0));
-    vec4 _284 = texture(diffuseSampler, (v_TEXCOORD0 - (_230 * 0.0078125)).xy);
-    vec4 _287 = _284 * (v_COLOR0 - (_244 * 0.0078125));
-    float _297 = _287.w;
-    int _313 = int(_46.fx9_AlphaTest.x);
-    if (!((_313 == 0) || (((_313 - 1) & ((_297 < _46.fx9_AlphaTest.y) ? 1 : ((_297 == _46.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _231 = dFdy(v_TEXCOORD0);
+    vec4 _238 = dFdy(v_TEXCOORD1);
+    vec3 _241 = (v_TEXCOORD1 - (_238 * 0.0078125)).xyz;
+    vec4 _245 = dFdy(v_COLOR0);
+    vec4 _276 = texture(envSampler, _241);
+    vec4 _280 = texture(rampSampler, clamp(dot(normalize(_241), _45.LightDir), 0.0, 1.0));
+    vec4 _285 = texture(diffuseSampler, (v_TEXCOORD0 - (_231 * 0.0078125)).xy);
+    vec4 _288 = _285 * (v_COLOR0 - (_245 * 0.0078125));
+    float _298 = _288.w;
+    if (!((_45.fx9_AlphaTest.x == 0.0) || (mod(floor((_45.fx9_AlphaTest.x - 1.0) / ((_298 < _45.fx9_AlphaTest.y) ? 1.0 : ((_298 == _45.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(((_287.xyz * _279.xyz) * 1.5) + (_275.xyz * 0.100000001490116119384765625), _297);
+    fx9_Color0 = vec4(((_288.xyz * _280.xyz) * 1.5) + (_276.xyz * 0.100000001490116119384765625), _298);
 }
 
 // ==== technique Deferred, pass Gbuffer: vertex (vs_3_0 vsQuad)
@@ -150,16 +149,15 @@ vec4 Accumulator;
 void main()
 {
     Accumulator = _49.fx9_uniform_Accumulator;
-    vec4 _259 = dFdy(v_TEXCOORD0);
-    vec4 _261 = v_TEXCOORD0 - (_259 * 0.0078125);
-    Accumulator += vec4(_261.xy, 0.0, 0.0);
-    vec4 _307 = texture(volumeSampler, vec3(_261.xy, 1.0));
-    int _350 = int(_49.fx9_AlphaTest.x);
-    if (!((_350 == 0) || (((_350 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _260 = dFdy(v_TEXCOORD0);
+    vec4 _262 = v_TEXCOORD0 - (_260 * 0.0078125);
+    Accumulator += vec4(_262.xy, 0.0, 0.0);
+    vec4 _308 = texture(volumeSampler, vec3(_262.xy, 1.0));
+    if (!((_49.fx9_AlphaTest.x == 0.0) || (mod(floor((_49.fx9_AlphaTest.x - 1.0) / ((1.0 < _49.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _49.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_307.xyz * 1.5, 1.0);
+    fx9_Color0 = vec4(_308.xyz * 1.5, 1.0);
     fx9_Color1 = vec4(vec4(gl_FragCoord.xy - vec2(0.5), 0.0, 1.0).xy * vec2(0.001953125), gl_FrontFacing ? 1.0 : (-1.0), Accumulator.x);
     gl_FragDepth = _49.WorldViewProj[0].x * 0.5;
 }
@@ -205,7 +203,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 Tint;
     float SharedTime;
     vec4 Accumulator;
-} _41;
+} _40;
 
 layout(binding = 0) uniform sampler2D diffuseSampler;
 
@@ -214,16 +212,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _154 = dFdy(v_TEXCOORD0);
-    vec4 _173 = texture(diffuseSampler, (v_TEXCOORD0 - (_154 * 0.0078125)).xy);
-    vec4 _176 = _173 * _41.Tint;
-    float _163 = _176.w;
-    int _188 = int(_41.fx9_AlphaTest.x);
-    if (!((_188 == 0) || (((_188 - 1) & ((_163 < _41.fx9_AlphaTest.y) ? 1 : ((_163 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _153 = dFdy(v_TEXCOORD0);
+    vec4 _172 = texture(diffuseSampler, (v_TEXCOORD0 - (_153 * 0.0078125)).xy);
+    vec4 _175 = _172 * _40.Tint;
+    float _162 = _175.w;
+    if (!((_40.fx9_AlphaTest.x == 0.0) || (mod(floor((_40.fx9_AlphaTest.x - 1.0) / ((_162 < _40.fx9_AlphaTest.y) ? 1.0 : ((_162 == _40.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _176;
+    fx9_Color0 = _175;
 }
 
 // ==== technique PostProcess, pass NoVertexShaderAtAll: vertex (generated fx9_entry)
@@ -267,7 +264,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 Tint;
     float SharedTime;
     vec4 Accumulator;
-} _41;
+} _40;
 
 layout(binding = 0) uniform sampler2D diffuseSampler;
 
@@ -276,16 +273,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _154 = dFdy(v_TEXCOORD0);
-    vec4 _173 = texture(diffuseSampler, (v_TEXCOORD0 - (_154 * 0.0078125)).xy);
-    vec4 _176 = _173 * _41.Tint;
-    float _163 = _176.w;
-    int _188 = int(_41.fx9_AlphaTest.x);
-    if (!((_188 == 0) || (((_188 - 1) & ((_163 < _41.fx9_AlphaTest.y) ? 1 : ((_163 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _153 = dFdy(v_TEXCOORD0);
+    vec4 _172 = texture(diffuseSampler, (v_TEXCOORD0 - (_153 * 0.0078125)).xy);
+    vec4 _175 = _172 * _40.Tint;
+    float _162 = _175.w;
+    if (!((_40.fx9_AlphaTest.x == 0.0) || (mod(floor((_40.fx9_AlphaTest.x - 1.0) / ((_162 < _40.fx9_AlphaTest.y) ? 1.0 : ((_162 == _40.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _176;
+    fx9_Color0 = _175;
 }
 
 // ==== technique Direct3D10Spelling, pass P0: vertex (vs_4_0 vsQuad)
@@ -333,7 +329,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 Tint;
     float SharedTime;
     vec4 Accumulator;
-} _41;
+} _40;
 
 layout(binding = 0) uniform sampler2D diffuseSampler;
 
@@ -342,15 +338,14 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _154 = dFdy(v_TEXCOORD0);
-    vec4 _173 = texture(diffuseSampler, (v_TEXCOORD0 - (_154 * 0.0078125)).xy);
-    vec4 _176 = _173 * _41.Tint;
-    float _163 = _176.w;
-    int _188 = int(_41.fx9_AlphaTest.x);
-    if (!((_188 == 0) || (((_188 - 1) & ((_163 < _41.fx9_AlphaTest.y) ? 1 : ((_163 == _41.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _153 = dFdy(v_TEXCOORD0);
+    vec4 _172 = texture(diffuseSampler, (v_TEXCOORD0 - (_153 * 0.0078125)).xy);
+    vec4 _175 = _172 * _40.Tint;
+    float _162 = _175.w;
+    if (!((_40.fx9_AlphaTest.x == 0.0) || (mod(floor((_40.fx9_AlphaTest.x - 1.0) / ((_162 < _40.fx9_AlphaTest.y) ? 1.0 : ((_162 == _40.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _176;
+    fx9_Color0 = _175;
 }
 

@@ -46,7 +46,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 verConv_weightDistribution[2];
     float horConv_normalisationFactor;
     float verConv_normalisationFactor;
-} _55;
+} _53;
 
 layout(binding = 0) uniform sampler2D convolutionSampler;
 
@@ -58,28 +58,27 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _277 = dFdy(v_TEXCOORD0);
-    vec4 _284 = dFdy(v_TEXCOORD1);
-    vec4 _286 = v_TEXCOORD1 - (_284 * 0.0078125);
-    vec4 _290 = dFdy(v_TEXCOORD2);
-    vec4 _292 = v_TEXCOORD2 - (_290 * 0.0078125);
-    vec4 _296 = dFdy(v_TEXCOORD3);
-    vec4 _298 = v_TEXCOORD3 - (_296 * 0.0078125);
-    vec4 _340 = texture(convolutionSampler, _286.xy);
-    vec4 _348 = texture(convolutionSampler, _286.zw);
-    vec4 _357 = texture(convolutionSampler, _292.xy);
-    vec4 _365 = texture(convolutionSampler, (v_TEXCOORD0 - (_277 * 0.0078125)).xy);
-    vec4 _374 = texture(convolutionSampler, _292.zw);
-    vec4 _383 = texture(convolutionSampler, _298.xy);
-    vec4 _392 = texture(convolutionSampler, _298.zw);
-    vec4 _397 = (((((((_340 * _55.horConv_weightDistribution[0].x) + (_348 * _55.horConv_weightDistribution[0].y)) + (_357 * _55.horConv_weightDistribution[0].z)) + (_365 * _55.horConv_weightDistribution[0].w)) + (_374 * _55.horConv_weightDistribution[1].x)) + (_383 * _55.horConv_weightDistribution[1].y)) + (_392 * _55.horConv_weightDistribution[1].z)) * _55.horConv_normalisationFactor;
-    float _315 = _397.w;
-    int _409 = int(_55.fx9_AlphaTest.x);
-    if (!((_409 == 0) || (((_409 - 1) & ((_315 < _55.fx9_AlphaTest.y) ? 1 : ((_315 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _281 = dFdy(v_TEXCOORD0);
+    vec4 _288 = dFdy(v_TEXCOORD1);
+    vec4 _290 = v_TEXCOORD1 - (_288 * 0.0078125);
+    vec4 _294 = dFdy(v_TEXCOORD2);
+    vec4 _296 = v_TEXCOORD2 - (_294 * 0.0078125);
+    vec4 _300 = dFdy(v_TEXCOORD3);
+    vec4 _302 = v_TEXCOORD3 - (_300 * 0.0078125);
+    vec4 _344 = texture(convolutionSampler, _290.xy);
+    vec4 _352 = texture(convolutionSampler, _290.zw);
+    vec4 _361 = texture(convolutionSampler, _296.xy);
+    vec4 _369 = texture(convolutionSampler, (v_TEXCOORD0 - (_281 * 0.0078125)).xy);
+    vec4 _378 = texture(convolutionSampler, _296.zw);
+    vec4 _387 = texture(convolutionSampler, _302.xy);
+    vec4 _396 = texture(convolutionSampler, _302.zw);
+    vec4 _401 = (((((((_344 * _53.horConv_weightDistribution[0].x) + (_352 * _53.horConv_weightDistribution[0].y)) + (_361 * _53.horConv_weightDistribution[0].z)) + (_369 * _53.horConv_weightDistribution[0].w)) + (_378 * _53.horConv_weightDistribution[1].x)) + (_387 * _53.horConv_weightDistribution[1].y)) + (_396 * _53.horConv_weightDistribution[1].z)) * _53.horConv_normalisationFactor;
+    float _319 = _401.w;
+    if (!((_53.fx9_AlphaTest.x == 0.0) || (mod(floor((_53.fx9_AlphaTest.x - 1.0) / ((_319 < _53.fx9_AlphaTest.y) ? 1.0 : ((_319 == _53.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _397;
+    fx9_Color0 = _401;
 }
 
 // ==== technique aLive_VerticalConvolution, pass P0: vertex (vs_3_0 vs_verConvolution)
@@ -130,7 +129,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 verConv_weightDistribution[2];
     float horConv_normalisationFactor;
     float verConv_normalisationFactor;
-} _55;
+} _53;
 
 layout(binding = 0) uniform sampler2D convolutionSampler;
 
@@ -142,27 +141,26 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _277 = dFdy(v_TEXCOORD0);
-    vec4 _284 = dFdy(v_TEXCOORD1);
-    vec4 _286 = v_TEXCOORD1 - (_284 * 0.0078125);
-    vec4 _290 = dFdy(v_TEXCOORD2);
-    vec4 _292 = v_TEXCOORD2 - (_290 * 0.0078125);
-    vec4 _296 = dFdy(v_TEXCOORD3);
-    vec4 _298 = v_TEXCOORD3 - (_296 * 0.0078125);
-    vec4 _340 = texture(convolutionSampler, _286.xy);
-    vec4 _348 = texture(convolutionSampler, _286.zw);
-    vec4 _357 = texture(convolutionSampler, _292.xy);
-    vec4 _365 = texture(convolutionSampler, (v_TEXCOORD0 - (_277 * 0.0078125)).xy);
-    vec4 _374 = texture(convolutionSampler, _292.zw);
-    vec4 _383 = texture(convolutionSampler, _298.xy);
-    vec4 _392 = texture(convolutionSampler, _298.zw);
-    vec4 _397 = (((((((_340 * _55.verConv_weightDistribution[0].x) + (_348 * _55.verConv_weightDistribution[0].y)) + (_357 * _55.verConv_weightDistribution[0].z)) + (_365 * _55.verConv_weightDistribution[0].w)) + (_374 * _55.verConv_weightDistribution[1].x)) + (_383 * _55.verConv_weightDistribution[1].y)) + (_392 * _55.verConv_weightDistribution[1].z)) * _55.verConv_normalisationFactor;
-    float _315 = _397.w;
-    int _409 = int(_55.fx9_AlphaTest.x);
-    if (!((_409 == 0) || (((_409 - 1) & ((_315 < _55.fx9_AlphaTest.y) ? 1 : ((_315 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _281 = dFdy(v_TEXCOORD0);
+    vec4 _288 = dFdy(v_TEXCOORD1);
+    vec4 _290 = v_TEXCOORD1 - (_288 * 0.0078125);
+    vec4 _294 = dFdy(v_TEXCOORD2);
+    vec4 _296 = v_TEXCOORD2 - (_294 * 0.0078125);
+    vec4 _300 = dFdy(v_TEXCOORD3);
+    vec4 _302 = v_TEXCOORD3 - (_300 * 0.0078125);
+    vec4 _344 = texture(convolutionSampler, _290.xy);
+    vec4 _352 = texture(convolutionSampler, _290.zw);
+    vec4 _361 = texture(convolutionSampler, _296.xy);
+    vec4 _369 = texture(convolutionSampler, (v_TEXCOORD0 - (_281 * 0.0078125)).xy);
+    vec4 _378 = texture(convolutionSampler, _296.zw);
+    vec4 _387 = texture(convolutionSampler, _302.xy);
+    vec4 _396 = texture(convolutionSampler, _302.zw);
+    vec4 _401 = (((((((_344 * _53.verConv_weightDistribution[0].x) + (_352 * _53.verConv_weightDistribution[0].y)) + (_361 * _53.verConv_weightDistribution[0].z)) + (_369 * _53.verConv_weightDistribution[0].w)) + (_378 * _53.verConv_weightDistribution[1].x)) + (_387 * _53.verConv_weightDistribution[1].y)) + (_396 * _53.verConv_weightDistribution[1].z)) * _53.verConv_normalisationFactor;
+    float _319 = _401.w;
+    if (!((_53.fx9_AlphaTest.x == 0.0) || (mod(floor((_53.fx9_AlphaTest.x - 1.0) / ((_319 < _53.fx9_AlphaTest.y) ? 1.0 : ((_319 == _53.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _397;
+    fx9_Color0 = _401;
 }
 

@@ -27,7 +27,7 @@ void main()
 layout(binding = 1, std140) uniform fx9_PSGlobals
 {
     vec4 fx9_AlphaTest;
-} _38;
+} _36;
 
 layout(binding = 0) uniform sampler2D inputSampler;
 
@@ -36,15 +36,14 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _149 = dFdy(v_TEXCOORD0);
-    vec4 _173 = texture(inputSampler, (v_TEXCOORD0 - (_149 * 0.0078125)).xy);
-    float _160 = _173.w;
-    int _188 = int(_38.fx9_AlphaTest.x);
-    if (!((_188 == 0) || (((_188 - 1) & ((_160 < _38.fx9_AlphaTest.y) ? 1 : ((_160 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _151 = dFdy(v_TEXCOORD0);
+    vec4 _175 = texture(inputSampler, (v_TEXCOORD0 - (_151 * 0.0078125)).xy);
+    float _162 = _175.w;
+    if (!((_36.fx9_AlphaTest.x == 0.0) || (mod(floor((_36.fx9_AlphaTest.x - 1.0) / ((_162 < _36.fx9_AlphaTest.y) ? 1.0 : ((_162 == _36.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _173;
+    fx9_Color0 = _175;
 }
 
 // ==== technique Example_Backup, pass P0: vertex (vs_1_1 vs_std)
@@ -76,7 +75,7 @@ void main()
 layout(binding = 1, std140) uniform fx9_PSGlobals
 {
     vec4 fx9_AlphaTest;
-} _38;
+} _36;
 
 layout(binding = 0) uniform sampler2D inputSampler;
 
@@ -85,15 +84,14 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _149 = dFdy(v_TEXCOORD0);
-    vec4 _173 = texture(inputSampler, (v_TEXCOORD0 - (_149 * 0.0078125)).xy);
-    float _160 = _173.w;
-    int _188 = int(_38.fx9_AlphaTest.x);
-    if (!((_188 == 0) || (((_188 - 1) & ((_160 < _38.fx9_AlphaTest.y) ? 1 : ((_160 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _151 = dFdy(v_TEXCOORD0);
+    vec4 _175 = texture(inputSampler, (v_TEXCOORD0 - (_151 * 0.0078125)).xy);
+    float _162 = _175.w;
+    if (!((_36.fx9_AlphaTest.x == 0.0) || (mod(floor((_36.fx9_AlphaTest.x - 1.0) / ((_162 < _36.fx9_AlphaTest.y) ? 1.0 : ((_162 == _36.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _173;
+    fx9_Color0 = _175;
 }
 
 // ==== technique GreyConversion, pass P0: vertex (vs_3_0 vs_std)
@@ -125,7 +123,7 @@ void main()
 layout(binding = 1, std140) uniform fx9_PSGlobals
 {
     vec4 fx9_AlphaTest;
-} _38;
+} _36;
 
 layout(binding = 1) uniform sampler2D clampSampler0;
 
@@ -134,14 +132,13 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _165 = dFdy(v_TEXCOORD0);
-    vec4 _189 = texture(clampSampler0, (v_TEXCOORD0 - (_165 * 0.0078125)).xy);
-    float _192 = dot(_189.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
-    int _213 = int(_38.fx9_AlphaTest.x);
-    if (!((_213 == 0) || (((_213 - 1) & ((1.0 < _38.fx9_AlphaTest.y) ? 1 : ((1.0 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _166 = dFdy(v_TEXCOORD0);
+    vec4 _190 = texture(clampSampler0, (v_TEXCOORD0 - (_166 * 0.0078125)).xy);
+    float _193 = dot(_190.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
+    if (!((_36.fx9_AlphaTest.x == 0.0) || (mod(floor((_36.fx9_AlphaTest.x - 1.0) / ((1.0 < _36.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _36.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_192, _192, _192, 1.0);
+    fx9_Color0 = vec4(_193, _193, _193, 1.0);
 }
 

@@ -48,7 +48,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_normalisationFactor;
     float horConv_horTexelStride;
     float verConv_verTexelStride;
-} _54;
+} _52;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -59,24 +59,23 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _255 = dFdy(v_TEXCOORD0);
-    vec4 _262 = dFdy(v_TEXCOORD1);
-    vec4 _264 = v_TEXCOORD1 - (_262 * 0.0078125);
-    vec4 _268 = dFdy(v_TEXCOORD2);
-    vec4 _270 = v_TEXCOORD2 - (_268 * 0.0078125);
-    vec4 _318 = texture(clampSampler0, _264.zw);
-    vec4 _326 = texture(clampSampler0, _264.xy);
-    vec4 _334 = texture(clampSampler0, (v_TEXCOORD0 - (_255 * 0.0078125)).xy);
-    vec4 _343 = texture(clampSampler0, _270.xy);
-    vec4 _352 = texture(clampSampler0, _270.zw);
-    vec4 _357 = (((((_318 * _54.horConv_weightDistribution[0]) + (_326 * _54.horConv_weightDistribution[1])) + (_334 * _54.horConv_weightDistribution[2])) + (_343 * _54.horConv_weightDistribution[3])) + (_352 * _54.horConv_weightDistribution[4])) * _54.horConv_normalisationFactor;
-    float _293 = _357.w;
-    int _369 = int(_54.fx9_AlphaTest.x);
-    if (!((_369 == 0) || (((_369 - 1) & ((_293 < _54.fx9_AlphaTest.y) ? 1 : ((_293 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _259 = dFdy(v_TEXCOORD0);
+    vec4 _266 = dFdy(v_TEXCOORD1);
+    vec4 _268 = v_TEXCOORD1 - (_266 * 0.0078125);
+    vec4 _272 = dFdy(v_TEXCOORD2);
+    vec4 _274 = v_TEXCOORD2 - (_272 * 0.0078125);
+    vec4 _322 = texture(clampSampler0, _268.zw);
+    vec4 _330 = texture(clampSampler0, _268.xy);
+    vec4 _338 = texture(clampSampler0, (v_TEXCOORD0 - (_259 * 0.0078125)).xy);
+    vec4 _347 = texture(clampSampler0, _274.xy);
+    vec4 _356 = texture(clampSampler0, _274.zw);
+    vec4 _361 = (((((_322 * _52.horConv_weightDistribution[0]) + (_330 * _52.horConv_weightDistribution[1])) + (_338 * _52.horConv_weightDistribution[2])) + (_347 * _52.horConv_weightDistribution[3])) + (_356 * _52.horConv_weightDistribution[4])) * _52.horConv_normalisationFactor;
+    float _297 = _361.w;
+    if (!((_52.fx9_AlphaTest.x == 0.0) || (mod(floor((_52.fx9_AlphaTest.x - 1.0) / ((_297 < _52.fx9_AlphaTest.y) ? 1.0 : ((_297 == _52.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _357;
+    fx9_Color0 = _361;
 }
 
 // ==== technique aLive_VerticalConvolution, pass P0: vertex (vs_3_0 vs_verConvolution)
@@ -129,7 +128,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_normalisationFactor;
     float horConv_horTexelStride;
     float verConv_verTexelStride;
-} _54;
+} _52;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -140,24 +139,23 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _255 = dFdy(v_TEXCOORD0);
-    vec4 _262 = dFdy(v_TEXCOORD1);
-    vec4 _264 = v_TEXCOORD1 - (_262 * 0.0078125);
-    vec4 _268 = dFdy(v_TEXCOORD2);
-    vec4 _270 = v_TEXCOORD2 - (_268 * 0.0078125);
-    vec4 _318 = texture(clampSampler0, _264.zw);
-    vec4 _326 = texture(clampSampler0, _264.xy);
-    vec4 _334 = texture(clampSampler0, (v_TEXCOORD0 - (_255 * 0.0078125)).xy);
-    vec4 _343 = texture(clampSampler0, _270.xy);
-    vec4 _352 = texture(clampSampler0, _270.zw);
-    vec4 _357 = (((((_318 * _54.verConv_weightDistribution[0]) + (_326 * _54.verConv_weightDistribution[1])) + (_334 * _54.verConv_weightDistribution[2])) + (_343 * _54.verConv_weightDistribution[3])) + (_352 * _54.verConv_weightDistribution[4])) * _54.verConv_normalisationFactor;
-    float _293 = _357.w;
-    int _369 = int(_54.fx9_AlphaTest.x);
-    if (!((_369 == 0) || (((_369 - 1) & ((_293 < _54.fx9_AlphaTest.y) ? 1 : ((_293 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _259 = dFdy(v_TEXCOORD0);
+    vec4 _266 = dFdy(v_TEXCOORD1);
+    vec4 _268 = v_TEXCOORD1 - (_266 * 0.0078125);
+    vec4 _272 = dFdy(v_TEXCOORD2);
+    vec4 _274 = v_TEXCOORD2 - (_272 * 0.0078125);
+    vec4 _322 = texture(clampSampler0, _268.zw);
+    vec4 _330 = texture(clampSampler0, _268.xy);
+    vec4 _338 = texture(clampSampler0, (v_TEXCOORD0 - (_259 * 0.0078125)).xy);
+    vec4 _347 = texture(clampSampler0, _274.xy);
+    vec4 _356 = texture(clampSampler0, _274.zw);
+    vec4 _361 = (((((_322 * _52.verConv_weightDistribution[0]) + (_330 * _52.verConv_weightDistribution[1])) + (_338 * _52.verConv_weightDistribution[2])) + (_347 * _52.verConv_weightDistribution[3])) + (_356 * _52.verConv_weightDistribution[4])) * _52.verConv_normalisationFactor;
+    float _297 = _361.w;
+    if (!((_52.fx9_AlphaTest.x == 0.0) || (mod(floor((_52.fx9_AlphaTest.x - 1.0) / ((_297 < _52.fx9_AlphaTest.y) ? 1.0 : ((_297 == _52.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _357;
+    fx9_Color0 = _361;
 }
 
 // ==== technique aLive_HorizontalConvolutionBilinear, pass P0: vertex (vs_3_0 vs_horPairs)
@@ -210,7 +208,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_normalisationFactor;
     float horConv_horTexelStride;
     float verConv_verTexelStride;
-} _47;
+} _45;
 
 layout(binding = 2) uniform sampler2D linearClampSampler0;
 
@@ -221,20 +219,19 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _224 = dFdy(v_TEXCOORD0);
-    vec4 _231 = dFdy(v_TEXCOORD1);
-    vec4 _238 = dFdy(v_TEXCOORD2);
-    vec4 _280 = texture(linearClampSampler0, (v_TEXCOORD1 - (_231 * 0.0078125)).xy);
-    vec4 _286 = texture(linearClampSampler0, (v_TEXCOORD0 - (_224 * 0.0078125)).xy);
-    vec4 _295 = texture(linearClampSampler0, (v_TEXCOORD2 - (_238 * 0.0078125)).xy);
-    vec4 _299 = (((_280 * (_47.horConv_weightDistribution[0] + _47.horConv_weightDistribution[1])) + (_286 * _47.horConv_weightDistribution[2])) + (_295 * (_47.horConv_weightDistribution[3] + _47.horConv_weightDistribution[4]))) * _47.horConv_normalisationFactor;
-    float _264 = _299.w;
-    int _313 = int(_47.fx9_AlphaTest.x);
-    if (!((_313 == 0) || (((_313 - 1) & ((_264 < _47.fx9_AlphaTest.y) ? 1 : ((_264 == _47.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _228 = dFdy(v_TEXCOORD0);
+    vec4 _235 = dFdy(v_TEXCOORD1);
+    vec4 _242 = dFdy(v_TEXCOORD2);
+    vec4 _284 = texture(linearClampSampler0, (v_TEXCOORD1 - (_235 * 0.0078125)).xy);
+    vec4 _290 = texture(linearClampSampler0, (v_TEXCOORD0 - (_228 * 0.0078125)).xy);
+    vec4 _299 = texture(linearClampSampler0, (v_TEXCOORD2 - (_242 * 0.0078125)).xy);
+    vec4 _303 = (((_284 * (_45.horConv_weightDistribution[0] + _45.horConv_weightDistribution[1])) + (_290 * _45.horConv_weightDistribution[2])) + (_299 * (_45.horConv_weightDistribution[3] + _45.horConv_weightDistribution[4]))) * _45.horConv_normalisationFactor;
+    float _268 = _303.w;
+    if (!((_45.fx9_AlphaTest.x == 0.0) || (mod(floor((_45.fx9_AlphaTest.x - 1.0) / ((_268 < _45.fx9_AlphaTest.y) ? 1.0 : ((_268 == _45.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _299;
+    fx9_Color0 = _303;
 }
 
 // ==== technique aLive_VerticalConvolutionBilinear, pass P0: vertex (vs_3_0 vs_verPairs)
@@ -287,7 +284,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float verConv_normalisationFactor;
     float horConv_horTexelStride;
     float verConv_verTexelStride;
-} _47;
+} _45;
 
 layout(binding = 2) uniform sampler2D linearClampSampler0;
 
@@ -298,19 +295,18 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _224 = dFdy(v_TEXCOORD0);
-    vec4 _231 = dFdy(v_TEXCOORD1);
-    vec4 _238 = dFdy(v_TEXCOORD2);
-    vec4 _280 = texture(linearClampSampler0, (v_TEXCOORD1 - (_231 * 0.0078125)).xy);
-    vec4 _286 = texture(linearClampSampler0, (v_TEXCOORD0 - (_224 * 0.0078125)).xy);
-    vec4 _295 = texture(linearClampSampler0, (v_TEXCOORD2 - (_238 * 0.0078125)).xy);
-    vec4 _299 = (((_280 * (_47.verConv_weightDistribution[0] + _47.verConv_weightDistribution[1])) + (_286 * _47.verConv_weightDistribution[2])) + (_295 * (_47.verConv_weightDistribution[3] + _47.verConv_weightDistribution[4]))) * _47.verConv_normalisationFactor;
-    float _264 = _299.w;
-    int _313 = int(_47.fx9_AlphaTest.x);
-    if (!((_313 == 0) || (((_313 - 1) & ((_264 < _47.fx9_AlphaTest.y) ? 1 : ((_264 == _47.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _228 = dFdy(v_TEXCOORD0);
+    vec4 _235 = dFdy(v_TEXCOORD1);
+    vec4 _242 = dFdy(v_TEXCOORD2);
+    vec4 _284 = texture(linearClampSampler0, (v_TEXCOORD1 - (_235 * 0.0078125)).xy);
+    vec4 _290 = texture(linearClampSampler0, (v_TEXCOORD0 - (_228 * 0.0078125)).xy);
+    vec4 _299 = texture(linearClampSampler0, (v_TEXCOORD2 - (_242 * 0.0078125)).xy);
+    vec4 _303 = (((_284 * (_45.verConv_weightDistribution[0] + _45.verConv_weightDistribution[1])) + (_290 * _45.verConv_weightDistribution[2])) + (_299 * (_45.verConv_weightDistribution[3] + _45.verConv_weightDistribution[4]))) * _45.verConv_normalisationFactor;
+    float _268 = _303.w;
+    if (!((_45.fx9_AlphaTest.x == 0.0) || (mod(floor((_45.fx9_AlphaTest.x - 1.0) / ((_268 < _45.fx9_AlphaTest.y) ? 1.0 : ((_268 == _45.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _299;
+    fx9_Color0 = _303;
 }
 

@@ -31,7 +31,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 fx9_AlphaTest;
     vec2 _imageSize;
     vec2 texelSize;
-} _38;
+} _36;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -40,14 +40,13 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _165 = dFdy(v_TEXCOORD0);
-    vec4 _189 = texture(clampSampler0, (v_TEXCOORD0 - (_165 * 0.0078125)).xy);
-    float _192 = dot(_189.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
-    int _213 = int(_38.fx9_AlphaTest.x);
-    if (!((_213 == 0) || (((_213 - 1) & ((1.0 < _38.fx9_AlphaTest.y) ? 1 : ((1.0 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _166 = dFdy(v_TEXCOORD0);
+    vec4 _190 = texture(clampSampler0, (v_TEXCOORD0 - (_166 * 0.0078125)).xy);
+    float _193 = dot(_190.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
+    if (!((_36.fx9_AlphaTest.x == 0.0) || (mod(floor((_36.fx9_AlphaTest.x - 1.0) / ((1.0 < _36.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _36.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_192, _192, _192, 1.0);
+    fx9_Color0 = vec4(_193, _193, _193, 1.0);
 }
 

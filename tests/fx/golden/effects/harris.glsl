@@ -39,7 +39,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _40;
+} _39;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -48,16 +48,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _186 = dFdy(v_TEXCOORD0);
-    vec4 _215 = texture(clampSampler0, (v_TEXCOORD0 - (_186 * 0.0078125)).xy);
-    float _232 = _215.x + _215.y;
-    float _238 = fma(-(_40.harrisK * _232), _232, fma(_215.x, _215.y, -(_215.z * _215.z)));
-    int _256 = int(_40.fx9_AlphaTest.x);
-    if (!((_256 == 0) || (((_256 - 1) & ((1.0 < _40.fx9_AlphaTest.y) ? 1 : ((1.0 == _40.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _187 = dFdy(v_TEXCOORD0);
+    vec4 _216 = texture(clampSampler0, (v_TEXCOORD0 - (_187 * 0.0078125)).xy);
+    float _233 = _216.x + _216.y;
+    float _239 = fma(-(_39.harrisK * _233), _233, fma(_216.x, _216.y, -(_216.z * _216.z)));
+    if (!((_39.fx9_AlphaTest.x == 0.0) || (mod(floor((_39.fx9_AlphaTest.x - 1.0) / ((1.0 < _39.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _39.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_238, _238, _238, 1.0);
+    fx9_Color0 = vec4(_239, _239, _239, 1.0);
 }
 
 // ==== technique aLive_CornerSelection, pass P0: vertex (vs_3_0 vs_std)
@@ -101,7 +100,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _42;
+} _41;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -110,38 +109,37 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _250 = dFdy(v_TEXCOORD0);
-    vec2 _253 = (v_TEXCOORD0 - (_250 * 0.0078125)).xy;
-    vec4 _283 = texture(clampSampler0, _253);
-    float _284 = _283.x;
-    bool _420;
-    _420 = _284 > _42.cornerThreshold;
+    vec4 _253 = dFdy(v_TEXCOORD0);
+    vec2 _256 = (v_TEXCOORD0 - (_253 * 0.0078125)).xy;
+    vec4 _286 = texture(clampSampler0, _256);
+    float _287 = _286.x;
     bool _423;
-    for (int _419 = -2; _419 <= 2; _420 = _423, _419++)
+    _423 = _287 > _41.cornerThreshold;
+    bool _426;
+    for (int _422 = -2; _422 <= 2; _423 = _426, _422++)
     {
-        _423 = _420;
-        bool _426;
-        for (int _421 = -2; _421 <= 2; _423 = _426, _421++)
+        _426 = _423;
+        bool _429;
+        for (int _424 = -2; _424 <= 2; _426 = _429, _424++)
         {
-            if (((_421 != 0) || (_419 != 0)) && (false || (float((_421 * _421) + (_419 * _419)) <= 5.0)))
+            if (((_424 != 0) || (_422 != 0)) && (false || (float((_424 * _424) + (_422 * _422)) <= 5.0)))
             {
-                vec4 _332 = texture(clampSampler0, fma(vec2(float(_421), float(_419)), _42.texelSize, _253));
-                float _333 = _332.x;
-                _426 = _423 && (!(((_419 < 0) || ((_419 == 0) && (_421 < 0))) ? (_333 >= _284) : (_333 > _284)));
+                vec4 _335 = texture(clampSampler0, fma(vec2(float(_424), float(_422)), _41.texelSize, _256));
+                float _336 = _335.x;
+                _429 = _426 && (!(((_422 < 0) || ((_422 == 0) && (_424 < 0))) ? (_336 >= _287) : (_336 > _287)));
             }
             else
             {
-                _426 = _423;
+                _429 = _426;
             }
         }
     }
-    vec4 _364 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_420));
-    float _263 = _364.w;
-    int _377 = int(_42.fx9_AlphaTest.x);
-    if (!((_377 == 0) || (((_377 - 1) & ((_263 < _42.fx9_AlphaTest.y) ? 1 : ((_263 == _42.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _367 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_423));
+    float _266 = _367.w;
+    if (!((_41.fx9_AlphaTest.x == 0.0) || (mod(floor((_41.fx9_AlphaTest.x - 1.0) / ((_266 < _41.fx9_AlphaTest.y) ? 1.0 : ((_266 == _41.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _364;
+    fx9_Color0 = _367;
 }
 

@@ -51,7 +51,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _42;
+} _41;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -60,15 +60,14 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _170 = dFdy(v_TEXCOORD0);
-    vec4 _194 = texture(clampSampler0, (v_TEXCOORD0 - (_170 * 0.0078125)).xy);
-    float _197 = dot(_194.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
-    int _218 = int(_42.fx9_AlphaTest.x);
-    if (!((_218 == 0) || (((_218 - 1) & ((1.0 < _42.fx9_AlphaTest.y) ? 1 : ((1.0 == _42.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _171 = dFdy(v_TEXCOORD0);
+    vec4 _195 = texture(clampSampler0, (v_TEXCOORD0 - (_171 * 0.0078125)).xy);
+    float _198 = dot(_195.xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625));
+    if (!((_41.fx9_AlphaTest.x == 0.0) || (mod(floor((_41.fx9_AlphaTest.x - 1.0) / ((1.0 < _41.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _41.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_197, _197, _197, 1.0);
+    fx9_Color0 = vec4(_198, _198, _198, 1.0);
 }
 
 // ==== technique aLive_PrewittProducts, pass P0: vertex (vs_3_0 vs_std)
@@ -124,7 +123,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _49;
+} _48;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -133,28 +132,27 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _258 = dFdy(v_TEXCOORD0);
-    vec2 _261 = (v_TEXCOORD0 - (_258 * 0.0078125)).xy;
-    vec4 _370 = texture(clampSampler0, fma(vec2(-1.0), _49.texelSize, _261));
-    float _371 = _370.x;
-    vec4 _381 = texture(clampSampler0, fma(vec2(0.0, -1.0), _49.texelSize, _261));
-    vec4 _392 = texture(clampSampler0, fma(vec2(1.0, -1.0), _49.texelSize, _261));
-    float _393 = _392.x;
-    vec4 _403 = texture(clampSampler0, fma(vec2(-1.0, 0.0), _49.texelSize, _261));
-    vec4 _414 = texture(clampSampler0, fma(vec2(1.0, 0.0), _49.texelSize, _261));
-    vec4 _425 = texture(clampSampler0, fma(vec2(-1.0, 1.0), _49.texelSize, _261));
-    float _426 = _425.x;
-    vec4 _436 = texture(clampSampler0, fma(vec2(0.0, 1.0), _49.texelSize, _261));
-    vec4 _447 = texture(clampSampler0, _261 + _49.texelSize);
-    float _448 = _447.x;
-    float _334 = (((_393 + _414.x) + _448) - ((_371 + _403.x) + _426)) * 0.16666667163372039794921875;
-    float _347 = (((_426 + _436.x) + _448) - ((_371 + _381.x) + _393)) * 0.16666667163372039794921875;
-    int _460 = int(_49.fx9_AlphaTest.x);
-    if (!((_460 == 0) || (((_460 - 1) & ((1.0 < _49.fx9_AlphaTest.y) ? 1 : ((1.0 == _49.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _259 = dFdy(v_TEXCOORD0);
+    vec2 _262 = (v_TEXCOORD0 - (_259 * 0.0078125)).xy;
+    vec4 _371 = texture(clampSampler0, fma(vec2(-1.0), _48.texelSize, _262));
+    float _372 = _371.x;
+    vec4 _382 = texture(clampSampler0, fma(vec2(0.0, -1.0), _48.texelSize, _262));
+    vec4 _393 = texture(clampSampler0, fma(vec2(1.0, -1.0), _48.texelSize, _262));
+    float _394 = _393.x;
+    vec4 _404 = texture(clampSampler0, fma(vec2(-1.0, 0.0), _48.texelSize, _262));
+    vec4 _415 = texture(clampSampler0, fma(vec2(1.0, 0.0), _48.texelSize, _262));
+    vec4 _426 = texture(clampSampler0, fma(vec2(-1.0, 1.0), _48.texelSize, _262));
+    float _427 = _426.x;
+    vec4 _437 = texture(clampSampler0, fma(vec2(0.0, 1.0), _48.texelSize, _262));
+    vec4 _448 = texture(clampSampler0, _262 + _48.texelSize);
+    float _449 = _448.x;
+    float _335 = (((_394 + _415.x) + _449) - ((_372 + _404.x) + _427)) * 0.16666667163372039794921875;
+    float _348 = (((_427 + _437.x) + _449) - ((_372 + _382.x) + _394)) * 0.16666667163372039794921875;
+    if (!((_48.fx9_AlphaTest.x == 0.0) || (mod(floor((_48.fx9_AlphaTest.x - 1.0) / ((1.0 < _48.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _48.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_334 * _334, _347 * _347, _334 * _347, 1.0);
+    fx9_Color0 = vec4(_335 * _335, _348 * _348, _335 * _348, 1.0);
 }
 
 // ==== technique aLive_HorizontalConvolution, pass P0: vertex (vs_3_0 vs_horConvolution)
@@ -215,7 +213,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _54;
+} _53;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -226,24 +224,23 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _256 = dFdy(v_TEXCOORD0);
-    vec4 _263 = dFdy(v_TEXCOORD1);
-    vec4 _265 = v_TEXCOORD1 - (_263 * 0.0078125);
-    vec4 _269 = dFdy(v_TEXCOORD2);
-    vec4 _271 = v_TEXCOORD2 - (_269 * 0.0078125);
-    vec4 _319 = texture(clampSampler0, _265.zw);
-    vec4 _327 = texture(clampSampler0, _265.xy);
-    vec4 _335 = texture(clampSampler0, (v_TEXCOORD0 - (_256 * 0.0078125)).xy);
-    vec4 _344 = texture(clampSampler0, _271.xy);
-    vec4 _353 = texture(clampSampler0, _271.zw);
-    vec4 _358 = (((((_319 * _54.horConv_weightDistribution[0]) + (_327 * _54.horConv_weightDistribution[1])) + (_335 * _54.horConv_weightDistribution[2])) + (_344 * _54.horConv_weightDistribution[3])) + (_353 * _54.horConv_weightDistribution[4])) * _54.horConv_normalisationFactor;
-    float _294 = _358.w;
-    int _370 = int(_54.fx9_AlphaTest.x);
-    if (!((_370 == 0) || (((_370 - 1) & ((_294 < _54.fx9_AlphaTest.y) ? 1 : ((_294 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _260 = dFdy(v_TEXCOORD0);
+    vec4 _267 = dFdy(v_TEXCOORD1);
+    vec4 _269 = v_TEXCOORD1 - (_267 * 0.0078125);
+    vec4 _273 = dFdy(v_TEXCOORD2);
+    vec4 _275 = v_TEXCOORD2 - (_273 * 0.0078125);
+    vec4 _323 = texture(clampSampler0, _269.zw);
+    vec4 _331 = texture(clampSampler0, _269.xy);
+    vec4 _339 = texture(clampSampler0, (v_TEXCOORD0 - (_260 * 0.0078125)).xy);
+    vec4 _348 = texture(clampSampler0, _275.xy);
+    vec4 _357 = texture(clampSampler0, _275.zw);
+    vec4 _362 = (((((_323 * _53.horConv_weightDistribution[0]) + (_331 * _53.horConv_weightDistribution[1])) + (_339 * _53.horConv_weightDistribution[2])) + (_348 * _53.horConv_weightDistribution[3])) + (_357 * _53.horConv_weightDistribution[4])) * _53.horConv_normalisationFactor;
+    float _298 = _362.w;
+    if (!((_53.fx9_AlphaTest.x == 0.0) || (mod(floor((_53.fx9_AlphaTest.x - 1.0) / ((_298 < _53.fx9_AlphaTest.y) ? 1.0 : ((_298 == _53.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _358;
+    fx9_Color0 = _362;
 }
 
 // ==== technique aLive_VerticalConvolution, pass P0: vertex (vs_3_0 vs_verConvolution)
@@ -304,7 +301,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _54;
+} _53;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -315,24 +312,23 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _256 = dFdy(v_TEXCOORD0);
-    vec4 _263 = dFdy(v_TEXCOORD1);
-    vec4 _265 = v_TEXCOORD1 - (_263 * 0.0078125);
-    vec4 _269 = dFdy(v_TEXCOORD2);
-    vec4 _271 = v_TEXCOORD2 - (_269 * 0.0078125);
-    vec4 _319 = texture(clampSampler0, _265.zw);
-    vec4 _327 = texture(clampSampler0, _265.xy);
-    vec4 _335 = texture(clampSampler0, (v_TEXCOORD0 - (_256 * 0.0078125)).xy);
-    vec4 _344 = texture(clampSampler0, _271.xy);
-    vec4 _353 = texture(clampSampler0, _271.zw);
-    vec4 _358 = (((((_319 * _54.verConv_weightDistribution[0]) + (_327 * _54.verConv_weightDistribution[1])) + (_335 * _54.verConv_weightDistribution[2])) + (_344 * _54.verConv_weightDistribution[3])) + (_353 * _54.verConv_weightDistribution[4])) * _54.verConv_normalisationFactor;
-    float _294 = _358.w;
-    int _370 = int(_54.fx9_AlphaTest.x);
-    if (!((_370 == 0) || (((_370 - 1) & ((_294 < _54.fx9_AlphaTest.y) ? 1 : ((_294 == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _260 = dFdy(v_TEXCOORD0);
+    vec4 _267 = dFdy(v_TEXCOORD1);
+    vec4 _269 = v_TEXCOORD1 - (_267 * 0.0078125);
+    vec4 _273 = dFdy(v_TEXCOORD2);
+    vec4 _275 = v_TEXCOORD2 - (_273 * 0.0078125);
+    vec4 _323 = texture(clampSampler0, _269.zw);
+    vec4 _331 = texture(clampSampler0, _269.xy);
+    vec4 _339 = texture(clampSampler0, (v_TEXCOORD0 - (_260 * 0.0078125)).xy);
+    vec4 _348 = texture(clampSampler0, _275.xy);
+    vec4 _357 = texture(clampSampler0, _275.zw);
+    vec4 _362 = (((((_323 * _53.verConv_weightDistribution[0]) + (_331 * _53.verConv_weightDistribution[1])) + (_339 * _53.verConv_weightDistribution[2])) + (_348 * _53.verConv_weightDistribution[3])) + (_357 * _53.verConv_weightDistribution[4])) * _53.verConv_normalisationFactor;
+    float _298 = _362.w;
+    if (!((_53.fx9_AlphaTest.x == 0.0) || (mod(floor((_53.fx9_AlphaTest.x - 1.0) / ((_298 < _53.fx9_AlphaTest.y) ? 1.0 : ((_298 == _53.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _358;
+    fx9_Color0 = _362;
 }
 
 // ==== technique aLive_HorizontalConvolutionBilinear, pass P0: vertex (vs_3_0 vs_horPairs)
@@ -393,7 +389,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _47;
+} _46;
 
 layout(binding = 2) uniform sampler2D linearClampSampler0;
 
@@ -404,20 +400,19 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _225 = dFdy(v_TEXCOORD0);
-    vec4 _232 = dFdy(v_TEXCOORD1);
-    vec4 _239 = dFdy(v_TEXCOORD2);
-    vec4 _281 = texture(linearClampSampler0, (v_TEXCOORD1 - (_232 * 0.0078125)).xy);
-    vec4 _287 = texture(linearClampSampler0, (v_TEXCOORD0 - (_225 * 0.0078125)).xy);
-    vec4 _296 = texture(linearClampSampler0, (v_TEXCOORD2 - (_239 * 0.0078125)).xy);
-    vec4 _300 = (((_281 * (_47.horConv_weightDistribution[0] + _47.horConv_weightDistribution[1])) + (_287 * _47.horConv_weightDistribution[2])) + (_296 * (_47.horConv_weightDistribution[3] + _47.horConv_weightDistribution[4]))) * _47.horConv_normalisationFactor;
-    float _265 = _300.w;
-    int _314 = int(_47.fx9_AlphaTest.x);
-    if (!((_314 == 0) || (((_314 - 1) & ((_265 < _47.fx9_AlphaTest.y) ? 1 : ((_265 == _47.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _229 = dFdy(v_TEXCOORD0);
+    vec4 _236 = dFdy(v_TEXCOORD1);
+    vec4 _243 = dFdy(v_TEXCOORD2);
+    vec4 _285 = texture(linearClampSampler0, (v_TEXCOORD1 - (_236 * 0.0078125)).xy);
+    vec4 _291 = texture(linearClampSampler0, (v_TEXCOORD0 - (_229 * 0.0078125)).xy);
+    vec4 _300 = texture(linearClampSampler0, (v_TEXCOORD2 - (_243 * 0.0078125)).xy);
+    vec4 _304 = (((_285 * (_46.horConv_weightDistribution[0] + _46.horConv_weightDistribution[1])) + (_291 * _46.horConv_weightDistribution[2])) + (_300 * (_46.horConv_weightDistribution[3] + _46.horConv_weightDistribution[4]))) * _46.horConv_normalisationFactor;
+    float _269 = _304.w;
+    if (!((_46.fx9_AlphaTest.x == 0.0) || (mod(floor((_46.fx9_AlphaTest.x - 1.0) / ((_269 < _46.fx9_AlphaTest.y) ? 1.0 : ((_269 == _46.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _300;
+    fx9_Color0 = _304;
 }
 
 // ==== technique aLive_VerticalConvolutionBilinear, pass P0: vertex (vs_3_0 vs_verPairs)
@@ -478,7 +473,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _47;
+} _46;
 
 layout(binding = 2) uniform sampler2D linearClampSampler0;
 
@@ -489,20 +484,19 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _225 = dFdy(v_TEXCOORD0);
-    vec4 _232 = dFdy(v_TEXCOORD1);
-    vec4 _239 = dFdy(v_TEXCOORD2);
-    vec4 _281 = texture(linearClampSampler0, (v_TEXCOORD1 - (_232 * 0.0078125)).xy);
-    vec4 _287 = texture(linearClampSampler0, (v_TEXCOORD0 - (_225 * 0.0078125)).xy);
-    vec4 _296 = texture(linearClampSampler0, (v_TEXCOORD2 - (_239 * 0.0078125)).xy);
-    vec4 _300 = (((_281 * (_47.verConv_weightDistribution[0] + _47.verConv_weightDistribution[1])) + (_287 * _47.verConv_weightDistribution[2])) + (_296 * (_47.verConv_weightDistribution[3] + _47.verConv_weightDistribution[4]))) * _47.verConv_normalisationFactor;
-    float _265 = _300.w;
-    int _314 = int(_47.fx9_AlphaTest.x);
-    if (!((_314 == 0) || (((_314 - 1) & ((_265 < _47.fx9_AlphaTest.y) ? 1 : ((_265 == _47.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _229 = dFdy(v_TEXCOORD0);
+    vec4 _236 = dFdy(v_TEXCOORD1);
+    vec4 _243 = dFdy(v_TEXCOORD2);
+    vec4 _285 = texture(linearClampSampler0, (v_TEXCOORD1 - (_236 * 0.0078125)).xy);
+    vec4 _291 = texture(linearClampSampler0, (v_TEXCOORD0 - (_229 * 0.0078125)).xy);
+    vec4 _300 = texture(linearClampSampler0, (v_TEXCOORD2 - (_243 * 0.0078125)).xy);
+    vec4 _304 = (((_285 * (_46.verConv_weightDistribution[0] + _46.verConv_weightDistribution[1])) + (_291 * _46.verConv_weightDistribution[2])) + (_300 * (_46.verConv_weightDistribution[3] + _46.verConv_weightDistribution[4]))) * _46.verConv_normalisationFactor;
+    float _269 = _304.w;
+    if (!((_46.fx9_AlphaTest.x == 0.0) || (mod(floor((_46.fx9_AlphaTest.x - 1.0) / ((_269 < _46.fx9_AlphaTest.y) ? 1.0 : ((_269 == _46.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _300;
+    fx9_Color0 = _304;
 }
 
 // ==== technique aLive_Cornerness, pass P0: vertex (vs_3_0 vs_std)
@@ -558,7 +552,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _43;
+} _42;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -567,16 +561,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _191 = dFdy(v_TEXCOORD0);
-    vec4 _220 = texture(clampSampler0, (v_TEXCOORD0 - (_191 * 0.0078125)).xy);
-    float _237 = _220.x + _220.y;
-    float _243 = fma(-(_43.harrisK * _237), _237, fma(_220.x, _220.y, -(_220.z * _220.z)));
-    int _261 = int(_43.fx9_AlphaTest.x);
-    if (!((_261 == 0) || (((_261 - 1) & ((1.0 < _43.fx9_AlphaTest.y) ? 1 : ((1.0 == _43.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _192 = dFdy(v_TEXCOORD0);
+    vec4 _221 = texture(clampSampler0, (v_TEXCOORD0 - (_192 * 0.0078125)).xy);
+    float _238 = _221.x + _221.y;
+    float _244 = fma(-(_42.harrisK * _238), _238, fma(_221.x, _221.y, -(_221.z * _221.z)));
+    if (!((_42.fx9_AlphaTest.x == 0.0) || (mod(floor((_42.fx9_AlphaTest.x - 1.0) / ((1.0 < _42.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _42.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_243, _243, _243, 1.0);
+    fx9_Color0 = vec4(_244, _244, _244, 1.0);
 }
 
 // ==== technique aLive_CornerSelection, pass P0: vertex (vs_3_0 vs_std)
@@ -632,7 +625,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     float cornerThreshold;
     int nmsRadius;
     uint nmsCircle;
-} _45;
+} _44;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -641,38 +634,37 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _256 = dFdy(v_TEXCOORD0);
-    vec2 _259 = (v_TEXCOORD0 - (_256 * 0.0078125)).xy;
-    vec4 _289 = texture(clampSampler0, _259);
-    float _290 = _289.x;
-    bool _426;
-    _426 = _290 > _45.cornerThreshold;
-    bool _429;
-    for (int _425 = -2; _425 <= 2; _426 = _429, _425++)
+    vec4 _258 = dFdy(v_TEXCOORD0);
+    vec2 _261 = (v_TEXCOORD0 - (_258 * 0.0078125)).xy;
+    vec4 _291 = texture(clampSampler0, _261);
+    float _292 = _291.x;
+    bool _428;
+    _428 = _292 > _44.cornerThreshold;
+    bool _431;
+    for (int _427 = -2; _427 <= 2; _428 = _431, _427++)
     {
-        _429 = _426;
-        bool _432;
-        for (int _427 = -2; _427 <= 2; _429 = _432, _427++)
+        _431 = _428;
+        bool _434;
+        for (int _429 = -2; _429 <= 2; _431 = _434, _429++)
         {
-            if (((_427 != 0) || (_425 != 0)) && (false || (float((_427 * _427) + (_425 * _425)) <= 5.0)))
+            if (((_429 != 0) || (_427 != 0)) && (false || (float((_429 * _429) + (_427 * _427)) <= 5.0)))
             {
-                vec4 _338 = texture(clampSampler0, fma(vec2(float(_427), float(_425)), _45.texelSize, _259));
-                float _339 = _338.x;
-                _432 = _429 && (!(((_425 < 0) || ((_425 == 0) && (_427 < 0))) ? (_339 >= _290) : (_339 > _290)));
+                vec4 _340 = texture(clampSampler0, fma(vec2(float(_429), float(_427)), _44.texelSize, _261));
+                float _341 = _340.x;
+                _434 = _431 && (!(((_427 < 0) || ((_427 == 0) && (_429 < 0))) ? (_341 >= _292) : (_341 > _292)));
             }
             else
             {
-                _432 = _429;
+                _434 = _431;
             }
         }
     }
-    vec4 _370 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_426));
-    float _269 = _370.w;
-    int _383 = int(_45.fx9_AlphaTest.x);
-    if (!((_383 == 0) || (((_383 - 1) & ((_269 < _45.fx9_AlphaTest.y) ? 1 : ((_269 == _45.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _372 = mix(vec4(0.0, 0.0, 0.0, 1.0), vec4(1.0), bvec4(_428));
+    float _271 = _372.w;
+    if (!((_44.fx9_AlphaTest.x == 0.0) || (mod(floor((_44.fx9_AlphaTest.x - 1.0) / ((_271 < _44.fx9_AlphaTest.y) ? 1.0 : ((_271 == _44.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _370;
+    fx9_Color0 = _372;
 }
 

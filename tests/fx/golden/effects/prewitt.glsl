@@ -31,7 +31,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 fx9_AlphaTest;
     vec2 _imageSize;
     vec2 texelSize;
-} _45;
+} _43;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -40,27 +40,26 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _254 = dFdy(v_TEXCOORD0);
-    vec2 _257 = (v_TEXCOORD0 - (_254 * 0.0078125)).xy;
-    vec4 _366 = texture(clampSampler0, fma(vec2(-1.0), _45.texelSize, _257));
-    float _367 = _366.x;
-    vec4 _377 = texture(clampSampler0, fma(vec2(0.0, -1.0), _45.texelSize, _257));
-    vec4 _388 = texture(clampSampler0, fma(vec2(1.0, -1.0), _45.texelSize, _257));
-    float _389 = _388.x;
-    vec4 _399 = texture(clampSampler0, fma(vec2(-1.0, 0.0), _45.texelSize, _257));
-    vec4 _410 = texture(clampSampler0, fma(vec2(1.0, 0.0), _45.texelSize, _257));
-    vec4 _421 = texture(clampSampler0, fma(vec2(-1.0, 1.0), _45.texelSize, _257));
-    float _422 = _421.x;
-    vec4 _432 = texture(clampSampler0, fma(vec2(0.0, 1.0), _45.texelSize, _257));
-    vec4 _443 = texture(clampSampler0, _257 + _45.texelSize);
-    float _444 = _443.x;
-    float _330 = (((_389 + _410.x) + _444) - ((_367 + _399.x) + _422)) * 0.16666667163372039794921875;
-    float _343 = (((_422 + _432.x) + _444) - ((_367 + _377.x) + _389)) * 0.16666667163372039794921875;
-    int _456 = int(_45.fx9_AlphaTest.x);
-    if (!((_456 == 0) || (((_456 - 1) & ((1.0 < _45.fx9_AlphaTest.y) ? 1 : ((1.0 == _45.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _255 = dFdy(v_TEXCOORD0);
+    vec2 _258 = (v_TEXCOORD0 - (_255 * 0.0078125)).xy;
+    vec4 _367 = texture(clampSampler0, fma(vec2(-1.0), _43.texelSize, _258));
+    float _368 = _367.x;
+    vec4 _378 = texture(clampSampler0, fma(vec2(0.0, -1.0), _43.texelSize, _258));
+    vec4 _389 = texture(clampSampler0, fma(vec2(1.0, -1.0), _43.texelSize, _258));
+    float _390 = _389.x;
+    vec4 _400 = texture(clampSampler0, fma(vec2(-1.0, 0.0), _43.texelSize, _258));
+    vec4 _411 = texture(clampSampler0, fma(vec2(1.0, 0.0), _43.texelSize, _258));
+    vec4 _422 = texture(clampSampler0, fma(vec2(-1.0, 1.0), _43.texelSize, _258));
+    float _423 = _422.x;
+    vec4 _433 = texture(clampSampler0, fma(vec2(0.0, 1.0), _43.texelSize, _258));
+    vec4 _444 = texture(clampSampler0, _258 + _43.texelSize);
+    float _445 = _444.x;
+    float _331 = (((_390 + _411.x) + _445) - ((_368 + _400.x) + _423)) * 0.16666667163372039794921875;
+    float _344 = (((_423 + _433.x) + _445) - ((_368 + _378.x) + _390)) * 0.16666667163372039794921875;
+    if (!((_43.fx9_AlphaTest.x == 0.0) || (mod(floor((_43.fx9_AlphaTest.x - 1.0) / ((1.0 < _43.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _43.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_330 * _330, _343 * _343, _330 * _343, 1.0);
+    fx9_Color0 = vec4(_331 * _331, _344 * _344, _331 * _344, 1.0);
 }
 

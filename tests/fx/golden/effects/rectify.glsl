@@ -39,7 +39,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec3 radialDistortion;
     vec2 tangentialDistortion;
     layout(row_major) mat3 rectifiedToOriginal;
-} _52;
+} _50;
 
 layout(binding = 1) uniform sampler2D linearBorderSampler;
 
@@ -48,16 +48,15 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _289 = dFdy(v_TEXCOORD0);
-    vec2 _360 = (fma((v_TEXCOORD0 - (_289 * 0.0078125)).xy, _52._imageSize, vec2(-0.5)) - _52.cameraIntrinsics.zw) / _52.cameraIntrinsics.xy;
-    float _363 = dot(_360, _360);
-    vec4 _338 = texture(linearBorderSampler, (fma((_360 * fma(_363, fma(_363, fma(_363, _52.radialDistortion.z, _52.radialDistortion.y), _52.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _52.tangentialDistortion.x) * _360.x, _360.y, _52.tangentialDistortion.y * fma(2.0 * _360.x, _360.x, _363)), fma(_52.tangentialDistortion.x, fma(2.0 * _360.y, _360.y, _363), ((2.0 * _52.tangentialDistortion.y) * _360.x) * _360.y)), _52.cameraIntrinsics.xy, _52.cameraIntrinsics.zw) + vec2(0.5)) / _52._imageSize);
-    int _445 = int(_52.fx9_AlphaTest.x);
-    if (!((_445 == 0) || (((_445 - 1) & ((1.0 < _52.fx9_AlphaTest.y) ? 1 : ((1.0 == _52.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _290 = dFdy(v_TEXCOORD0);
+    vec2 _361 = (fma((v_TEXCOORD0 - (_290 * 0.0078125)).xy, _50._imageSize, vec2(-0.5)) - _50.cameraIntrinsics.zw) / _50.cameraIntrinsics.xy;
+    float _364 = dot(_361, _361);
+    vec4 _339 = texture(linearBorderSampler, (fma((_361 * fma(_364, fma(_364, fma(_364, _50.radialDistortion.z, _50.radialDistortion.y), _50.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _50.tangentialDistortion.x) * _361.x, _361.y, _50.tangentialDistortion.y * fma(2.0 * _361.x, _361.x, _364)), fma(_50.tangentialDistortion.x, fma(2.0 * _361.y, _361.y, _364), ((2.0 * _50.tangentialDistortion.y) * _361.x) * _361.y)), _50.cameraIntrinsics.xy, _50.cameraIntrinsics.zw) + vec2(0.5)) / _50._imageSize);
+    if (!((_50.fx9_AlphaTest.x == 0.0) || (mod(floor((_50.fx9_AlphaTest.x - 1.0) / ((1.0 < _50.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _50.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_338.xyz, 1.0);
+    fx9_Color0 = vec4(_339.xyz, 1.0);
 }
 
 // ==== technique aLive_Rectification, pass P0: vertex (vs_3_0 vs_std)
@@ -101,7 +100,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec3 radialDistortion;
     vec2 tangentialDistortion;
     layout(row_major) mat3 rectifiedToOriginal;
-} _45;
+} _43;
 
 layout(binding = 1) uniform sampler2D linearBorderSampler;
 
@@ -112,15 +111,14 @@ mat3 spvWorkaroundRowMajor(mat3 wrap) { return wrap; }
 
 void main()
 {
-    vec4 _198 = dFdy(v_TEXCOORD0);
-    vec3 _254 = spvWorkaroundRowMajor(_45.rectifiedToOriginal) * vec3(fma((v_TEXCOORD0 - (_198 * 0.0078125)).xy, _45._imageSize, vec2(-0.5)), 1.0);
-    vec4 _237 = texture(linearBorderSampler, ((_254.xy / vec2(_254.z)) + vec2(0.5)) / _45._imageSize);
-    int _272 = int(_45.fx9_AlphaTest.x);
-    if (!((_272 == 0) || (((_272 - 1) & ((1.0 < _45.fx9_AlphaTest.y) ? 1 : ((1.0 == _45.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _199 = dFdy(v_TEXCOORD0);
+    vec3 _255 = spvWorkaroundRowMajor(_43.rectifiedToOriginal) * vec3(fma((v_TEXCOORD0 - (_199 * 0.0078125)).xy, _43._imageSize, vec2(-0.5)), 1.0);
+    vec4 _238 = texture(linearBorderSampler, ((_255.xy / vec2(_255.z)) + vec2(0.5)) / _43._imageSize);
+    if (!((_43.fx9_AlphaTest.x == 0.0) || (mod(floor((_43.fx9_AlphaTest.x - 1.0) / ((1.0 < _43.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _43.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_237.xyz, 1.0);
+    fx9_Color0 = vec4(_238.xyz, 1.0);
 }
 
 // ==== technique aLive_UndistortRectify, pass P0: vertex (vs_3_0 vs_std)
@@ -164,7 +162,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec3 radialDistortion;
     vec2 tangentialDistortion;
     layout(row_major) mat3 rectifiedToOriginal;
-} _56;
+} _54;
 
 layout(binding = 1) uniform sampler2D linearBorderSampler;
 
@@ -175,16 +173,15 @@ mat3 spvWorkaroundRowMajor(mat3 wrap) { return wrap; }
 
 void main()
 {
-    vec3 _378 = spvWorkaroundRowMajor(_56.rectifiedToOriginal) * vec3(fma((v_TEXCOORD0 - (dFdy(v_TEXCOORD0) * 0.0078125)).xy, _56._imageSize, vec2(-0.5)), 1.0);
-    vec2 _398 = ((_378.xy / vec2(_378.z)) - _56.cameraIntrinsics.zw) / _56.cameraIntrinsics.xy;
-    float _401 = dot(_398, _398);
-    vec4 _361 = texture(linearBorderSampler, (fma((_398 * fma(_401, fma(_401, fma(_401, _56.radialDistortion.z, _56.radialDistortion.y), _56.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _56.tangentialDistortion.x) * _398.x, _398.y, _56.tangentialDistortion.y * fma(2.0 * _398.x, _398.x, _401)), fma(_56.tangentialDistortion.x, fma(2.0 * _398.y, _398.y, _401), ((2.0 * _56.tangentialDistortion.y) * _398.x) * _398.y)), _56.cameraIntrinsics.xy, _56.cameraIntrinsics.zw) + vec2(0.5)) / _56._imageSize);
-    int _483 = int(_56.fx9_AlphaTest.x);
-    if (!((_483 == 0) || (((_483 - 1) & ((1.0 < _56.fx9_AlphaTest.y) ? 1 : ((1.0 == _56.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec3 _379 = spvWorkaroundRowMajor(_54.rectifiedToOriginal) * vec3(fma((v_TEXCOORD0 - (dFdy(v_TEXCOORD0) * 0.0078125)).xy, _54._imageSize, vec2(-0.5)), 1.0);
+    vec2 _399 = ((_379.xy / vec2(_379.z)) - _54.cameraIntrinsics.zw) / _54.cameraIntrinsics.xy;
+    float _402 = dot(_399, _399);
+    vec4 _362 = texture(linearBorderSampler, (fma((_399 * fma(_402, fma(_402, fma(_402, _54.radialDistortion.z, _54.radialDistortion.y), _54.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _54.tangentialDistortion.x) * _399.x, _399.y, _54.tangentialDistortion.y * fma(2.0 * _399.x, _399.x, _402)), fma(_54.tangentialDistortion.x, fma(2.0 * _399.y, _399.y, _402), ((2.0 * _54.tangentialDistortion.y) * _399.x) * _399.y)), _54.cameraIntrinsics.xy, _54.cameraIntrinsics.zw) + vec2(0.5)) / _54._imageSize);
+    if (!((_54.fx9_AlphaTest.x == 0.0) || (mod(floor((_54.fx9_AlphaTest.x - 1.0) / ((1.0 < _54.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _54.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_361.xyz, 1.0);
+    fx9_Color0 = vec4(_362.xyz, 1.0);
 }
 
 // ==== technique aLive_MapRectify, pass P0: vertex (vs_3_0 vs_std)
@@ -228,7 +225,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec3 radialDistortion;
     vec2 tangentialDistortion;
     layout(row_major) mat3 rectifiedToOriginal;
-} _40;
+} _38;
 
 layout(binding = 2) uniform sampler2D backwardMapSampler;
 layout(binding = 1) uniform sampler2D linearBorderSampler;
@@ -238,14 +235,13 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _168 = dFdy(v_TEXCOORD0);
-    vec4 _192 = texture(backwardMapSampler, (v_TEXCOORD0 - (_168 * 0.0078125)).xy);
-    vec4 _201 = texture(linearBorderSampler, (_192.xy + vec2(0.5)) / _40._imageSize);
-    int _220 = int(_40.fx9_AlphaTest.x);
-    if (!((_220 == 0) || (((_220 - 1) & ((1.0 < _40.fx9_AlphaTest.y) ? 1 : ((1.0 == _40.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _169 = dFdy(v_TEXCOORD0);
+    vec4 _193 = texture(backwardMapSampler, (v_TEXCOORD0 - (_169 * 0.0078125)).xy);
+    vec4 _202 = texture(linearBorderSampler, (_193.xy + vec2(0.5)) / _38._imageSize);
+    if (!((_38.fx9_AlphaTest.x == 0.0) || (mod(floor((_38.fx9_AlphaTest.x - 1.0) / ((1.0 < _38.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _38.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_201.xyz, 1.0);
+    fx9_Color0 = vec4(_202.xyz, 1.0);
 }
 

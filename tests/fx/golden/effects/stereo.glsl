@@ -47,7 +47,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _55;
+} _54;
 
 layout(binding = 0) uniform sampler2D clampSampler0;
 
@@ -56,17 +56,16 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _243 = dFdy(v_TEXCOORD0);
-    vec2 _246 = (v_TEXCOORD0 - (_243 * 0.0078125)).xy;
-    vec2 _302 = fma(_246, _55._imageSize, vec2(-0.5));
-    float _281 = 0.5 * (dot(textureLod(clampSampler0, (_302 + vec2(1.5, 0.5)) * _55.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(clampSampler0, (_302 + vec2(-0.5, 0.5)) * _55.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)));
-    vec4 _285 = texture(clampSampler0, _246);
-    int _390 = int(_55.fx9_AlphaTest.x);
-    if (!((_390 == 0) || (((_390 - 1) & ((_281 < _55.fx9_AlphaTest.y) ? 1 : ((_281 == _55.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _244 = dFdy(v_TEXCOORD0);
+    vec2 _247 = (v_TEXCOORD0 - (_244 * 0.0078125)).xy;
+    vec2 _303 = fma(_247, _54._imageSize, vec2(-0.5));
+    float _282 = 0.5 * (dot(textureLod(clampSampler0, (_303 + vec2(1.5, 0.5)) * _54.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)) - dot(textureLod(clampSampler0, (_303 + vec2(-0.5, 0.5)) * _54.texelSize, 0.0).xyz, vec3(0.2989999949932098388671875, 0.58700001239776611328125, 0.114000000059604644775390625)));
+    vec4 _286 = texture(clampSampler0, _247);
+    if (!((_54.fx9_AlphaTest.x == 0.0) || (mod(floor((_54.fx9_AlphaTest.x - 1.0) / ((_282 < _54.fx9_AlphaTest.y) ? 1.0 : ((_282 == _54.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_285.xyz, _281);
+    fx9_Color0 = vec4(_286.xyz, _282);
 }
 
 // ==== technique aLive_MatchingCost, pass P0: vertex (vs_3_0 vs_std)
@@ -118,7 +117,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _52;
+} _51;
 
 layout(binding = 2) uniform sampler2D leftSampler;
 layout(binding = 3) uniform sampler2D rightSampler;
@@ -128,89 +127,88 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _328 = dFdy(v_TEXCOORD0);
-    vec2 _390 = fma((v_TEXCOORD0 - (_328 * 0.0078125)).xy, _52._imageSize, vec2(-0.5));
-    float _975;
-    do
-    {
-        vec2 _407 = _390 - vec2(_52.disparityBase, 0.0);
-        if (_52.disparityBase >= _52.disparityCount)
-        {
-            _975 = 1000000.0;
-            break;
-        }
-        if (_407.x < 0.0)
-        {
-            _975 = fma(_52.colourTruncation, 1.0 - _52.gradientWeight, _52.gradientTruncation * _52.gradientWeight);
-            break;
-        }
-        vec4 _464 = abs(textureLod(leftSampler, (_390 + vec2(0.5)) * _52.texelSize, 0.0) - textureLod(rightSampler, (_407 + vec2(0.5)) * _52.texelSize, 0.0));
-        _975 = fma(1.0 - _52.gradientWeight, min(dot(_464.xyz, vec3(1.0)) * 0.3333333432674407958984375, _52.colourTruncation), _52.gradientWeight * min(_464.w, _52.gradientTruncation));
-        break;
-    } while(false);
-    float _366 = _52.disparityBase + 1.0;
-    float _976;
-    do
-    {
-        vec2 _537 = _390 - vec2(_366, 0.0);
-        if (_366 >= _52.disparityCount)
-        {
-            _976 = 1000000.0;
-            break;
-        }
-        if (_537.x < 0.0)
-        {
-            _976 = fma(_52.colourTruncation, 1.0 - _52.gradientWeight, _52.gradientTruncation * _52.gradientWeight);
-            break;
-        }
-        vec4 _594 = abs(textureLod(leftSampler, (_390 + vec2(0.5)) * _52.texelSize, 0.0) - textureLod(rightSampler, (_537 + vec2(0.5)) * _52.texelSize, 0.0));
-        _976 = fma(1.0 - _52.gradientWeight, min(dot(_594.xyz, vec3(1.0)) * 0.3333333432674407958984375, _52.colourTruncation), _52.gradientWeight * min(_594.w, _52.gradientTruncation));
-        break;
-    } while(false);
-    float _371 = _52.disparityBase + 2.0;
+    vec4 _329 = dFdy(v_TEXCOORD0);
+    vec2 _391 = fma((v_TEXCOORD0 - (_329 * 0.0078125)).xy, _51._imageSize, vec2(-0.5));
     float _977;
     do
     {
-        vec2 _667 = _390 - vec2(_371, 0.0);
-        if (_371 >= _52.disparityCount)
+        vec2 _408 = _391 - vec2(_51.disparityBase, 0.0);
+        if (_51.disparityBase >= _51.disparityCount)
         {
             _977 = 1000000.0;
             break;
         }
-        if (_667.x < 0.0)
+        if (_408.x < 0.0)
         {
-            _977 = fma(_52.colourTruncation, 1.0 - _52.gradientWeight, _52.gradientTruncation * _52.gradientWeight);
+            _977 = fma(_51.colourTruncation, 1.0 - _51.gradientWeight, _51.gradientTruncation * _51.gradientWeight);
             break;
         }
-        vec4 _724 = abs(textureLod(leftSampler, (_390 + vec2(0.5)) * _52.texelSize, 0.0) - textureLod(rightSampler, (_667 + vec2(0.5)) * _52.texelSize, 0.0));
-        _977 = fma(1.0 - _52.gradientWeight, min(dot(_724.xyz, vec3(1.0)) * 0.3333333432674407958984375, _52.colourTruncation), _52.gradientWeight * min(_724.w, _52.gradientTruncation));
+        vec4 _465 = abs(textureLod(leftSampler, (_391 + vec2(0.5)) * _51.texelSize, 0.0) - textureLod(rightSampler, (_408 + vec2(0.5)) * _51.texelSize, 0.0));
+        _977 = fma(1.0 - _51.gradientWeight, min(dot(_465.xyz, vec3(1.0)) * 0.3333333432674407958984375, _51.colourTruncation), _51.gradientWeight * min(_465.w, _51.gradientTruncation));
         break;
     } while(false);
-    float _376 = _52.disparityBase + 3.0;
+    float _367 = _51.disparityBase + 1.0;
     float _978;
     do
     {
-        vec2 _797 = _390 - vec2(_376, 0.0);
-        if (_376 >= _52.disparityCount)
+        vec2 _538 = _391 - vec2(_367, 0.0);
+        if (_367 >= _51.disparityCount)
         {
             _978 = 1000000.0;
             break;
         }
-        if (_797.x < 0.0)
+        if (_538.x < 0.0)
         {
-            _978 = fma(_52.colourTruncation, 1.0 - _52.gradientWeight, _52.gradientTruncation * _52.gradientWeight);
+            _978 = fma(_51.colourTruncation, 1.0 - _51.gradientWeight, _51.gradientTruncation * _51.gradientWeight);
             break;
         }
-        vec4 _854 = abs(textureLod(leftSampler, (_390 + vec2(0.5)) * _52.texelSize, 0.0) - textureLod(rightSampler, (_797 + vec2(0.5)) * _52.texelSize, 0.0));
-        _978 = fma(1.0 - _52.gradientWeight, min(dot(_854.xyz, vec3(1.0)) * 0.3333333432674407958984375, _52.colourTruncation), _52.gradientWeight * min(_854.w, _52.gradientTruncation));
+        vec4 _595 = abs(textureLod(leftSampler, (_391 + vec2(0.5)) * _51.texelSize, 0.0) - textureLod(rightSampler, (_538 + vec2(0.5)) * _51.texelSize, 0.0));
+        _978 = fma(1.0 - _51.gradientWeight, min(dot(_595.xyz, vec3(1.0)) * 0.3333333432674407958984375, _51.colourTruncation), _51.gradientWeight * min(_595.w, _51.gradientTruncation));
         break;
     } while(false);
-    int _921 = int(_52.fx9_AlphaTest.x);
-    if (!((_921 == 0) || (((_921 - 1) & ((_978 < _52.fx9_AlphaTest.y) ? 1 : ((_978 == _52.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    float _372 = _51.disparityBase + 2.0;
+    float _979;
+    do
+    {
+        vec2 _668 = _391 - vec2(_372, 0.0);
+        if (_372 >= _51.disparityCount)
+        {
+            _979 = 1000000.0;
+            break;
+        }
+        if (_668.x < 0.0)
+        {
+            _979 = fma(_51.colourTruncation, 1.0 - _51.gradientWeight, _51.gradientTruncation * _51.gradientWeight);
+            break;
+        }
+        vec4 _725 = abs(textureLod(leftSampler, (_391 + vec2(0.5)) * _51.texelSize, 0.0) - textureLod(rightSampler, (_668 + vec2(0.5)) * _51.texelSize, 0.0));
+        _979 = fma(1.0 - _51.gradientWeight, min(dot(_725.xyz, vec3(1.0)) * 0.3333333432674407958984375, _51.colourTruncation), _51.gradientWeight * min(_725.w, _51.gradientTruncation));
+        break;
+    } while(false);
+    float _377 = _51.disparityBase + 3.0;
+    float _980;
+    do
+    {
+        vec2 _798 = _391 - vec2(_377, 0.0);
+        if (_377 >= _51.disparityCount)
+        {
+            _980 = 1000000.0;
+            break;
+        }
+        if (_798.x < 0.0)
+        {
+            _980 = fma(_51.colourTruncation, 1.0 - _51.gradientWeight, _51.gradientTruncation * _51.gradientWeight);
+            break;
+        }
+        vec4 _855 = abs(textureLod(leftSampler, (_391 + vec2(0.5)) * _51.texelSize, 0.0) - textureLod(rightSampler, (_798 + vec2(0.5)) * _51.texelSize, 0.0));
+        _980 = fma(1.0 - _51.gradientWeight, min(dot(_855.xyz, vec3(1.0)) * 0.3333333432674407958984375, _51.colourTruncation), _51.gradientWeight * min(_855.w, _51.gradientTruncation));
+        break;
+    } while(false);
+    if (!((_51.fx9_AlphaTest.x == 0.0) || (mod(floor((_51.fx9_AlphaTest.x - 1.0) / ((_980 < _51.fx9_AlphaTest.y) ? 1.0 : ((_980 == _51.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_975, _976, _977, _978);
+    fx9_Color0 = vec4(_977, _978, _979, _980);
 }
 
 // ==== technique aLive_AggregateH, pass P0: vertex (vs_3_0 vs_std)
@@ -262,7 +260,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _52;
+} _51;
 
 layout(binding = 4) uniform sampler2D costSampler;
 
@@ -271,25 +269,24 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _253 = dFdy(v_TEXCOORD0);
-    vec2 _347 = fma((v_TEXCOORD0 - (_253 * 0.0078125)).xy, _52._imageSize, vec2(-0.5));
-    int _291 = -_52.aggregationRadius;
-    vec4 _425;
-    _425 = vec4(0.0);
-    for (int _424 = _291; _424 <= _52.aggregationRadius; )
+    vec4 _255 = dFdy(v_TEXCOORD0);
+    vec2 _349 = fma((v_TEXCOORD0 - (_255 * 0.0078125)).xy, _51._imageSize, vec2(-0.5));
+    int _293 = -_51.aggregationRadius;
+    vec4 _428;
+    _428 = vec4(0.0);
+    for (int _427 = _293; _427 <= _51.aggregationRadius; )
     {
-        _425 += textureLod(costSampler, ((_347 + (vec2(1.0, 0.0) * float(_424))) + vec2(0.5)) * _52.texelSize, 0.0);
-        _424++;
+        _428 += textureLod(costSampler, ((_349 + (vec2(1.0, 0.0) * float(_427))) + vec2(0.5)) * _51.texelSize, 0.0);
+        _427++;
         continue;
     }
-    vec4 _338 = _425 / vec4(float((2 * _52.aggregationRadius) + 1));
-    float _264 = _338.w;
-    int _375 = int(_52.fx9_AlphaTest.x);
-    if (!((_375 == 0) || (((_375 - 1) & ((_264 < _52.fx9_AlphaTest.y) ? 1 : ((_264 == _52.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _340 = _428 / vec4(float((2 * _51.aggregationRadius) + 1));
+    float _266 = _340.w;
+    if (!((_51.fx9_AlphaTest.x == 0.0) || (mod(floor((_51.fx9_AlphaTest.x - 1.0) / ((_266 < _51.fx9_AlphaTest.y) ? 1.0 : ((_266 == _51.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _338;
+    fx9_Color0 = _340;
 }
 
 // ==== technique aLive_AggregateV, pass P0: vertex (vs_3_0 vs_std)
@@ -341,7 +338,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _52;
+} _51;
 
 layout(binding = 4) uniform sampler2D costSampler;
 
@@ -350,25 +347,24 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _253 = dFdy(v_TEXCOORD0);
-    vec2 _347 = fma((v_TEXCOORD0 - (_253 * 0.0078125)).xy, _52._imageSize, vec2(-0.5));
-    int _291 = -_52.aggregationRadius;
-    vec4 _425;
-    _425 = vec4(0.0);
-    for (int _424 = _291; _424 <= _52.aggregationRadius; )
+    vec4 _255 = dFdy(v_TEXCOORD0);
+    vec2 _349 = fma((v_TEXCOORD0 - (_255 * 0.0078125)).xy, _51._imageSize, vec2(-0.5));
+    int _293 = -_51.aggregationRadius;
+    vec4 _428;
+    _428 = vec4(0.0);
+    for (int _427 = _293; _427 <= _51.aggregationRadius; )
     {
-        _425 += textureLod(costSampler, ((_347 + (vec2(0.0, 1.0) * float(_424))) + vec2(0.5)) * _52.texelSize, 0.0);
-        _424++;
+        _428 += textureLod(costSampler, ((_349 + (vec2(0.0, 1.0) * float(_427))) + vec2(0.5)) * _51.texelSize, 0.0);
+        _427++;
         continue;
     }
-    vec4 _338 = _425 / vec4(float((2 * _52.aggregationRadius) + 1));
-    float _264 = _338.w;
-    int _375 = int(_52.fx9_AlphaTest.x);
-    if (!((_375 == 0) || (((_375 - 1) & ((_264 < _52.fx9_AlphaTest.y) ? 1 : ((_264 == _52.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _340 = _428 / vec4(float((2 * _51.aggregationRadius) + 1));
+    float _266 = _340.w;
+    if (!((_51.fx9_AlphaTest.x == 0.0) || (mod(floor((_51.fx9_AlphaTest.x - 1.0) / ((_266 < _51.fx9_AlphaTest.y) ? 1.0 : ((_266 == _51.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _338;
+    fx9_Color0 = _340;
 }
 
 // ==== technique aLive_WinnerLeft, pass P0: vertex (vs_3_0 vs_std)
@@ -420,7 +416,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _44;
+} _43;
 
 layout(binding = 5) uniform sampler2D previousSampler;
 layout(binding = 6) uniform sampler2D winnerSampler;
@@ -431,48 +427,47 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _248 = dFdy(v_TEXCOORD0);
-    vec2 _251 = (v_TEXCOORD0 - (_248 * 0.0078125)).xy;
-    vec4 _280 = texture(previousSampler, _251);
-    float _282 = (_44.disparityBase < 0.5) ? (-1.0) : _280.w;
-    vec4 _285 = texture(winnerSampler, _251);
-    vec4 _269 = texture(costSampler, _251);
-    vec4 _417 = mix(_285, vec4(1000000.0, -1.0, -1.0, -1.0), bvec4(_44.disparityBase < 0.5));
-    vec4 _411;
-    if ((_417.y == (_44.disparityBase - 1.0)) && (_417.w < 0.0))
+    vec4 _250 = dFdy(v_TEXCOORD0);
+    vec2 _253 = (v_TEXCOORD0 - (_250 * 0.0078125)).xy;
+    vec4 _282 = texture(previousSampler, _253);
+    float _284 = (_43.disparityBase < 0.5) ? (-1.0) : _282.w;
+    vec4 _287 = texture(winnerSampler, _253);
+    vec4 _271 = texture(costSampler, _253);
+    vec4 _420 = mix(_287, vec4(1000000.0, -1.0, -1.0, -1.0), bvec4(_43.disparityBase < 0.5));
+    vec4 _414;
+    if ((_420.y == (_43.disparityBase - 1.0)) && (_420.w < 0.0))
     {
-        vec4 _405 = _417;
-        _405.w = _269.x;
-        _411 = _405;
+        vec4 _408 = _420;
+        _408.w = _271.x;
+        _414 = _408;
     }
     else
     {
-        _411 = _417;
+        _414 = _420;
     }
-    vec4 _410;
-    _410 = _411;
-    float _326;
-    vec4 _414;
-    int _409 = 0;
-    float _412 = _282;
-    for (; _409 < 4; _412 = _326, _410 = _414, _409++)
+    vec4 _413;
+    _413 = _414;
+    float _328;
+    vec4 _417;
+    int _412 = 0;
+    float _415 = _284;
+    for (; _412 < 4; _415 = _328, _413 = _417, _412++)
     {
-        _326 = _269[_409];
-        if (_326 < _410.x)
+        _328 = _271[_412];
+        if (_328 < _413.x)
         {
-            _414 = vec4(_326, _44.disparityBase + float(_409), _412, (_409 < 3) ? _269[min((_409 + 1), 3)] : (-1.0));
+            _417 = vec4(_328, _43.disparityBase + float(_412), _415, (_412 < 3) ? _271[min((_412 + 1), 3)] : (-1.0));
         }
         else
         {
-            _414 = _410;
+            _417 = _413;
         }
     }
-    int _366 = int(_44.fx9_AlphaTest.x);
-    if (!((_366 == 0) || (((_366 - 1) & ((_410.w < _44.fx9_AlphaTest.y) ? 1 : ((_410.w == _44.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    if (!((_43.fx9_AlphaTest.x == 0.0) || (mod(floor((_43.fx9_AlphaTest.x - 1.0) / ((_413.w < _43.fx9_AlphaTest.y) ? 1.0 : ((_413.w == _43.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _410;
+    fx9_Color0 = _413;
 }
 
 // ==== technique aLive_WinnerRight, pass P0: vertex (vs_3_0 vs_std)
@@ -535,108 +530,107 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _375 = dFdy(v_TEXCOORD0);
-    vec2 _378 = (v_TEXCOORD0 - (_375 * 0.0078125)).xy;
-    vec2 _475 = fma(_378, _63._imageSize, vec2(-0.5));
-    float _883;
-    do
-    {
-        vec2 _487 = _475 + vec2(_63.disparityBase, 0.0);
-        if (_487.x > (_63._imageSize.x - 1.0))
-        {
-            _883 = 1000000.0;
-            break;
-        }
-        _883 = textureLod(costSampler, (_487 + vec2(0.5)) * _63.texelSize, 0.0).x;
-        break;
-    } while(false);
-    float _884;
-    do
-    {
-        vec2 _543 = _475 + vec2(_63.disparityBase + 1.0, 0.0);
-        if (_543.x > (_63._imageSize.x - 1.0))
-        {
-            _884 = 1000000.0;
-            break;
-        }
-        _884 = textureLod(costSampler, (_543 + vec2(0.5)) * _63.texelSize, 0.0).y;
-        break;
-    } while(false);
-    float _885;
-    do
-    {
-        vec2 _599 = _475 + vec2(_63.disparityBase + 2.0, 0.0);
-        if (_599.x > (_63._imageSize.x - 1.0))
-        {
-            _885 = 1000000.0;
-            break;
-        }
-        _885 = textureLod(costSampler, (_599 + vec2(0.5)) * _63.texelSize, 0.0).z;
-        break;
-    } while(false);
+    vec4 _377 = dFdy(v_TEXCOORD0);
+    vec2 _380 = (v_TEXCOORD0 - (_377 * 0.0078125)).xy;
+    vec2 _477 = fma(_380, _63._imageSize, vec2(-0.5));
     float _886;
     do
     {
-        vec2 _655 = _475 + vec2(_63.disparityBase + 3.0, 0.0);
-        if (_655.x > (_63._imageSize.x - 1.0))
+        vec2 _489 = _477 + vec2(_63.disparityBase, 0.0);
+        if (_489.x > (_63._imageSize.x - 1.0))
         {
             _886 = 1000000.0;
             break;
         }
-        _886 = textureLod(costSampler, (_655 + vec2(0.5)) * _63.texelSize, 0.0).w;
+        _886 = textureLod(costSampler, (_489 + vec2(0.5)) * _63.texelSize, 0.0).x;
         break;
     } while(false);
     float _887;
     do
     {
-        vec2 _711 = _475 + vec2(_63.disparityBase - 1.0, 0.0);
-        if (_711.x > (_63._imageSize.x - 1.0))
+        vec2 _545 = _477 + vec2(_63.disparityBase + 1.0, 0.0);
+        if (_545.x > (_63._imageSize.x - 1.0))
         {
             _887 = 1000000.0;
             break;
         }
-        _887 = textureLod(previousSampler, (_711 + vec2(0.5)) * _63.texelSize, 0.0).w;
+        _887 = textureLod(costSampler, (_545 + vec2(0.5)) * _63.texelSize, 0.0).y;
         break;
     } while(false);
-    float _457 = (_63.disparityBase < 0.5) ? (-1.0) : _887;
-    vec4 _461 = texture(winnerSampler, _378);
-    vec4 _418 = vec4(_883, _884, _885, _886);
-    vec4 _897 = mix(_461, vec4(1000000.0, -1.0, -1.0, -1.0), bvec4(_63.disparityBase < 0.5));
-    vec4 _891;
-    if ((_897.y == (_63.disparityBase - 1.0)) && (_897.w < 0.0))
+    float _888;
+    do
     {
-        vec4 _876 = _897;
-        _876.w = _418.x;
-        _891 = _876;
+        vec2 _601 = _477 + vec2(_63.disparityBase + 2.0, 0.0);
+        if (_601.x > (_63._imageSize.x - 1.0))
+        {
+            _888 = 1000000.0;
+            break;
+        }
+        _888 = textureLod(costSampler, (_601 + vec2(0.5)) * _63.texelSize, 0.0).z;
+        break;
+    } while(false);
+    float _889;
+    do
+    {
+        vec2 _657 = _477 + vec2(_63.disparityBase + 3.0, 0.0);
+        if (_657.x > (_63._imageSize.x - 1.0))
+        {
+            _889 = 1000000.0;
+            break;
+        }
+        _889 = textureLod(costSampler, (_657 + vec2(0.5)) * _63.texelSize, 0.0).w;
+        break;
+    } while(false);
+    float _890;
+    do
+    {
+        vec2 _713 = _477 + vec2(_63.disparityBase - 1.0, 0.0);
+        if (_713.x > (_63._imageSize.x - 1.0))
+        {
+            _890 = 1000000.0;
+            break;
+        }
+        _890 = textureLod(previousSampler, (_713 + vec2(0.5)) * _63.texelSize, 0.0).w;
+        break;
+    } while(false);
+    float _459 = (_63.disparityBase < 0.5) ? (-1.0) : _890;
+    vec4 _463 = texture(winnerSampler, _380);
+    vec4 _420 = vec4(_886, _887, _888, _889);
+    vec4 _900 = mix(_463, vec4(1000000.0, -1.0, -1.0, -1.0), bvec4(_63.disparityBase < 0.5));
+    vec4 _894;
+    if ((_900.y == (_63.disparityBase - 1.0)) && (_900.w < 0.0))
+    {
+        vec4 _879 = _900;
+        _879.w = _420.x;
+        _894 = _879;
     }
     else
     {
-        _891 = _897;
+        _894 = _900;
     }
-    vec4 _890;
-    _890 = _891;
-    float _789;
-    vec4 _894;
-    int _889 = 0;
-    float _892 = _457;
-    for (; _889 < 4; _892 = _789, _890 = _894, _889++)
+    vec4 _893;
+    _893 = _894;
+    float _791;
+    vec4 _897;
+    int _892 = 0;
+    float _895 = _459;
+    for (; _892 < 4; _895 = _791, _893 = _897, _892++)
     {
-        _789 = _418[_889];
-        if (_789 < _890.x)
+        _791 = _420[_892];
+        if (_791 < _893.x)
         {
-            _894 = vec4(_789, _63.disparityBase + float(_889), _892, (_889 < 3) ? _418[min((_889 + 1), 3)] : (-1.0));
+            _897 = vec4(_791, _63.disparityBase + float(_892), _895, (_892 < 3) ? _420[min((_892 + 1), 3)] : (-1.0));
         }
         else
         {
-            _894 = _890;
+            _897 = _893;
         }
     }
-    int _828 = int(_63.fx9_AlphaTest.x);
-    if (!((_828 == 0) || (((_828 - 1) & ((_890.w < _63.fx9_AlphaTest.y) ? 1 : ((_890.w == _63.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    if (!((_63.fx9_AlphaTest.x == 0.0) || (mod(floor((_63.fx9_AlphaTest.x - 1.0) / ((_893.w < _63.fx9_AlphaTest.y) ? 1.0 : ((_893.w == _63.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _890;
+    fx9_Color0 = _893;
 }
 
 // ==== technique aLive_Refine, pass P0: vertex (vs_3_0 vs_std)
@@ -688,7 +682,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _38;
+} _37;
 
 layout(binding = 6) uniform sampler2D winnerSampler;
 
@@ -697,34 +691,33 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _211 = dFdy(v_TEXCOORD0);
-    vec4 _237 = texture(winnerSampler, (v_TEXCOORD0 - (_211 * 0.0078125)).xy);
-    float _239 = _237.y;
+    vec4 _210 = dFdy(v_TEXCOORD0);
+    vec4 _236 = texture(winnerSampler, (v_TEXCOORD0 - (_210 * 0.0078125)).xy);
+    float _238 = _236.y;
     float _348;
-    if ((((_237.z >= 0.0) && (_237.w >= 0.0)) && (_237.z < 1000000.0)) && (_237.w < 1000000.0))
+    if ((((_236.z >= 0.0) && (_236.w >= 0.0)) && (_236.z < 1000000.0)) && (_236.w < 1000000.0))
     {
-        float _264 = fma(-2.0, _237.x, _237.z) + _237.w;
+        float _263 = fma(-2.0, _236.x, _236.z) + _236.w;
         float _349;
-        if (_264 > 0.0)
+        if (_263 > 0.0)
         {
-            _349 = _239 + clamp((0.5 * (_237.z - _237.w)) / _264, -0.5, 0.5);
+            _349 = _238 + clamp((0.5 * (_236.z - _236.w)) / _263, -0.5, 0.5);
         }
         else
         {
-            _349 = _239;
+            _349 = _238;
         }
         _348 = _349;
     }
     else
     {
-        _348 = _239;
+        _348 = _238;
     }
-    int _298 = int(_38.fx9_AlphaTest.x);
-    if (!((_298 == 0) || (((_298 - 1) & ((1.0 < _38.fx9_AlphaTest.y) ? 1 : ((1.0 == _38.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    if (!((_37.fx9_AlphaTest.x == 0.0) || (mod(floor((_37.fx9_AlphaTest.x - 1.0) / ((1.0 < _37.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _37.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_348, _237.x, 0.0, 1.0);
+    fx9_Color0 = vec4(_348, _236.x, 0.0, 1.0);
 }
 
 // ==== technique aLive_ConsistencyCheck, pass P0: vertex (vs_3_0 vs_std)
@@ -776,7 +769,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _47;
+} _46;
 
 layout(binding = 7) uniform sampler2D leftDisparitySampler;
 layout(binding = 8) uniform sampler2D rightDisparitySampler;
@@ -786,19 +779,18 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _241 = dFdy(v_TEXCOORD0);
-    vec2 _244 = (v_TEXCOORD0 - (_241 * 0.0078125)).xy;
-    vec2 _329 = fma(_244, _47._imageSize, vec2(-0.5));
-    vec4 _274 = texture(leftDisparitySampler, _244);
-    float _275 = _274.x;
-    float _281 = floor((_329.x - _275) + 0.5);
-    bool _287 = _281 >= 0.0;
-    int _356 = int(_47.fx9_AlphaTest.x);
-    if (!((_356 == 0) || (((_356 - 1) & ((1.0 < _47.fx9_AlphaTest.y) ? 1 : ((1.0 == _47.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _242 = dFdy(v_TEXCOORD0);
+    vec2 _245 = (v_TEXCOORD0 - (_242 * 0.0078125)).xy;
+    vec2 _330 = fma(_245, _46._imageSize, vec2(-0.5));
+    vec4 _275 = texture(leftDisparitySampler, _245);
+    float _276 = _275.x;
+    float _282 = floor((_330.x - _276) + 0.5);
+    bool _288 = _282 >= 0.0;
+    if (!((_46.fx9_AlphaTest.x == 0.0) || (mod(floor((_46.fx9_AlphaTest.x - 1.0) / ((1.0 < _46.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _46.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4((_287 && (abs(_275 - (_287 ? textureLod(rightDisparitySampler, (vec2(_281, _329.y) + vec2(0.5)) * _47.texelSize, 0.0).x : (-1.0))) <= _47.consistency)) ? _275 : (-1.0), 0.0, 0.0, 1.0);
+    fx9_Color0 = vec4((_288 && (abs(_276 - (_288 ? textureLod(rightDisparitySampler, (vec2(_282, _330.y) + vec2(0.5)) * _46.texelSize, 0.0).x : (-1.0))) <= _46.consistency)) ? _276 : (-1.0), 0.0, 0.0, 1.0);
 }
 
 // ==== technique aLive_ConsistencyCheckRight, pass P0: vertex (vs_3_0 vs_std)
@@ -850,7 +842,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _47;
+} _46;
 
 layout(binding = 8) uniform sampler2D rightDisparitySampler;
 layout(binding = 7) uniform sampler2D leftDisparitySampler;
@@ -860,19 +852,18 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _244 = dFdy(v_TEXCOORD0);
-    vec2 _247 = (v_TEXCOORD0 - (_244 * 0.0078125)).xy;
-    vec2 _335 = fma(_247, _47._imageSize, vec2(-0.5));
-    vec4 _277 = texture(rightDisparitySampler, _247);
-    float _278 = _277.x;
-    float _284 = floor((_335.x + _278) + 0.5);
-    bool _293 = _284 <= (_47._imageSize.x - 1.0);
-    int _362 = int(_47.fx9_AlphaTest.x);
-    if (!((_362 == 0) || (((_362 - 1) & ((1.0 < _47.fx9_AlphaTest.y) ? 1 : ((1.0 == _47.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _245 = dFdy(v_TEXCOORD0);
+    vec2 _248 = (v_TEXCOORD0 - (_245 * 0.0078125)).xy;
+    vec2 _336 = fma(_248, _46._imageSize, vec2(-0.5));
+    vec4 _278 = texture(rightDisparitySampler, _248);
+    float _279 = _278.x;
+    float _285 = floor((_336.x + _279) + 0.5);
+    bool _294 = _285 <= (_46._imageSize.x - 1.0);
+    if (!((_46.fx9_AlphaTest.x == 0.0) || (mod(floor((_46.fx9_AlphaTest.x - 1.0) / ((1.0 < _46.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _46.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4((_293 && (abs(_278 - (_293 ? textureLod(leftDisparitySampler, (vec2(_284, _335.y) + vec2(0.5)) * _47.texelSize, 0.0).x : (-1.0))) <= _47.consistency)) ? _278 : (-1.0), 0.0, 0.0, 1.0);
+    fx9_Color0 = vec4((_294 && (abs(_279 - (_294 ? textureLod(leftDisparitySampler, (vec2(_285, _336.y) + vec2(0.5)) * _46.texelSize, 0.0).x : (-1.0))) <= _46.consistency)) ? _279 : (-1.0), 0.0, 0.0, 1.0);
 }
 
 // ==== technique aLive_FillHoles, pass P0: vertex (vs_3_0 vs_std)
@@ -924,7 +915,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     int aggregationRadius;
     float consistency;
     int holeSearch;
-} _47;
+} _46;
 
 layout(binding = 7) uniform sampler2D leftDisparitySampler;
 
@@ -933,50 +924,49 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _311 = dFdy(v_TEXCOORD0);
-    vec2 _314 = (v_TEXCOORD0 - (_311 * 0.0078125)).xy;
-    vec2 _469 = fma(_314, _47._imageSize, vec2(-0.5));
-    vec4 _346 = texture(leftDisparitySampler, _314);
-    float _347 = _346.x;
-    float _563;
-    if (_347 < 0.0)
+    vec4 _313 = dFdy(v_TEXCOORD0);
+    vec2 _316 = (v_TEXCOORD0 - (_313 * 0.0078125)).xy;
+    vec2 _471 = fma(_316, _46._imageSize, vec2(-0.5));
+    vec4 _348 = texture(leftDisparitySampler, _316);
+    float _349 = _348.x;
+    float _566;
+    if (_349 < 0.0)
     {
-        float _561;
-        float _562;
-        _562 = -1.0;
-        _561 = -1.0;
-        float _568;
-        float _569;
-        for (int _560 = 1; (_560 <= _47.holeSearch) && ((_561 < 0.0) || (_562 < 0.0)); _562 = _569, _561 = _568, _560++)
+        float _564;
+        float _565;
+        _565 = -1.0;
+        _564 = -1.0;
+        float _571;
+        float _572;
+        for (int _563 = 1; (_563 <= _46.holeSearch) && ((_564 < 0.0) || (_565 < 0.0)); _565 = _572, _564 = _571, _563++)
         {
-            if ((_561 < 0.0) && ((_469.x - float(_560)) >= 0.0))
+            if ((_564 < 0.0) && ((_471.x - float(_563)) >= 0.0))
             {
-                _568 = textureLod(leftDisparitySampler, ((_469 - vec2(float(_560), 0.0)) + vec2(0.5)) * _47.texelSize, 0.0).x;
+                _571 = textureLod(leftDisparitySampler, ((_471 - vec2(float(_563), 0.0)) + vec2(0.5)) * _46.texelSize, 0.0).x;
             }
             else
             {
-                _568 = _561;
+                _571 = _564;
             }
-            if ((_562 < 0.0) && ((_469.x + float(_560)) <= (_47._imageSize.x - 1.0)))
+            if ((_565 < 0.0) && ((_471.x + float(_563)) <= (_46._imageSize.x - 1.0)))
             {
-                _569 = textureLod(leftDisparitySampler, ((_469 + vec2(float(_560), 0.0)) + vec2(0.5)) * _47.texelSize, 0.0).x;
+                _572 = textureLod(leftDisparitySampler, ((_471 + vec2(float(_563), 0.0)) + vec2(0.5)) * _46.texelSize, 0.0).x;
             }
             else
             {
-                _569 = _562;
+                _572 = _565;
             }
         }
-        _563 = max((_561 < 0.0) ? _562 : ((_562 < 0.0) ? _561 : min(_561, _562)), 0.0);
+        _566 = max((_564 < 0.0) ? _565 : ((_565 < 0.0) ? _564 : min(_564, _565)), 0.0);
     }
     else
     {
-        _563 = _347;
+        _566 = _349;
     }
-    int _513 = int(_47.fx9_AlphaTest.x);
-    if (!((_513 == 0) || (((_513 - 1) & ((1.0 < _47.fx9_AlphaTest.y) ? 1 : ((1.0 == _47.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    if (!((_46.fx9_AlphaTest.x == 0.0) || (mod(floor((_46.fx9_AlphaTest.x - 1.0) / ((1.0 < _46.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _46.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_563, 0.0, 0.0, 1.0);
+    fx9_Color0 = vec4(_566, 0.0, 0.0, 1.0);
 }
 

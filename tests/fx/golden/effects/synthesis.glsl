@@ -32,7 +32,7 @@ void main()
 // ==== technique aLive_WarpAndBlend, pass P0: pixel (ps_3_0 ps_warpAndBlend)
 #version 450
 
-vec4 _917;
+vec4 _921;
 
 layout(binding = 1, std140) uniform fx9_PSGlobals
 {
@@ -45,7 +45,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     uint useLeft;
     uint useRight;
     int holeSearch;
-} _54;
+} _53;
 
 layout(binding = 2) uniform sampler2D leftColour;
 layout(binding = 4) uniform sampler2D leftDepth;
@@ -57,120 +57,119 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _404 = dFdy(v_TEXCOORD0);
-    vec2 _443 = fma((v_TEXCOORD0 - (_404 * 0.0078125)).xy, _54._imageSize, vec2(-0.5));
-    vec4 _914;
+    vec4 _407 = dFdy(v_TEXCOORD0);
+    vec2 _446 = fma((v_TEXCOORD0 - (_407 * 0.0078125)).xy, _53._imageSize, vec2(-0.5));
+    vec4 _918;
     do
     {
-        int _532 = _54.disparityCount - 1;
-        bool _912;
-        vec4 _915;
-        int _911 = _532;
+        int _535 = _53.disparityCount - 1;
+        bool _916;
+        vec4 _919;
+        int _915 = _535;
         for (;;)
         {
-            if (_911 >= 0)
+            if (_915 >= 0)
             {
-                float _541 = float(_911);
-                vec2 _544 = _443 + vec2(_54.viewPosition * _541, 0.0);
-                float _548 = floor(_544.x + 0.5);
-                if ((_548 < 0.0) || (_548 > (_54._imageSize.x - 1.0)))
+                float _544 = float(_915);
+                vec2 _547 = _446 + vec2(_53.viewPosition * _544, 0.0);
+                float _551 = floor(_547.x + 0.5);
+                if ((_551 < 0.0) || (_551 > (_53._imageSize.x - 1.0)))
                 {
-                    int _637 = _911 - 1;
-                    _911 = _637;
+                    int _640 = _915 - 1;
+                    _915 = _640;
                     continue;
                 }
-                vec4 _579 = textureLod(leftDepth, (vec2(_548, _544.y) + vec2(0.5)) * _54.texelSize, 0.0);
-                float _580 = _579.x;
-                if (((_580 >= 0.0) && (abs(fma(-_54.viewPosition, _580, _548) - _443.x) <= 0.5)) && (abs(_580 - float(_911)) <= 1.0))
+                vec4 _582 = textureLod(leftDepth, (vec2(_551, _547.y) + vec2(0.5)) * _53.texelSize, 0.0);
+                float _583 = _582.x;
+                if (((_583 >= 0.0) && (abs(fma(-_53.viewPosition, _583, _551) - _446.x) <= 0.5)) && (abs(_583 - float(_915)) <= 1.0))
                 {
-                    _915 = vec4(textureLod(leftColour, (vec2(fma(_54.viewPosition, _580, _443.x), _443.y) + vec2(0.5)) * _54.texelSize, 0.0).xyz, _580);
-                    _912 = true;
+                    _919 = vec4(textureLod(leftColour, (vec2(fma(_53.viewPosition, _583, _446.x), _446.y) + vec2(0.5)) * _53.texelSize, 0.0).xyz, _583);
+                    _916 = true;
                     break;
                 }
-                int _637 = _911 - 1;
-                _911 = _637;
+                int _640 = _915 - 1;
+                _915 = _640;
                 continue;
             }
             else
             {
-                _915 = _917;
-                _912 = false;
+                _919 = _921;
+                _916 = false;
                 break;
             }
         }
-        if (_912)
+        if (_916)
         {
-            _914 = _915;
+            _918 = _919;
             break;
         }
-        _914 = vec4(0.0, 0.0, 0.0, -1.0);
+        _918 = vec4(0.0, 0.0, 0.0, -1.0);
         break;
     } while(false);
-    vec4 _455 = mix(vec4(0.0, 0.0, 0.0, -1.0), _914, bvec4(_54.useLeft != 0u));
-    float _461 = _54.viewPosition - 1.0;
-    vec4 _921;
+    vec4 _458 = mix(vec4(0.0, 0.0, 0.0, -1.0), _918, bvec4(_53.useLeft != 0u));
+    float _464 = _53.viewPosition - 1.0;
+    vec4 _925;
     do
     {
-        int _691 = _54.disparityCount - 1;
-        bool _919;
-        vec4 _922;
-        int _918 = _691;
+        int _694 = _53.disparityCount - 1;
+        bool _923;
+        vec4 _926;
+        int _922 = _694;
         for (;;)
         {
-            if (_918 >= 0)
+            if (_922 >= 0)
             {
-                float _700 = float(_918);
-                vec2 _703 = _443 + vec2(_461 * _700, 0.0);
-                float _707 = floor(_703.x + 0.5);
-                if ((_707 < 0.0) || (_707 > (_54._imageSize.x - 1.0)))
+                float _703 = float(_922);
+                vec2 _706 = _446 + vec2(_464 * _703, 0.0);
+                float _710 = floor(_706.x + 0.5);
+                if ((_710 < 0.0) || (_710 > (_53._imageSize.x - 1.0)))
                 {
-                    int _796 = _918 - 1;
-                    _918 = _796;
+                    int _799 = _922 - 1;
+                    _922 = _799;
                     continue;
                 }
-                vec4 _738 = textureLod(rightDepth, (vec2(_707, _703.y) + vec2(0.5)) * _54.texelSize, 0.0);
-                float _739 = _738.x;
-                if (((_739 >= 0.0) && (abs(fma(1.0 - _54.viewPosition, _739, _707) - _443.x) <= 0.5)) && (abs(_739 - float(_918)) <= 1.0))
+                vec4 _741 = textureLod(rightDepth, (vec2(_710, _706.y) + vec2(0.5)) * _53.texelSize, 0.0);
+                float _742 = _741.x;
+                if (((_742 >= 0.0) && (abs(fma(1.0 - _53.viewPosition, _742, _710) - _446.x) <= 0.5)) && (abs(_742 - float(_922)) <= 1.0))
                 {
-                    _922 = vec4(textureLod(rightColour, (vec2(fma(_461, _739, _443.x), _443.y) + vec2(0.5)) * _54.texelSize, 0.0).xyz, _739);
-                    _919 = true;
+                    _926 = vec4(textureLod(rightColour, (vec2(fma(_464, _742, _446.x), _446.y) + vec2(0.5)) * _53.texelSize, 0.0).xyz, _742);
+                    _923 = true;
                     break;
                 }
-                int _796 = _918 - 1;
-                _918 = _796;
+                int _799 = _922 - 1;
+                _922 = _799;
                 continue;
             }
             else
             {
-                _922 = _917;
-                _919 = false;
+                _926 = _921;
+                _923 = false;
                 break;
             }
         }
-        if (_919)
+        if (_923)
         {
-            _921 = _922;
+            _925 = _926;
             break;
         }
-        _921 = vec4(0.0, 0.0, 0.0, -1.0);
+        _925 = vec4(0.0, 0.0, 0.0, -1.0);
         break;
     } while(false);
-    vec4 _467 = mix(vec4(0.0, 0.0, 0.0, -1.0), _921, bvec4(_54.useRight != 0u));
-    vec4 _927;
-    if (((_455.w >= 0.0) && (_467.w >= 0.0)) && (abs(_455.w - _467.w) <= _54.blendTolerance))
+    vec4 _470 = mix(vec4(0.0, 0.0, 0.0, -1.0), _925, bvec4(_53.useRight != 0u));
+    vec4 _931;
+    if (((_458.w >= 0.0) && (_470.w >= 0.0)) && (abs(_458.w - _470.w) <= _53.blendTolerance))
     {
-        _927 = vec4(mix(_455.xyz, _467.xyz, vec3(_54.viewPosition)), max(_455.w, _467.w));
+        _931 = vec4(mix(_458.xyz, _470.xyz, vec3(_53.viewPosition)), max(_458.w, _470.w));
     }
     else
     {
-        _927 = mix(_467, _455, bvec4(_455.w >= _467.w));
+        _931 = mix(_470, _458, bvec4(_458.w >= _470.w));
     }
-    int _844 = int(_54.fx9_AlphaTest.x);
-    if (!((_844 == 0) || (((_844 - 1) & ((_927.w < _54.fx9_AlphaTest.y) ? 1 : ((_927.w == _54.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    if (!((_53.fx9_AlphaTest.x == 0.0) || (mod(floor((_53.fx9_AlphaTest.x - 1.0) / ((_931.w < _53.fx9_AlphaTest.y) ? 1.0 : ((_931.w == _53.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = _927;
+    fx9_Color0 = _931;
 }
 
 // ==== technique aLive_FillViewHoles, pass P0: vertex (vs_3_0 vs_std)
@@ -218,7 +217,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     uint useLeft;
     uint useRight;
     int holeSearch;
-} _44;
+} _43;
 
 layout(binding = 6) uniform sampler2D warpedSampler;
 
@@ -227,49 +226,48 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _316 = dFdy(v_TEXCOORD0);
-    vec2 _319 = (v_TEXCOORD0 - (_316 * 0.0078125)).xy;
-    vec2 _351 = fma(_319, _44._imageSize, vec2(-0.5));
-    vec4 _355 = texture(warpedSampler, _319);
-    vec4 _582;
-    if (_355.w < 0.0)
+    vec4 _318 = dFdy(v_TEXCOORD0);
+    vec2 _321 = (v_TEXCOORD0 - (_318 * 0.0078125)).xy;
+    vec2 _353 = fma(_321, _43._imageSize, vec2(-0.5));
+    vec4 _357 = texture(warpedSampler, _321);
+    vec4 _585;
+    if (_357.w < 0.0)
     {
-        vec4 _580;
-        vec4 _581;
-        _581 = vec4(0.0, 0.0, 0.0, -1.0);
-        _580 = vec4(0.0, 0.0, 0.0, -1.0);
-        vec4 _587;
-        vec4 _588;
-        for (int _579 = 1; (_579 <= _44.holeSearch) && ((_580.w < 0.0) || (_581.w < 0.0)); _581 = _588, _580 = _587, _579++)
+        vec4 _583;
+        vec4 _584;
+        _584 = vec4(0.0, 0.0, 0.0, -1.0);
+        _583 = vec4(0.0, 0.0, 0.0, -1.0);
+        vec4 _590;
+        vec4 _591;
+        for (int _582 = 1; (_582 <= _43.holeSearch) && ((_583.w < 0.0) || (_584.w < 0.0)); _584 = _591, _583 = _590, _582++)
         {
-            if ((_580.w < 0.0) && ((_351.x - float(_579)) >= 0.0))
+            if ((_583.w < 0.0) && ((_353.x - float(_582)) >= 0.0))
             {
-                _587 = textureLod(warpedSampler, ((_351 - vec2(float(_579), 0.0)) + vec2(0.5)) * _44.texelSize, 0.0);
+                _590 = textureLod(warpedSampler, ((_353 - vec2(float(_582), 0.0)) + vec2(0.5)) * _43.texelSize, 0.0);
             }
             else
             {
-                _587 = _580;
+                _590 = _583;
             }
-            if ((_581.w < 0.0) && ((_351.x + float(_579)) <= (_44._imageSize.x - 1.0)))
+            if ((_584.w < 0.0) && ((_353.x + float(_582)) <= (_43._imageSize.x - 1.0)))
             {
-                _588 = textureLod(warpedSampler, ((_351 + vec2(float(_579), 0.0)) + vec2(0.5)) * _44.texelSize, 0.0);
+                _591 = textureLod(warpedSampler, ((_353 + vec2(float(_582), 0.0)) + vec2(0.5)) * _43.texelSize, 0.0);
             }
             else
             {
-                _588 = _581;
+                _591 = _584;
             }
         }
-        _582 = mix(mix(mix(_581, _580, bvec4(_580.w <= _581.w)), _580, bvec4(_581.w < 0.0)), _581, bvec4(_580.w < 0.0));
+        _585 = mix(mix(mix(_584, _583, bvec4(_583.w <= _584.w)), _583, bvec4(_584.w < 0.0)), _584, bvec4(_583.w < 0.0));
     }
     else
     {
-        _582 = _355;
+        _585 = _357;
     }
-    int _527 = int(_44.fx9_AlphaTest.x);
-    if (!((_527 == 0) || (((_527 - 1) & ((1.0 < _44.fx9_AlphaTest.y) ? 1 : ((1.0 == _44.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    if (!((_43.fx9_AlphaTest.x == 0.0) || (mod(floor((_43.fx9_AlphaTest.x - 1.0) / ((1.0 < _43.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _43.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_582.xyz, 1.0);
+    fx9_Color0 = vec4(_585.xyz, 1.0);
 }
 

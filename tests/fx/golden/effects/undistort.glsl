@@ -37,7 +37,7 @@ layout(binding = 1, std140) uniform fx9_PSGlobals
     vec4 cameraIntrinsics;
     vec3 radialDistortion;
     vec2 tangentialDistortion;
-} _51;
+} _49;
 
 layout(binding = 1) uniform sampler2D linearBorderSampler;
 
@@ -46,15 +46,14 @@ layout(location = 0) out vec4 fx9_Color0;
 
 void main()
 {
-    vec4 _287 = dFdy(v_TEXCOORD0);
-    vec2 _358 = (fma((v_TEXCOORD0 - (_287 * 0.0078125)).xy, _51._imageSize, vec2(-0.5)) - _51.cameraIntrinsics.zw) / _51.cameraIntrinsics.xy;
-    float _361 = dot(_358, _358);
-    vec4 _336 = texture(linearBorderSampler, (fma((_358 * fma(_361, fma(_361, fma(_361, _51.radialDistortion.z, _51.radialDistortion.y), _51.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _51.tangentialDistortion.x) * _358.x, _358.y, _51.tangentialDistortion.y * fma(2.0 * _358.x, _358.x, _361)), fma(_51.tangentialDistortion.x, fma(2.0 * _358.y, _358.y, _361), ((2.0 * _51.tangentialDistortion.y) * _358.x) * _358.y)), _51.cameraIntrinsics.xy, _51.cameraIntrinsics.zw) + vec2(0.5)) / _51._imageSize);
-    int _443 = int(_51.fx9_AlphaTest.x);
-    if (!((_443 == 0) || (((_443 - 1) & ((1.0 < _51.fx9_AlphaTest.y) ? 1 : ((1.0 == _51.fx9_AlphaTest.y) ? 2 : 4))) != 0)))
+    vec4 _288 = dFdy(v_TEXCOORD0);
+    vec2 _359 = (fma((v_TEXCOORD0 - (_288 * 0.0078125)).xy, _49._imageSize, vec2(-0.5)) - _49.cameraIntrinsics.zw) / _49.cameraIntrinsics.xy;
+    float _362 = dot(_359, _359);
+    vec4 _337 = texture(linearBorderSampler, (fma((_359 * fma(_362, fma(_362, fma(_362, _49.radialDistortion.z, _49.radialDistortion.y), _49.radialDistortion.x), 1.0)) + vec2(fma((2.0 * _49.tangentialDistortion.x) * _359.x, _359.y, _49.tangentialDistortion.y * fma(2.0 * _359.x, _359.x, _362)), fma(_49.tangentialDistortion.x, fma(2.0 * _359.y, _359.y, _362), ((2.0 * _49.tangentialDistortion.y) * _359.x) * _359.y)), _49.cameraIntrinsics.xy, _49.cameraIntrinsics.zw) + vec2(0.5)) / _49._imageSize);
+    if (!((_49.fx9_AlphaTest.x == 0.0) || (mod(floor((_49.fx9_AlphaTest.x - 1.0) / ((1.0 < _49.fx9_AlphaTest.y) ? 1.0 : ((1.0 == _49.fx9_AlphaTest.y) ? 2.0 : 4.0))), 2.0) >= 1.0)))
     {
         discard;
     }
-    fx9_Color0 = vec4(_336.xyz, 1.0);
+    fx9_Color0 = vec4(_337.xyz, 1.0);
 }
 
