@@ -117,6 +117,19 @@ RawCompile compile_hlsl_raw(const std::string& source, const std::string& entry,
   return r;
 }
 
+std::string check_glsl(const std::string& text, Stage stage) {
+  init_glslang();
+  EShLanguage lang = stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
+  glslang::TShader shader(lang);
+  const char* source = text.c_str();
+  shader.setStrings(&source, 1);
+  // The #version line decides the dialect; 100 is only the default for a text without one.
+  if (shader.parse(GetDefaultResources(), 100, false, EShMsgDefault)) return "";
+  std::string log = shader.getInfoLog();
+  std::string first = log.substr(0, log.find('\n'));
+  return first.rfind("ERROR: ", 0) == 0 ? first.substr(7) : first;
+}
+
 std::optional<std::vector<uint32_t>> finish_hlsl_compile(RawCompile raw, const StageSource& source,
                                                          SourceLoc fallback, Diagnostics& diags) {
   map_log(raw.shader_log, source, fallback, diags, false);

@@ -37,6 +37,10 @@ std::optional<std::vector<uint32_t>> finish_hlsl_compile(RawCompile raw, const S
 // inherits them instead of rebuilding them.
 void warm_up_hlsl_compiler();
 
+// Compiles GLSL or GLSL ES text (dialect from its #version) with glslang's GLSL front end: ""
+// when it is valid, else glslang's first error.
+std::string check_glsl(const std::string& text, Stage stage);
+
 struct GlslOutput {
   std::string glsl;
   StageReflection reflection;

@@ -6,6 +6,7 @@
 
 #include "fx/targets.h"
 #include "hlsl_emitter.h"
+#include "spirv_backends.h"
 #include "spirv_interface.h"
 
 namespace fx {
@@ -86,6 +87,12 @@ TargetStage to_old_glsl(const StageProgram& p, Target target) {
   c.set_common_options(o);
   TargetStage out;
   out.text = c.compile();
+  // SPIRV-Cross emits some constructs the older dialects lack (integer min, dynamic indexing in
+  // ES 1.00) without complaint: what glslang does not accept is an error here, not the host's.
+  std::string invalid = check_glsl(out.text, p.stage);
+  if (!invalid.empty())
+    throw spirv_cross::CompilerError("the " + std::string(target_name(target)) +
+                                     " it emits does not compile (" + invalid + ")");
   const char* suffix = target == Target::Glsl330 ? ".glsl330"
                        : target == Target::Es300 ? ".es300"
                                                  : ".es100";

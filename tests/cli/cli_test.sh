@@ -277,6 +277,64 @@ check "synthesize --reference prints the PSNR" grep -q "^PSNR against data/aloeR
 check "synthesize: --alpha beyond 0..1 is an error" grep -q "alpha takes 0..1" "$tmp/err"
 check "synthesize: nothing written on failure" test ! -e "$tmp/none.png"
 
+# translate --target: every bundled effect for every target, each output compiled by the
+# reference tools (glslangValidator for GLSL, GLSL ES and HLSL, spirv-val for Vulkan SPIR-V);
+# MSL checked for its entry points, argument indices and the varyings' shared locations.
+# GLSL ES 1.00 has no unsigned integers, which bool parameters become in a uniform block
+# (harris.fx, harris_pipeline.fx, synthesis.fx), nor integer min() (stereo.fx's winner passes):
+# those get a clear error instead, fx9 having compiled what SPIRV-Cross emitted.
+es100_inexpressible="effects/harris.fx effects/harris_pipeline.fx effects/synthesis.fx effects/stereo.fx"
+targets_ok=1
+for target in glsl330 es300 es100 spirv msl hlsl; do
+  for effect in effects/*.fx; do
+    if [ $target = es100 ] && [[ " $es100_inexpressible " == *" $effect "* ]]; then continue; fi
+    "$fx9" translate "$effect" -I effects --target "$target" -o "$tmp/targets/$target" >/dev/null 2>"$tmp/err" ||
+      { echo "  translate --target $target $effect failed: $(head -3 "$tmp/err")"; targets_ok=0; }
+  done
+done
+check "translate --target: every bundled effect for every target" test $targets_ok -eq 1
+"$fx9" translate effects/harris.fx -I effects --target es100 -o "$tmp/targets/none" >/dev/null 2>"$tmp/err"
+check "translate --target es100: what ES 1.00 cannot express is an error naming the stage" \
+  grep -q "technique 'aLive_Cornerness' pass 'P0' vertex stage: SPIRV-Cross cannot express this stage in es100: Unsigned integers" "$tmp/err"
+check "translate --target: nothing written for a failed effect" test ! -e "$tmp/targets/none"
+validate_all() {  # validate_all DIR SUFFIX COMMAND... (the stage and file appended)
+  local dir=$1 suffix=$2 bad=0 n=0
+  shift 2
+  for f in "$dir"/*"$suffix"; do
+    local stage=frag
+    case "$f" in *.vert.*) stage=vert ;; esac
+    n=$((n + 1))
+    "$@" "$stage" "$f" >"$tmp/val" 2>&1 || { echo "  $f: $(head -3 "$tmp/val")"; bad=1; }
+  done
+  [ $n -gt 0 ] && [ $bad -eq 0 ]
+}
+glsl_check() { glslangValidator -S "$1" "$2"; }
+hlsl_check() { glslangValidator -D -V -S "$1" -e main -o /dev/null "$2"; }
+spirv_check() { spirv-val --target-env vulkan1.0 "$2"; }
+check "translate --target glsl330: glslangValidator compiles every stage" validate_all "$tmp/targets/glsl330" .glsl330 glsl_check
+check "translate --target es300: glslangValidator compiles every stage" validate_all "$tmp/targets/es300" .es300 glsl_check
+check "translate --target es100: glslangValidator compiles every stage" validate_all "$tmp/targets/es100" .es100 glsl_check
+check "translate --target hlsl: glslang's HLSL front end compiles every stage" validate_all "$tmp/targets/hlsl" .hlsl hlsl_check
+check "translate --target spirv: spirv-val accepts every module for Vulkan 1.0" validate_all "$tmp/targets/spirv" .spv spirv_check
+check "translate --target es300: the vertex stage flips y and remaps z itself" bash -c "grep -q 'gl_Position.y = -gl_Position.y' '$tmp/targets/es300/grey.aLive_GreyConversion.P0.vert.es300' && grep -q 'gl_Position.z = 2.0 \* gl_Position.z - gl_Position.w' '$tmp/targets/es300/grey.aLive_GreyConversion.P0.vert.es300'"
+check "translate --target glsl330: the host's conventions head the file" grep -q "^// fx9 host: no glClipControl needed" "$tmp/targets/glsl330/grey.aLive_GreyConversion.P0.vert.glsl330"
+check "translate --target msl: vertex and fragment entry points with argument indices" bash -c "grep -q '^vertex main0_out main0(' '$tmp/targets/msl/gaussian.aLive_HorizontalConvolution.P0.vert.metal' && grep -q '^fragment main0_out main0(.*\[\[buffer(0)\]\].*\[\[texture(0)\]\]' '$tmp/targets/msl/gaussian.aLive_HorizontalConvolution.P0.frag.metal'"
+check "translate --target msl: both stages put TEXCOORD1 at the same location" bash -c "grep -q 'v_TEXCOORD1 \[\[user(locn1)\]\]' '$tmp/targets/msl/gaussian.aLive_HorizontalConvolution.P0.vert.metal' && grep -q 'v_TEXCOORD1 \[\[user(locn1)\]\]' '$tmp/targets/msl/gaussian.aLive_HorizontalConvolution.P0.frag.metal'"
+check "translate --target hlsl: cbuffers at fx9's bindings" grep -q "cbuffer fx9_PSGlobals : register(b1)" "$tmp/targets/hlsl/gaussian.aLive_HorizontalConvolution.P0.frag.hlsl"
+check "translate --target writes the host's conventions as JSON" python3 -c "
+import json
+d = json.load(open('$tmp/targets/spirv/grey.spirv.json'))
+assert d['target'] == 'spirv' and d['passes'], d
+assert any('negative' in c for c in d['passes'][0]['vertex']['host_conventions']), d
+"
+"$fx9" translate effects/grey.fx --target spirv >/dev/null 2>"$tmp/err"
+check "translate --target spirv needs -o" grep -q "give -o DIR" "$tmp/err"
+"$fx9" translate effects/stereo.fx -I effects --target es100 -o "$tmp/targets/none" >/dev/null 2>"$tmp/err"
+check "translate --target es100: output glslang rejects is an error, not a file" \
+  grep -q "pass 'P0' pixel stage: .* does not compile (.*'min'" "$tmp/err"
+"$fx9" translate effects/grey.fx --target glsl120 >/dev/null 2>"$tmp/err"
+check "translate: an unknown --target is an error naming the targets" grep -q "expected glsl450|glsl330|es300|es100|spirv|msl|hlsl" "$tmp/err"
+
 # bench: a smoke run at a tiny size; it runs and its JSON parses (never its speed).
 "$fx9" bench --size 64x48 --runs 2 --warmup 0 --disparities 8 --calib "$calib" --json "$tmp/bench.json" \
   --plot "$tmp/bench.png" >"$tmp/out" 2>"$tmp/err"
