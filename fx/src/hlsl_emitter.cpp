@@ -253,6 +253,14 @@ class Emitter {
     w_.line("#define fixed2 half2");
     w_.line("#define fixed3 half3");
     w_.line("#define fixed4 half4");
+    // D3D9's shader models have no double precision: fxc compiles double as float there.
+    w_.line("#define double float");
+    for (int n = 1; n <= 4; ++n) {
+      w_.line("#define double" + std::to_string(n) + " float" + std::to_string(n));
+      for (int m = 1; m <= 4; ++m)
+        w_.line("#define double" + std::to_string(n) + "x" + std::to_string(m) + " float" +
+                std::to_string(n) + "x" + std::to_string(m));
+    }
     if (vertex()) {
       w_.line("float4 fx9_RenderTargetSize;  // (W, H, 1/W, 1/H) of the render target");
     } else {

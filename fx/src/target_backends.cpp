@@ -147,6 +147,7 @@ TargetStage to_hlsl(const StageProgram& p) {
   StageReflection r = prepare_fx9_interface(c, p.stage, sampler_units(p.reflection), true);
   spirv_cross::CompilerHLSL::Options ho = c.get_hlsl_options();
   ho.shader_model = 50;
+  ho.point_size_compat = true;  // PSIZE: D3D11 has no point size; the write is dropped
   c.set_hlsl_options(ho);
   TargetStage out;
   out.text = c.compile();

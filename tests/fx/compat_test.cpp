@@ -46,11 +46,7 @@ INSTANTIATE_TEST_SUITE_P(All, CompatEffect,
                          ::testing::ValuesIn(fx9_test::list_files(
                              fx9_test::source_path("tests/fx/compat"), ".fx")),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
-                           std::string name = param_info.param.substr(param_info.param.rfind('/') + 1);
-                           name = name.substr(0, name.size() - 3);
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
+                           return fx9_test::file_test_name(param_info.param);
                          });
 
 TEST(Compat, ThereAreAtLeastTwentyFixtures) {

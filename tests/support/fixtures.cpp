@@ -1,6 +1,7 @@
 #include "fixtures.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +31,13 @@ std::vector<std::string> list_files(const std::string& dir, const std::string& e
     if (e.is_regular_file() && e.path().extension() == extension) out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
+}
+
+std::string file_test_name(const std::string& path) {
+  std::string name = std::filesystem::path(path).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
 }
 
 bool regenerate_goldens() {
