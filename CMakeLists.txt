@@ -61,6 +61,18 @@ add_subdirectory(runtime)
 add_subdirectory(tools)
 
 include(cmake/install.cmake)
+include(cmake/docs.cmake)
+
+# The examples build against fx9's targets under the names an installed fx9 gives them.
+add_library(fx9::runtime ALIAS runtime)
+add_library(fx9::hostmath ALIAS hostmath)
+add_library(fx9::fx ALIAS fx)
+set(FX9_EXAMPLE_EFFECTS ${PROJECT_SOURCE_DIR}/effects)
+find_package(glfw3 3.3 CONFIG QUIET)
+if(glfw3_FOUND)
+  add_subdirectory(examples/window)
+  message(STATUS "fx9: GLFW found: building examples/window")
+endif()
 
 if(FX9_TESTS)
   enable_testing()

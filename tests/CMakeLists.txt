@@ -40,6 +40,23 @@ if(NOT FX9_SANITIZE AND NOT FX9_FUZZ)
   set_tests_properties(install_tests PROPERTIES LABELS install ENVIRONMENT "LP_NUM_THREADS=2")
 endif()
 
+# The API reference builds, and carries the headers' comments (through the input filter).
+if(TARGET fx9_docs)
+  add_test(NAME docs_tests COMMAND bash -c "'${CMAKE_COMMAND}' --build '${CMAKE_BINARY_DIR}' --target fx9_docs >/dev/null 2>&1 && test -f '${CMAKE_BINARY_DIR}/docs/html/classrt_1_1Effect.html' && grep -q 'current on the calling thread' '${CMAKE_BINARY_DIR}/docs/html/namespacert.html'")
+  set_tests_properties(docs_tests PROPERTIES LABELS docs)
+endif()
+
+# examples/window in a real (Xvfb) window, where GLFW and Xvfb are installed.
+find_program(XVFB_RUN xvfb-run)
+# Not in sanitizer builds: Mesa's GLX and X11 keep allocations LeakSanitizer reports.
+if(TARGET window_example AND XVFB_RUN AND NOT FX9_SANITIZE AND NOT FX9_FUZZ)
+  add_test(NAME window_example_tests
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/window_test.sh $<TARGET_FILE:window_example>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(window_example_tests PROPERTIES LABELS example
+    ENVIRONMENT "LP_NUM_THREADS=2")
+endif()
+
 # Runtime tests render through OSMesa and EGL (llvmpipe on CI) and compare with CPU references.
 add_library(fx9_render_support STATIC support/render_fixture.cpp)
 target_include_directories(fx9_render_support PUBLIC support)
