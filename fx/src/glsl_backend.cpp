@@ -120,6 +120,16 @@ StageReflection prepare_fx9_interface(
     c.set_decoration(s.id, spv::DecorationBinding, b.unit);
     r.samplers.push_back(b);
   }
+  // A varying: v_<SEMANTIC>, linked by name, or at its semantic's location.
+  auto place_varying = [&](spirv_cross::ID id, const std::string& sem) {
+    Varying v{sem, "v_" + sem};
+    c.set_name(id, v.glsl_name);
+    if (located_varyings)
+      c.set_decoration(id, spv::DecorationLocation, varying_location(sem));
+    else
+      c.unset_decoration(id, spv::DecorationLocation);
+    return v;
+  };
   for (const spirv_cross::Resource& in : res.stage_inputs) {
     std::string sem = semantic_of(c, in.id);
     if (vs) {
@@ -131,25 +141,13 @@ StageReflection prepare_fx9_interface(
       c.set_name(in.id, a.glsl_name);
       r.inputs.push_back(a);
     } else {
-      Varying v{sem, "v_" + sem};
-      c.set_name(in.id, v.glsl_name);
-      if (located_varyings)
-        c.set_decoration(in.id, spv::DecorationLocation, varying_location(sem));
-      else
-        c.unset_decoration(in.id, spv::DecorationLocation);
-      r.varyings_in.push_back(v);
+      r.varyings_in.push_back(place_varying(in.id, sem));
     }
   }
   for (const spirv_cross::Resource& o2 : res.stage_outputs) {
     std::string sem = semantic_of(c, o2.id);
     if (vs) {
-      Varying v{sem, "v_" + sem};
-      c.set_name(o2.id, v.glsl_name);
-      if (located_varyings)
-        c.set_decoration(o2.id, spv::DecorationLocation, varying_location(sem));
-      else
-        c.unset_decoration(o2.id, spv::DecorationLocation);
-      r.varyings_out.push_back(v);
+      r.varyings_out.push_back(place_varying(o2.id, sem));
     } else if (sem.rfind("COLOR", 0) == 0) {
       uint32_t index = uint32_t(std::stoul(sem.substr(5)));
       c.set_name(o2.id, "fx9_Color" + std::to_string(index));

@@ -115,6 +115,17 @@ TargetStage to_old_glsl(const StageProgram& p, Target target) {
   return out;
 }
 
+// `c`'s output for `p`, with the target's own convention first and the common ones after.
+TargetStage compiled(spirv_cross::Compiler& c, const StageProgram& p, const char* suffix,
+                     const std::string& first_convention) {
+  TargetStage out;
+  out.text = c.compile();
+  out.extension = glsl_extension(p.stage, suffix);
+  out.host_conventions = common_conventions(p);
+  out.host_conventions.insert(out.host_conventions.begin(), first_convention);
+  return out;
+}
+
 TargetStage to_msl(const StageProgram& p) {
   spirv_cross::CompilerMSL c(p.spirv);
   prepare_fx9_interface(c, p.stage, sampler_units(p.reflection), true);
@@ -122,13 +133,9 @@ TargetStage to_msl(const StageProgram& p) {
   mo.platform = spirv_cross::CompilerMSL::Options::macOS;
   mo.set_msl_version(2, 0);
   c.set_msl_options(mo);
-  TargetStage out;
-  out.text = c.compile();
-  out.extension = glsl_extension(p.stage, ".metal");
-  out.host_conventions = common_conventions(p);
-  out.host_conventions.insert(out.host_conventions.begin(),
-                              "Metal's clip space, [0, 1] depth and top-left origin are D3D9's: "
-                              "no flip; varyings sit at locations by semantic (TEXCOORDn = n)");
+  TargetStage out = compiled(c, p, ".metal",
+                             "Metal's clip space, [0, 1] depth and top-left origin are D3D9's: "
+                             "no flip; varyings sit at locations by semantic (TEXCOORDn = n)");
   spirv_cross::ShaderResources res = c.get_shader_resources();
   std::string bindings;
   for (const auto& ub : res.uniform_buffers)
@@ -149,15 +156,10 @@ TargetStage to_hlsl(const StageProgram& p) {
   ho.shader_model = 50;
   ho.point_size_compat = true;  // PSIZE: D3D11 has no point size; the write is dropped
   c.set_hlsl_options(ho);
-  TargetStage out;
-  out.text = c.compile();
-  out.extension = glsl_extension(p.stage, ".hlsl");
-  out.host_conventions = common_conventions(p);
-  out.host_conventions.insert(out.host_conventions.begin(),
-                              "HLSL for Shader Model 5.0 (D3D11): D3D's clip conventions, no "
-                              "flip; constant buffers and textures at their binding numbers (" +
-                                  binding_list(r) + ")");
-  return out;
+  return compiled(c, p, ".hlsl",
+                  "HLSL for Shader Model 5.0 (D3D11): D3D's clip conventions, no flip; constant "
+                  "buffers and textures at their binding numbers (" +
+                      binding_list(r) + ")");
 }
 
 // Vulkan: glslang's module as it is, with each varying moved to its semantic's location so that
