@@ -78,6 +78,7 @@ struct TranslateArgs {
   bool hlsl = false;
   std::string out_dir;
   std::string target = "glsl450";
+  bool annotate = false;
 };
 
 // The host's conventions as comments after a GLSL #version line (which must come first), or
@@ -107,6 +108,7 @@ int run_translate_target(const TranslateArgs& a, fx::Target target) {
     return fail("--target spirv writes binary modules: give -o DIR");
   fx::CompileOptions options = options_from(a.effect);
   options.translate.use_cache = false;  // cached stages keep no SPIR-V
+  options.translate.annotate = a.annotate;
   auto result = fx::compile_effect_file(a.effect.file, options);
   std::cerr << result->format_diagnostics();
   if (!result->ok()) return result->effect ? 1 : 2;
@@ -134,8 +136,9 @@ int run_translate_target(const TranslateArgs& a, fx::Target target) {
         const char* key = stage->stage == fx::Stage::Vertex ? "vertex" : "pixel";
         pj[key] = {{"file", base + out->extension}, {"host_conventions", out->host_conventions}};
         files.push_back({base + out->extension,
-                         target == fx::Target::Spirv ? spirv_bytes(out->binary)
-                                                     : with_conventions(*out)});
+                         target == fx::Target::Spirv
+                             ? spirv_bytes(out->binary)
+                             : fx::name_sources(with_conventions(*out), result->sources)});
         listing += "// ---- technique " + t.name + ", pass " + pass_name + ", " + key + " (" +
                    fx::target_name(target) + ") ----\n" + files.back().second + "\n";
       }
@@ -161,7 +164,8 @@ int run_translate(const TranslateArgs& a) {
   fx::Target target;
   if (!fx::parse_target(a.target, target))
     return fail("unknown --target '" + a.target + "' (expected " + fx::target_names() + ")");
-  if (target != fx::Target::Glsl450 && !a.ast && !a.hlsl) return run_translate_target(a, target);
+  if ((target != fx::Target::Glsl450 || a.annotate) && !a.ast && !a.hlsl)
+    return run_translate_target(a, target);
   auto result = fx::compile_effect_file(a.effect.file, options_from(a.effect));
   std::cerr << result->format_diagnostics();
   if (!result->ok()) return result->effect ? 1 : 2;
@@ -223,6 +227,8 @@ void register_translate(CLI::App& app, int& exit_code) {
   cmd->add_flag("--hlsl", args->hlsl, "print the HLSL fx9 hands to glslang instead of GLSL");
   cmd->add_option("-o,--out-dir", args->out_dir,
                   "write <effect>.<technique>.<pass>.vert/.frag and .json here");
+  cmd->add_flag("--annotate", args->annotate,
+               "comments naming the .fx file and line each block of statements came from");
   cmd->add_option("--target", args->target,
                   "glsl450 (the runtime's, default), glsl330, es300, es100, spirv (Vulkan), msl "
                   "or hlsl (Shader Model 5)");

@@ -62,7 +62,8 @@ bool read_frame(int fd, std::string& s) {
     nlohmann::json q = nlohmann::json::parse(request, nullptr, false);
     if (q.is_discarded()) break;
     alarm(60);  // a compile that hangs is killed like one that crashes
-    RawCompile r = compile_hlsl_raw(q.at("text"), q.at("entry"), Stage(q.at("stage").get<int>()), q.at("validate"));
+    RawCompile r = compile_hlsl_raw(q.at("text"), q.at("entry"), Stage(q.at("stage").get<int>()), q.at("validate"),
+                                    q.value("lines", false));
     alarm(0);
     nlohmann::json a = {{"parsed", r.parsed},       {"linked", r.linked},       {"shader_log", r.shader_log},
                         {"program_log", r.program_log}, {"build_log", r.build_log}, {"validation", r.validation},
@@ -77,10 +78,11 @@ class CompilerProcess {
   ~CompilerProcess() { stop(); }
 
   std::optional<RawCompile> compile(const std::string& text, const std::string& entry, Stage stage, bool validate,
-                                    std::string& why) {
+                                    bool debug_lines, std::string& why) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pid_ < 0 && !start(why)) return std::nullopt;
-    nlohmann::json q = {{"text", text}, {"entry", entry}, {"stage", int(stage)}, {"validate", validate}};
+    nlohmann::json q = {
+        {"text", text}, {"entry", entry}, {"stage", int(stage)}, {"validate", validate}, {"lines", debug_lines}};
     std::string answer;
     if (!write_frame(fd_, q.dump()) || !read_frame(fd_, answer)) {
       int status = 0;
@@ -158,13 +160,14 @@ class CompilerProcess {
 }  // namespace
 
 std::optional<RawCompile> compile_in_compiler_process(const std::string& text, const std::string& entry,
-                                                      Stage stage, bool validate, std::string& why) {
+                                                      Stage stage, bool validate, std::string& why,
+                                                      bool debug_lines) {
   // One compiler process per core, so threads compiling different effects (fx9 check -j) run
   // in parallel; each process serves one request at a time. A process starts on first use.
   static const size_t kProcesses = std::max(1u, std::thread::hardware_concurrency());
   static std::vector<CompilerProcess> pool(kProcesses);
   static std::atomic<size_t> next{0};
-  return pool[next++ % kProcesses].compile(text, entry, stage, validate, why);
+  return pool[next++ % kProcesses].compile(text, entry, stage, validate, debug_lines, why);
 }
 
 }  // namespace fx

@@ -13,6 +13,7 @@ namespace fx {
 
 // nullopt when the compiler process died on this input; `why` then says how.
 std::optional<RawCompile> compile_in_compiler_process(const std::string& text, const std::string& entry,
-                                                      Stage stage, bool validate, std::string& why);
+                                                      Stage stage, bool validate, std::string& why,
+                                                      bool debug_lines = false);
 
 }  // namespace fx

@@ -1,5 +1,7 @@
 #include "fx/effect_compiler.h"
 
+#include <cstdlib>
+
 #include "fx/validate.h"
 
 #include <filesystem>
@@ -163,6 +165,26 @@ std::unique_ptr<CompiledEffect> compile_effect_source(const std::string& name, s
   uint32_t id = out->sources.add(name, std::move(text));
   compile_loaded(*out, id, options);
   return out;
+}
+
+std::string name_sources(const std::string& text, const SourceManager& sources) {
+  static const std::string kMark = "// source: #";
+  std::string out;
+  size_t at = 0;
+  for (size_t hit; (hit = text.find(kMark, at)) != std::string::npos;) {
+    size_t digits = hit + kMark.size(), colon = text.find(':', digits);
+    out += text.substr(at, digits - 1 - at);  // up to the '#'
+    at = digits;
+    if (colon == std::string::npos) break;
+    uint32_t id = uint32_t(std::strtoul(text.c_str() + digits, nullptr, 10));
+    if (id < sources.size()) {
+      out += sources.file(id).path;
+      at = colon;
+    } else {
+      out += "#";  // not a file of this effect: left as it was
+    }
+  }
+  return out + text.substr(at);
 }
 
 }  // namespace fx

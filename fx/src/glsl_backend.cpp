@@ -1,6 +1,7 @@
 #include <spirv_cross/spirv_glsl.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "spirv_backends.h"
 #include "spirv_interface.h"
@@ -163,10 +164,39 @@ StageReflection prepare_fx9_interface(
   return r;
 }
 
+std::string annotate_lines(const std::string& text, const std::vector<SourceLoc>& origins) {
+  std::string out;
+  SourceLoc last;
+  size_t comment_at = std::string::npos;  // where the last line written, a comment, starts
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    size_t hash = line.find_first_not_of(" \t");
+    if (line.find("GL_GOOGLE_cpp_style_line_directive") != std::string::npos) continue;
+    if (hash == std::string::npos || line.compare(hash, 5, "#line") != 0) {
+      out += line + "\n";
+      comment_at = std::string::npos;
+      continue;
+    }
+    unsigned long n = std::strtoul(line.c_str() + hash + 5, nullptr, 10);
+    if (n == 0 || n > origins.size() || !origins[n - 1].valid() || origins[n - 1] == last) continue;
+    last = origins[n - 1];
+    // Directives with no code between them: only the last one names the code that follows.
+    if (comment_at != std::string::npos) out.resize(comment_at);
+    comment_at = out.size();
+    out += line.substr(0, hash) + "// source: #" + std::to_string(last.file) + ":" +
+           std::to_string(last.line) + "\n";
+  }
+  return out;
+}
+
 std::optional<GlslOutput> spirv_to_glsl(
     std::vector<uint32_t> spirv, Stage stage,
     const std::vector<std::pair<std::string, uint32_t>>& sampler_units, SourceLoc at,
-    Diagnostics& diags) {
+    Diagnostics& diags, bool line_directives) {
   try {
     GlslOutput out;
     out.spirv = spirv;
@@ -177,6 +207,7 @@ std::optional<GlslOutput> spirv_to_glsl(
     o.vulkan_semantics = false;
     o.enable_420pack_extension = true;
     o.separate_shader_objects = false;
+    o.emit_line_directives = line_directives;
     c.set_common_options(o);
     out.reflection = prepare_fx9_interface(c, stage, sampler_units);
     out.glsl = c.compile();

@@ -70,7 +70,7 @@ void map_log(const std::string& log, const StageSource& source, SourceLoc fallba
 }  // namespace
 
 RawCompile compile_hlsl_raw(const std::string& source, const std::string& entry, Stage stage,
-                            bool validate) {
+                            bool validate, bool debug_lines) {
   init_glslang();
   RawCompile r;
   EShLanguage lang = stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
@@ -106,6 +106,7 @@ RawCompile compile_hlsl_raw(const std::string& source, const std::string& entry,
   glslang::SpvOptions spv_options;
   spv_options.disableOptimizer = false;  // HLSL needs legalization passes
   spv_options.validate = false;
+  spv_options.generateDebugInfo = debug_lines;
   glslang::GlslangToSpv(*ir, r.spirv, &logger, &spv_options);
   r.build_log = logger.getAllMessages();
   if (validate && r.build_log.find("error") == std::string::npos) {
@@ -162,9 +163,10 @@ std::optional<std::vector<uint32_t>> finish_hlsl_compile(RawCompile raw, const S
 
 std::optional<std::vector<uint32_t>> compile_hlsl_to_spirv(const StageSource& source, Stage stage,
                                                            bool validate, SourceLoc fallback,
-                                                           Diagnostics& diags) {
-  return finish_hlsl_compile(compile_hlsl_raw(source.text, source.entry, stage, validate), source,
-                             fallback, diags);
+                                                           Diagnostics& diags, bool debug_lines) {
+  return finish_hlsl_compile(
+      compile_hlsl_raw(source.text, source.entry, stage, validate, debug_lines), source, fallback,
+      diags);
 }
 
 void warm_up_hlsl_compiler() {

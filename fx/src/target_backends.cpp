@@ -63,6 +63,11 @@ std::string binding_list(const StageReflection& r) {
   return out;
 }
 
+// With TranslateOptions::annotate, the #line lines as comments naming the source line.
+std::string annotated(const std::string& text, const StageProgram& p) {
+  return p.hlsl_origins.empty() ? text : annotate_lines(text, p.hlsl_origins);
+}
+
 std::string glsl_extension(Stage stage, const char* suffix) {
   return std::string(stage == Stage::Vertex ? ".vert" : ".frag") + suffix;
 }
@@ -84,9 +89,10 @@ TargetStage to_old_glsl(const StageProgram& p, Target target) {
   o.fragment.default_float_precision = spirv_cross::CompilerGLSL::Options::Highp;
   o.fragment.default_int_precision = spirv_cross::CompilerGLSL::Options::Highp;
   if (target == Target::Es100) o.emit_uniform_buffer_as_plain_uniforms = true;
+  o.emit_line_directives = !p.hlsl_origins.empty();
   c.set_common_options(o);
   TargetStage out;
-  out.text = c.compile();
+  out.text = annotated(c.compile(), p);
   // SPIRV-Cross emits some constructs the older dialects lack (integer min, dynamic indexing in
   // ES 1.00) without complaint: what glslang does not accept is an error here, not the host's.
   std::string invalid = check_glsl(out.text, p.stage);
@@ -116,10 +122,13 @@ TargetStage to_old_glsl(const StageProgram& p, Target target) {
 }
 
 // `c`'s output for `p`, with the target's own convention first and the common ones after.
-TargetStage compiled(spirv_cross::Compiler& c, const StageProgram& p, const char* suffix,
+TargetStage compiled(spirv_cross::CompilerGLSL& c, const StageProgram& p, const char* suffix,
                      const std::string& first_convention) {
+  spirv_cross::CompilerGLSL::Options o = c.get_common_options();
+  o.emit_line_directives = !p.hlsl_origins.empty();
+  c.set_common_options(o);
   TargetStage out;
-  out.text = c.compile();
+  out.text = annotated(c.compile(), p);
   out.extension = glsl_extension(p.stage, suffix);
   out.host_conventions = common_conventions(p);
   out.host_conventions.insert(out.host_conventions.begin(), first_convention);

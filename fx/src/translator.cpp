@@ -151,6 +151,7 @@ std::string cache_key(const StageSource& src, Stage stage, const TranslateOption
   // Bump the version when fx9's GLSL or reflection for the same HLSL changes.
   std::string key = std::string("fx9-stage-cache-1|") + (stage == Stage::Vertex ? "vs|" : "ps|");
   key += o.validate_spirv ? "v" : "-";
+  key += o.annotate ? "a" : "-";
   for (const auto& [name, unit] : units) key += "|" + name + "=" + std::to_string(unit);
   key += "\n" + src.text;
   return key;
@@ -265,18 +266,18 @@ std::optional<ShaderChoice> choose_shader(const Effect& fx, const Pass& pass, co
 
 std::optional<GlslOutput> compile_here(const StageSource& src, Stage stage, bool validate,
                                        const std::vector<std::pair<std::string, uint32_t>>& units,
-                                       SourceLoc fallback, Diagnostics& diags) {
-  auto spirv = compile_hlsl_to_spirv(src, stage, validate, fallback, diags);
+                                       SourceLoc fallback, Diagnostics& diags, bool lines) {
+  auto spirv = compile_hlsl_to_spirv(src, stage, validate, fallback, diags, lines);
   if (!spirv) return std::nullopt;
-  return spirv_to_glsl(std::move(*spirv), stage, units, fallback, diags);
+  return spirv_to_glsl(std::move(*spirv), stage, units, fallback, diags, lines);
 }
 
 // The same, with glslang in the compiler process (see compiler_process.h).
 std::optional<GlslOutput> compile_isolated(const StageSource& src, Stage stage, bool validate,
                                            const std::vector<std::pair<std::string, uint32_t>>& units,
-                                           SourceLoc fallback, Diagnostics& diags) {
+                                           SourceLoc fallback, Diagnostics& diags, bool lines) {
   std::string why;
-  auto raw = compile_in_compiler_process(src.text, src.entry, stage, validate, why);
+  auto raw = compile_in_compiler_process(src.text, src.entry, stage, validate, why, lines);
   if (!raw) {
     diags.error(fallback, "the HLSL compiler (glslang) crashed on this shader (" + why +
                               "); look for malformed expressions in the functions this pass compiles");
@@ -284,7 +285,7 @@ std::optional<GlslOutput> compile_isolated(const StageSource& src, Stage stage, 
   }
   auto spirv = finish_hlsl_compile(std::move(*raw), src, fallback, diags);
   if (!spirv) return std::nullopt;
-  return spirv_to_glsl(std::move(*spirv), stage, units, fallback, diags);
+  return spirv_to_glsl(std::move(*spirv), stage, units, fallback, diags, lines);
 }
 
 std::optional<StageProgram> compile_stage(
@@ -333,13 +334,17 @@ std::optional<StageProgram> compile_stage(
   Diagnostics local;
   std::optional<GlslOutput> glsl =
       opt.isolate_compiler
-          ? compile_isolated(*src, req.stage, opt.validate_spirv, units, fallback, local)
-          : compile_here(*src, req.stage, opt.validate_spirv, units, fallback, local);
+          ? compile_isolated(*src, req.stage, opt.validate_spirv, units, fallback, local, opt.annotate)
+          : compile_here(*src, req.stage, opt.validate_spirv, units, fallback, local, opt.annotate);
   diags.append(local);
   if (!glsl) return std::nullopt;
   p.glsl = std::move(glsl->glsl);
   p.reflection = std::move(glsl->reflection);
   p.spirv = std::move(glsl->spirv);
+  if (opt.annotate) {
+    for (const LineMap::Line& line : src->map.lines) p.hlsl_origins.push_back(line.origin);
+    p.glsl = annotate_lines(p.glsl, p.hlsl_origins);
+  }
   annotate_fields(fx, p.reflection);
   if (opt.use_cache) {
     CacheEntry entry{p.glsl, p.reflection, local.list()};

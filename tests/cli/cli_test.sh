@@ -329,6 +329,13 @@ assert any('negative' in c for c in d['passes'][0]['vertex']['host_conventions']
 "
 "$fx9" translate effects/grey.fx --target spirv >/dev/null 2>"$tmp/err"
 check "translate --target spirv needs -o" grep -q "give -o DIR" "$tmp/err"
+# --annotate: comments naming the .fx file and line, through #includes, for every target.
+"$fx9" translate effects/rectify.fx -I effects -t aLive_UndistortRectify --annotate >"$tmp/out" 2>&1
+check "translate --annotate names the lines of an #included file" grep -q "^ *// source: effects/undistort.fx:[0-9]" "$tmp/out"
+check "translate --annotate names the effect's own lines" grep -q "^ *// source: effects/rectify.fx:[0-9]" "$tmp/out"
+check "translate --annotate leaves no #line directive" bash -c "! grep -q '#line\|GL_GOOGLE_cpp_style' '$tmp/out'"
+"$fx9" translate effects/rectify.fx -I effects -t aLive_UndistortRectify --annotate --target es300 -o "$tmp/annotated" >/dev/null 2>&1
+check "translate --annotate --target es300 still compiles" bash -c "grep -q 'source: effects/undistort.fx' '$tmp/annotated/rectify.aLive_UndistortRectify.P0.frag.es300' && glslangValidator -S frag '$tmp/annotated/rectify.aLive_UndistortRectify.P0.frag.es300'"
 "$fx9" translate effects/stereo.fx -I effects --target es100 -o "$tmp/targets/none" >/dev/null 2>"$tmp/err"
 check "translate --target es100: output glslang rejects is an error, not a file" \
   grep -q "pass 'P0' pixel stage: .* does not compile (.*'min'" "$tmp/err"

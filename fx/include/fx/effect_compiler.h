@@ -62,4 +62,7 @@ std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
 std::unique_ptr<CompiledEffect> compile_effect_source(const std::string& name, std::string text,
                                                       const CompileOptions& options);
 
+// TranslateOptions::annotate's "// source: #F:L" comments with F spelled as the file's path.
+std::string name_sources(const std::string& text, const SourceManager& sources);
+
 }  // namespace fx

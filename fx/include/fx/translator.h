@@ -30,6 +30,10 @@ struct TranslateOptions {
   bool validate_spirv = true;
   // Use the in-process cache of compiled stages.
   bool use_cache = true;
+  // Comments in the output naming the .fx file and line each block of statements came from
+  // ("// source: #F:L", F a file of the effect's SourceManager: name_sources() spells it out),
+  // from glslang's OpLine debug information.
+  bool annotate = false;
   // Also keep compiled stages in this folder across processes (empty: in-process only). Keyed
   // by the exact HLSL glslang sees, so a changed include or define is a miss.
   std::string disk_cache_dir;
@@ -52,6 +56,9 @@ struct StageProgram {
   // The legalized Vulkan 1.0 SPIR-V glslang made of `hlsl`, which the other targets are
   // cross-compiled from (fx/targets.h); empty when the stage came from the cache.
   std::vector<uint32_t> spirv;
+  // With TranslateOptions::annotate: where each line of `hlsl` came from (index 0 is line 1),
+  // for the other targets' annotations.
+  std::vector<SourceLoc> hlsl_origins;
   bool from_cache = false;
 };
 
