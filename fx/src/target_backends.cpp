@@ -50,8 +50,8 @@ std::vector<std::string> common_conventions(const StageProgram& p) {
         "sampler states (filters, address modes, border colour, LOD bias, anisotropy, sRGB) are "
         "the host's to set from the effect's sampler_state blocks (fx9 translate --json)");
   out.push_back(
-      "render states (blend, depth, stencil, culling with clockwise front faces, colour "
-      "writes) are the host's to set from the pass's states");
+      "render states (blend, depth, stencil, culling, colour writes) are the host's to set "
+      "from the pass's states");
   return out;
 }
 
@@ -108,7 +108,8 @@ TargetStage to_old_glsl(const StageProgram& p, Target target) {
       out.host_conventions.begin(),
       "no glClipControl needed: this vertex stage flips y and maps z from [0, w] to [-w, w] "
       "itself; render into a framebuffer object, whose row 0 is then D3D9's top row (a window "
-      "shows it upside down: blit it with the rows swapped)");
+      "shows it upside down: blit it with the rows swapped); the flip mirrors the winding, so "
+      "D3D9's clockwise front faces are glFrontFace(GL_CCW), GL's default");
   if (target == Target::Es100)
     out.host_conventions.push_back(
         "GLSL ES 1.00 has no uniform blocks or binding layouts: set each uniform by name "
@@ -144,7 +145,8 @@ TargetStage to_msl(const StageProgram& p) {
   c.set_msl_options(mo);
   TargetStage out = compiled(c, p, ".metal",
                              "Metal's clip space, [0, 1] depth and top-left origin are D3D9's: "
-                             "no flip; varyings sit at locations by semantic (TEXCOORDn = n)");
+                             "no flip, clockwise front faces (MTLWindingClockwise); varyings "
+                             "sit at locations by semantic (TEXCOORDn = n)");
   spirv_cross::ShaderResources res = c.get_shader_resources();
   std::string bindings;
   for (const auto& ub : res.uniform_buffers)
@@ -166,8 +168,8 @@ TargetStage to_hlsl(const StageProgram& p) {
   ho.point_size_compat = true;  // PSIZE: D3D11 has no point size; the write is dropped
   c.set_hlsl_options(ho);
   return compiled(c, p, ".hlsl",
-                  "HLSL for Shader Model 5.0 (D3D11): D3D's clip conventions, no flip; constant "
-                  "buffers and textures at their binding numbers (" +
+                  "HLSL for Shader Model 5.0 (D3D11): D3D's clip conventions and clockwise front "
+                  "faces, no flip; constant buffers and textures at their binding numbers (" +
                       binding_list(r) + ")");
 }
 
@@ -205,7 +207,8 @@ TargetStage to_spirv(const StageProgram& p) {
   out.host_conventions.insert(
       out.host_conventions.begin(),
       "Vulkan 1.0 SPIR-V: Vulkan's clip space has y down, so give the viewport a negative "
-      "height (Vulkan 1.1 / VK_KHR_maintenance1) for D3D9's y up; depth [0, 1] is D3D9's; "
+      "height (Vulkan 1.1 / VK_KHR_maintenance1) for D3D9's y up, with which D3D9's front "
+      "faces are VK_FRONT_FACE_CLOCKWISE; depth [0, 1] is D3D9's; "
       "descriptor set 0 with glslang's bindings; varyings at locations by semantic (TEXCOORDn = "
       "n)");
   return out;
@@ -243,7 +246,8 @@ std::optional<TargetStage> cross_compile(const StageProgram& stage, Target targe
     out.host_conventions = common_conventions(stage);
     out.host_conventions.insert(out.host_conventions.begin(),
                                 "glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE) for D3D9's origin "
-                                "and depth range (fx9's runtime sets it); " +
+                                "and depth range, and glFrontFace(GL_CW) for its clockwise front "
+                                "faces (fx9's runtime sets both); " +
                                     binding_list(stage.reflection) + " by layout(binding)");
     return out;
   }
