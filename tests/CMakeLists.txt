@@ -77,8 +77,9 @@ target_link_libraries(runtime_tests PRIVATE runtime fx9_render_support fx9_test_
 # The embedding test creates its own OSMesa context, as an application would its window's.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA_FOR_TESTS REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL_FOR_TESTS REQUIRED IMPORTED_TARGET egl)
 target_sources(runtime_tests PRIVATE runtime/embedding_test.cpp)
-target_link_libraries(runtime_tests PRIVATE PkgConfig::OSMESA_FOR_TESTS)
+target_link_libraries(runtime_tests PRIVATE PkgConfig::OSMESA_FOR_TESTS PkgConfig::EGL_FOR_TESTS)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime
   ENVIRONMENT "LP_NUM_THREADS=2;FX9_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
 

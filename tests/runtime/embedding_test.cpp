@@ -2,7 +2,9 @@
 // sized colour buffer (fx9 creates none), sets GL state an application might have, and checks
 // that an effect draws D3D9's picture, that End() puts every piece of that state back, and that
 // present() puts the picture into the default framebuffer the right way up. Also: fx9 translate
-// --target glsl330 output run by hand on a context without glClipControl.
+// --target glsl330 and es300 output run by hand on contexts without glClipControl.
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
 #include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
@@ -246,118 +248,169 @@ TEST_F(ApplicationContext, PresentPutsRowZeroAtTheTopOfTheWindow) {
   EXPECT_NE(renderer.present(target, 0, 40, kWindowH), "");  // 30 rows from row 40 do not fit
 }
 
-// What --target glsl330 promises a host without glClipControl: the vertex stage flips y and
-// remaps z itself, so a framebuffer object's row 0 is D3D9's top row; the flip mirrors the
+// What the GLSL 3.30 / ES targets promise a host without glClipControl: the vertex stage flips y
+// and remaps z itself, so a framebuffer object's row 0 is D3D9's top row; the flip mirrors the
 // winding, so D3D9's front faces (clockwise on screen) are GL's counter-clockwise ones
-// (glFrontFace(GL_CCW), GL's default; measured: GL_CW culls the wrong side). Drawn here with plain GL on a context whose clip
-// control is GL's default, as the porter's host would.
-TEST_F(ApplicationContext, Glsl330OutputDrawsD3D9sPictureWithoutClipControl) {
+// (glFrontFace(GL_CCW), GL's default; measured: GL_CW culls the wrong side). Drawn with plain
+// GL / GLES on a context whose clip control is the default, as a porter's host would.
+struct PlainGlRun {
+  bool drawn_with_front_culled = true;
+  float worst = 1e9f;  // largest |colour - D3D9's texture coordinate| over the target
+};
+
+PlainGlRun draw_target_gradient(const rt::Gl& gl, fx::Target target, GLenum internal_format) {
+  PlainGlRun run;
   fx::CompileOptions options;
   options.translate.use_cache = false;
   auto result = fx::compile_effect_source("gradient.fx", kGradient, options);
-  ASSERT_TRUE(result->ok()) << result->format_diagnostics();
+  EXPECT_TRUE(result->ok()) << result->format_diagnostics();
+  if (!result->ok()) return run;
   const fx::PassProgram& pass = *result->techniques.at(0).passes.at(0);
   std::string error;
-  auto vs = fx::cross_compile(pass.vertex, fx::Target::Glsl330, error);
-  ASSERT_TRUE(vs) << error;
-  auto ps = fx::cross_compile(pass.pixel, fx::Target::Glsl330, error);
-  ASSERT_TRUE(ps) << error;
-
-  GLuint program = gl_.CreateProgram();
+  auto vs = fx::cross_compile(pass.vertex, target, error);
+  auto ps = vs ? fx::cross_compile(pass.pixel, target, error) : std::nullopt;
+  EXPECT_TRUE(ps) << error;
+  if (!ps) return run;
+  GLuint program = gl.CreateProgram();
   for (const auto& [stage, text] :
        {std::pair{GL_VERTEX_SHADER, vs->text}, {GL_FRAGMENT_SHADER, ps->text}}) {
-    GLuint shader = gl_.CreateShader(GLenum(stage));
+    GLuint shader = gl.CreateShader(GLenum(stage));
     const char* source = text.c_str();
-    gl_.ShaderSource(shader, 1, &source, nullptr);
-    gl_.CompileShader(shader);
+    gl.ShaderSource(shader, 1, &source, nullptr);
+    gl.CompileShader(shader);
     GLint ok = 0;
-    gl_.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    ASSERT_TRUE(ok) << text;
-    gl_.AttachShader(program, shader);
-    gl_.DeleteShader(shader);
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    EXPECT_TRUE(ok) << text;
+    gl.AttachShader(program, shader);
+    gl.DeleteShader(shader);
   }
-  gl_.LinkProgram(program);
+  gl.LinkProgram(program);
   GLint linked = 0;
-  gl_.GetProgramiv(program, GL_LINK_STATUS, &linked);
-  ASSERT_TRUE(linked);
-  // GLSL 3.30 has no binding layouts: the host binds the blocks by name (the file says so).
+  gl.GetProgramiv(program, GL_LINK_STATUS, &linked);
+  EXPECT_TRUE(linked);
+  // No binding layouts in these versions: the host binds the blocks by name (the file says so).
   const float vs_block[4] = {float(kW), float(kH), 1.0f / kW, 1.0f / kH};  // fx9_RenderTargetSize
   const float ps_block[4] = {0, 0, 0, 0};                                  // fx9_AlphaTest: off
   GLuint blocks[2];
-  gl_.GenBuffers(2, blocks);
+  gl.GenBuffers(2, blocks);
   const char* names[2] = {"fx9_VSGlobals", "fx9_PSGlobals"};
   for (GLuint i = 0; i < 2; ++i) {
-    gl_.BindBuffer(GL_UNIFORM_BUFFER, blocks[i]);
-    gl_.BufferData(GL_UNIFORM_BUFFER, 16, i == 0 ? vs_block : ps_block, GL_STATIC_DRAW);
-    GLuint index = gl_.GetUniformBlockIndex(program, names[i]);
-    ASSERT_NE(index, GL_INVALID_INDEX) << names[i];
-    gl_.UniformBlockBinding(program, index, i);
-    gl_.BindBufferBase(GL_UNIFORM_BUFFER, i, blocks[i]);
+    gl.BindBuffer(GL_UNIFORM_BUFFER, blocks[i]);
+    gl.BufferData(GL_UNIFORM_BUFFER, 16, i == 0 ? vs_block : ps_block, GL_STATIC_DRAW);
+    GLuint index = gl.GetUniformBlockIndex(program, names[i]);
+    EXPECT_NE(index, GL_INVALID_INDEX) << names[i];
+    gl.UniformBlockBinding(program, index, i);
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, i, blocks[i]);
   }
   // D3D9's full-screen quad in clip space, texture coordinates 0..1 from the top left; as a strip
   // TL, TR, BL, BR: clockwise on D3D9's screen, so front faces.
   const float quad[4][6] = {
       {-1, 1, 0, 1, 0, 0}, {1, 1, 0, 1, 1, 0}, {-1, -1, 0, 1, 0, 1}, {1, -1, 0, 1, 1, 1}};
   GLuint vao = 0, vbo = 0;
-  gl_.GenVertexArrays(1, &vao);
-  gl_.BindVertexArray(vao);
-  gl_.GenBuffers(1, &vbo);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
-  gl_.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-  GLint position = gl_.GetAttribLocation(program, "a_POSITION0");
-  GLint uv = gl_.GetAttribLocation(program, "a_TEXCOORD0");
-  ASSERT_GE(position, 0);
-  ASSERT_GE(uv, 0);
-  gl_.VertexAttribPointer(GLuint(position), 4, GL_FLOAT, GL_FALSE, 24, nullptr);
-  gl_.VertexAttribPointer(GLuint(uv), 2, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<void*>(16));
-  gl_.EnableVertexAttribArray(GLuint(position));
-  gl_.EnableVertexAttribArray(GLuint(uv));
+  gl.GenVertexArrays(1, &vao);
+  gl.BindVertexArray(vao);
+  gl.GenBuffers(1, &vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+  GLint position = gl.GetAttribLocation(program, "a_POSITION0");
+  GLint uv = gl.GetAttribLocation(program, "a_TEXCOORD0");
+  EXPECT_GE(position, 0);
+  EXPECT_GE(uv, 0);
+  gl.VertexAttribPointer(GLuint(position), 4, GL_FLOAT, GL_FALSE, 24, nullptr);
+  gl.VertexAttribPointer(GLuint(uv), 2, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<void*>(16));
+  gl.EnableVertexAttribArray(GLuint(position));
+  gl.EnableVertexAttribArray(GLuint(uv));
 
-  GLuint target = 0, fbo = 0;
-  gl_.GenTextures(1, &target);
-  gl_.BindTexture(GL_TEXTURE_2D, target);
-  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kW, kH, 0, GL_RGBA, GL_FLOAT, nullptr);
-  gl_.GenFramebuffers(1, &fbo);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
+  const bool bytes = internal_format == GL_RGBA8;
+  GLuint texture = 0, fbo = 0;
+  gl.GenTextures(1, &texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), kW, kH, 0, GL_RGBA,
+                bytes ? GL_UNSIGNED_BYTE : GL_FLOAT, nullptr);
+  gl.GenFramebuffers(1, &fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
   const GLenum attachment = GL_COLOR_ATTACHMENT0;
-  gl_.DrawBuffers(1, &attachment);
-  ASSERT_EQ(gl_.CheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
-  GLint origin = 0;
-  gl_.GetIntegerv(GL_CLIP_ORIGIN, &origin);
-  ASSERT_EQ(origin, GLint(GL_LOWER_LEFT));  // no D3D9 conventions from the context
-  for (GLenum cap : {GL_SCISSOR_TEST, GL_BLEND, GL_DEPTH_TEST}) gl_.Disable(cap);
-  gl_.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  gl_.Viewport(0, 0, kW, kH);
-  gl_.UseProgram(program);
-  gl_.Enable(GL_CULL_FACE);
-  gl_.FrontFace(GL_CCW);
+  gl.DrawBuffers(1, &attachment);
+  EXPECT_EQ(gl.CheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  for (GLenum cap : {GL_SCISSOR_TEST, GL_BLEND, GL_DEPTH_TEST}) gl.Disable(cap);
+  gl.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.Viewport(0, 0, kW, kH);
+  gl.UseProgram(program);
+  gl.Enable(GL_CULL_FACE);
+  gl.FrontFace(GL_CCW);
   std::vector<float> pixels(size_t(kW) * kH * 4);
+  std::vector<uint8_t> raw(size_t(kW) * kH * 4);
   auto draw = [&](GLenum culled) {
-    gl_.CullFace(culled);
-    gl_.ClearColor(-1, -1, -1, -1);
-    gl_.Clear(GL_COLOR_BUFFER_BIT);
-    gl_.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    gl_.ReadPixels(0, 0, kW, kH, GL_RGBA, GL_FLOAT, pixels.data());
+    gl.CullFace(culled);
+    gl.ClearColor(bytes ? 1.0f : -1.0f, 1.0f, 1.0f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    if (bytes) {
+      gl.ReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+      for (size_t i = 0; i < raw.size(); ++i) pixels[i] = raw[i] / 255.0f;
+    } else {
+      gl.ReadPixels(0, 0, kW, kH, GL_RGBA, GL_FLOAT, pixels.data());
+    }
   };
-  draw(GL_FRONT);  // D3D9's front faces culled: nothing drawn
-  EXPECT_EQ(pixels[0], -1.0f);
+  draw(GL_FRONT);  // D3D9's front faces culled: the clear colour stays
+  run.drawn_with_front_culled = pixels[0] != (bytes ? 1.0f : -1.0f);
   draw(GL_BACK);  // D3D9's default culling (counter-clockwise): the quad is drawn
   // D3D9 draws the -1..1 quad with pixel i at coordinate i / size (the half-pixel offset the
   // vertex epilogue reproduces); memory row 0 is the top row.
-  float worst = 0;
+  run.worst = 0;
   for (uint32_t y = 0; y < kH; ++y)
     for (uint32_t x = 0; x < kW; ++x) {
       const float* p = &pixels[(size_t(y) * kW + x) * 4];
-      worst = std::max({worst, std::abs(p[0] - float(x) / kW), std::abs(p[1] - float(y) / kH)});
+      run.worst =
+          std::max({run.worst, std::abs(p[0] - float(x) / kW), std::abs(p[1] - float(y) / kH)});
     }
-  EXPECT_LT(worst, 1e-4f);
   GLuint buffers[3] = {blocks[0], blocks[1], vbo};
-  gl_.DeleteBuffers(3, buffers);
-  gl_.DeleteVertexArrays(1, &vao);
-  gl_.DeleteFramebuffers(1, &fbo);
-  gl_.DeleteTextures(1, &target);
-  gl_.DeleteProgram(program);
+  gl.DeleteBuffers(3, buffers);
+  gl.DeleteVertexArrays(1, &vao);
+  gl.DeleteFramebuffers(1, &fbo);
+  gl.DeleteTextures(1, &texture);
+  gl.DeleteProgram(program);
+  return run;
+}
+
+TEST_F(ApplicationContext, Glsl330OutputDrawsD3D9sPictureWithoutClipControl) {
+  GLint origin = 0;
+  gl_.GetIntegerv(GL_CLIP_ORIGIN, &origin);
+  ASSERT_EQ(origin, GLint(GL_LOWER_LEFT));  // no D3D9 conventions from the context
+  PlainGlRun run = draw_target_gradient(gl_, fx::Target::Glsl330, GL_RGBA32F);
+  EXPECT_FALSE(run.drawn_with_front_culled);
+  EXPECT_LT(run.worst, 1e-4f);  // float target: float rounding only
+}
+
+// The same for --target es300 on a GLES 3.0 context (Mesa's EGL, surfaceless): the WebGL 2 path.
+TEST(GlesContext, Es300OutputDrawsD3D9sPicture) {
+  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  ASSERT_TRUE(get_platform_display);
+  EGLDisplay display =
+      get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  ASSERT_NE(display, EGL_NO_DISPLAY);
+  ASSERT_TRUE(eglInitialize(display, nullptr, nullptr));
+  ASSERT_TRUE(eglBindAPI(EGL_OPENGL_ES_API));
+  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
+                                    EGL_NONE};
+  // No config: surfaceless, everything renders into FBOs (EGL_KHR_no_config_context).
+  EGLContext context =
+      eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attribs);
+  ASSERT_NE(context, EGL_NO_CONTEXT);
+  ASSERT_TRUE(eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context));
+  rt::Gl gl;
+  gl.load([](const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); });
+  // (GLES lacks some 4.5 entry points rt::Gl lists; the ones used here are all in ES 3.0.)
+  const char* version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  ASSERT_TRUE(version && std::string(version).rfind("OpenGL ES 3", 0) == 0) << version;
+  PlainGlRun run = draw_target_gradient(gl, fx::Target::Es300, GL_RGBA8);
+  EXPECT_FALSE(run.drawn_with_front_culled);
+  EXPECT_LE(run.worst, 0.5f / 255.0f + 1e-6f);  // 8-bit target: rounding to the nearest level
+  eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(display, context);
+  eglBindAPI(EGL_OPENGL_API);  // the thread's API back to desktop GL for later EGL devices
 }
 
 }  // namespace
