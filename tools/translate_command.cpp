@@ -81,6 +81,23 @@ struct TranslateArgs {
   bool annotate = false;
 };
 
+// translate -o: every (name, content) into `dir`, each file whole or not at all; exit code 2
+// (I/O) when one cannot be written.
+int write_outputs(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files,
+                  const std::string& effect_file) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  for (const auto& [name, data] : files) {
+    std::string path = (std::filesystem::path(dir) / name).string();
+    if (!fx9::write_file_atomically(path, data)) {
+      std::cerr << "fx9: error: cannot write '" << path << "'\n";
+      return 2;
+    }
+  }
+  std::cout << effect_file << ": " << files.size() << " files written to " << dir << "\n";
+  return 0;
+}
+
 // The host's conventions as comments after a GLSL #version line (which must come first), or
 // at the top of other sources.
 std::string with_conventions(const fx::TargetStage& t) {
@@ -149,15 +166,8 @@ int run_translate_target(const TranslateArgs& a, fx::Target target) {
     std::cout << (a.json ? doc.dump(2) + "\n" : listing);
     return 0;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(a.out_dir, ec);
   files.push_back({stem + "." + fx::target_name(target) + ".json", doc.dump(2) + "\n"});
-  for (const auto& [name, data] : files) {
-    std::string path = (std::filesystem::path(a.out_dir) / name).string();
-    if (!fx9::write_file_atomically(path, data)) return fail("cannot write '" + path + "'");
-  }
-  std::cout << a.effect.file << ": " << files.size() << " files written to " << a.out_dir << "\n";
-  return 0;
+  return write_outputs(a.out_dir, files, a.effect.file);
 }
 
 int run_translate(const TranslateArgs& a) {
@@ -199,18 +209,8 @@ int run_translate(const TranslateArgs& a) {
   }
   doc["diagnostics"] = diagnostics_json(*result);
   if (!a.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(a.out_dir, ec);
     files.push_back({stem + ".json", doc.dump(2) + "\n"});
-    for (const auto& [name, data] : files) {
-      std::string path = (std::filesystem::path(a.out_dir) / name).string();
-      if (!fx9::write_file_atomically(path, data)) {
-        std::cerr << "fx9: error: cannot write '" << path << "'\n";
-        return 2;
-      }
-    }
-    std::cout << a.effect.file << ": " << files.size() << " files written to " << a.out_dir << "\n";
-    return 0;
+    return write_outputs(a.out_dir, files, a.effect.file);
   }
   std::cout << (a.json ? doc.dump(2) + "\n" : fx::format_listing(*result, a.hlsl));
   return 0;

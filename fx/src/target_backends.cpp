@@ -72,6 +72,26 @@ std::string glsl_extension(Stage stage, const char* suffix) {
   return std::string(stage == Stage::Vertex ? ".vert" : ".frag") + suffix;
 }
 
+// A stage's output without its text yet: file ending and conventions, the target's own first.
+TargetStage staged(const StageProgram& p, const char* suffix, const std::string& first_convention) {
+  TargetStage out;
+  out.extension = glsl_extension(p.stage, suffix);
+  out.host_conventions = common_conventions(p);
+  out.host_conventions.insert(out.host_conventions.begin(), first_convention);
+  return out;
+}
+
+// `c`'s output for `p` (annotated when `p` carries line origins).
+TargetStage compiled(spirv_cross::CompilerGLSL& c, const StageProgram& p, const char* suffix,
+                     const std::string& first_convention) {
+  spirv_cross::CompilerGLSL::Options o = c.get_common_options();
+  o.emit_line_directives = !p.hlsl_origins.empty();
+  c.set_common_options(o);
+  TargetStage out = staged(p, suffix, first_convention);
+  out.text = annotated(c.compile(), p);
+  return out;
+}
+
 // GLSL 3.30 and the ES versions: no glClipControl there, so the vertex stage flips y and maps
 // z itself (SPIRV-Cross's flip_vert_y and fixup_clipspace), and rows come out D3D9's way round
 // in a framebuffer object.
@@ -89,27 +109,22 @@ TargetStage to_old_glsl(const StageProgram& p, Target target) {
   o.fragment.default_float_precision = spirv_cross::CompilerGLSL::Options::Highp;
   o.fragment.default_int_precision = spirv_cross::CompilerGLSL::Options::Highp;
   if (target == Target::Es100) o.emit_uniform_buffer_as_plain_uniforms = true;
-  o.emit_line_directives = !p.hlsl_origins.empty();
   c.set_common_options(o);
-  TargetStage out;
-  out.text = annotated(c.compile(), p);
+  const char* suffix = target == Target::Glsl330 ? ".glsl330"
+                       : target == Target::Es300 ? ".es300"
+                                                 : ".es100";
+  TargetStage out = compiled(
+      c, p, suffix,
+      "no glClipControl needed: this vertex stage flips y and maps z from [0, w] to [-w, w] "
+      "itself; render into a framebuffer object, whose row 0 is then D3D9's top row (a window "
+      "shows it upside down: blit it with the rows swapped); the flip mirrors the winding, so "
+      "D3D9's clockwise front faces are glFrontFace(GL_CCW), GL's default");
   // SPIRV-Cross emits some constructs the older dialects lack (integer min, dynamic indexing in
   // ES 1.00) without complaint: what glslang does not accept is an error here, not the host's.
   std::string invalid = check_glsl(out.text, p.stage);
   if (!invalid.empty())
     throw spirv_cross::CompilerError("the " + std::string(target_name(target)) +
                                      " it emits does not compile (" + invalid + ")");
-  const char* suffix = target == Target::Glsl330 ? ".glsl330"
-                       : target == Target::Es300 ? ".es300"
-                                                 : ".es100";
-  out.extension = glsl_extension(p.stage, suffix);
-  out.host_conventions = common_conventions(p);
-  out.host_conventions.insert(
-      out.host_conventions.begin(),
-      "no glClipControl needed: this vertex stage flips y and maps z from [0, w] to [-w, w] "
-      "itself; render into a framebuffer object, whose row 0 is then D3D9's top row (a window "
-      "shows it upside down: blit it with the rows swapped); the flip mirrors the winding, so "
-      "D3D9's clockwise front faces are glFrontFace(GL_CCW), GL's default");
   if (target == Target::Es100)
     out.host_conventions.push_back(
         "GLSL ES 1.00 has no uniform blocks or binding layouts: set each uniform by name "
@@ -119,20 +134,6 @@ TargetStage to_old_glsl(const StageProgram& p, Target target) {
     out.host_conventions.push_back(
         "no binding layouts in this GLSL version: glUniformBlockBinding and glUniform1i for " +
         binding_list(r));
-  return out;
-}
-
-// `c`'s output for `p`, with the target's own convention first and the common ones after.
-TargetStage compiled(spirv_cross::CompilerGLSL& c, const StageProgram& p, const char* suffix,
-                     const std::string& first_convention) {
-  spirv_cross::CompilerGLSL::Options o = c.get_common_options();
-  o.emit_line_directives = !p.hlsl_origins.empty();
-  c.set_common_options(o);
-  TargetStage out;
-  out.text = annotated(c.compile(), p);
-  out.extension = glsl_extension(p.stage, suffix);
-  out.host_conventions = common_conventions(p);
-  out.host_conventions.insert(out.host_conventions.begin(), first_convention);
   return out;
 }
 
@@ -200,17 +201,14 @@ TargetStage to_spirv(const StageProgram& p) {
         if (module[i + 1] == id) module[i + 3] = location;
     i += words;
   }
-  TargetStage out;
-  out.binary = std::move(module);
-  out.extension = glsl_extension(p.stage, ".spv");
-  out.host_conventions = common_conventions(p);
-  out.host_conventions.insert(
-      out.host_conventions.begin(),
+  TargetStage out = staged(
+      p, ".spv",
       "Vulkan 1.0 SPIR-V: Vulkan's clip space has y down, so give the viewport a negative "
       "height (Vulkan 1.1 / VK_KHR_maintenance1) for D3D9's y up, with which D3D9's front "
       "faces are VK_FRONT_FACE_CLOCKWISE; depth [0, 1] is D3D9's; "
       "descriptor set 0 with glslang's bindings; varyings at locations by semantic (TEXCOORDn = "
       "n)");
+  out.binary = std::move(module);
   return out;
 }
 
@@ -240,15 +238,12 @@ std::string target_names() {
 std::optional<TargetStage> cross_compile(const StageProgram& stage, Target target,
                                          std::string& error) {
   if (target == Target::Glsl450) {
-    TargetStage out;
+    TargetStage out = staged(stage, "",
+                             "glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE) for D3D9's origin "
+                             "and depth range, and glFrontFace(GL_CW) for its clockwise front "
+                             "faces (fx9's runtime sets both); " +
+                                 binding_list(stage.reflection) + " by layout(binding)");
     out.text = stage.glsl;
-    out.extension = glsl_extension(stage.stage, "");
-    out.host_conventions = common_conventions(stage);
-    out.host_conventions.insert(out.host_conventions.begin(),
-                                "glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE) for D3D9's origin "
-                                "and depth range, and glFrontFace(GL_CW) for its clockwise front "
-                                "faces (fx9's runtime sets both); " +
-                                    binding_list(stage.reflection) + " by layout(binding)");
     return out;
   }
   if (stage.spirv.empty()) {

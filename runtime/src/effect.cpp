@@ -58,10 +58,7 @@ Effect::Effect(Renderer& renderer) : renderer_(renderer), impl_(std::make_unique
 
 Effect::~Effect() {
   const Gl& g = renderer_.gl();
-  if (begun_ && !renderer_.device().owns_context()) {  // destroyed between Begin and End
-    renderer_.hold_gl(false);
-    if (impl_->application_gl) restore_gl_state(g, *impl_->application_gl);
-  }
+  if (begun_) give_back_gl();  // destroyed between Begin and End
   auto kept = renderer_.keep_application_state();
   for (auto& pass : impl_->passes)
     for (auto& [key, prog] : pass.programs)
@@ -376,12 +373,15 @@ Status Effect::end() {
     renderer_.apply_states();
   }
   renderer_.gl().UseProgram(0);
-  if (!renderer_.device().owns_context()) {
-    renderer_.hold_gl(false);
-    if (impl_->application_gl) restore_gl_state(renderer_.gl(), *impl_->application_gl);
-    impl_->application_gl.reset();
-  }
+  give_back_gl();
   return Status::success();
+}
+
+void Effect::give_back_gl() {
+  if (renderer_.device().owns_context()) return;
+  renderer_.hold_gl(false);
+  if (impl_->application_gl) restore_gl_state(renderer_.gl(), *impl_->application_gl);
+  impl_->application_gl.reset();
 }
 
 std::vector<PassTiming> Effect::take_timings() {

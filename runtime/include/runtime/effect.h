@@ -110,6 +110,8 @@ class Effect : public Parameters {
   bool adopt(std::unique_ptr<fx::CompiledEffect> compiled, std::string& errors,
              EffectPool* pool);
   std::string init_impl(EffectPool* pool);
+  // In an application's context: stop holding GL and put back the state Begin captured.
+  void give_back_gl();
   std::optional<double> current_value(const std::string& name) const;
   Status link_pass(size_t index);
   Status link_translated(size_t index, const std::string& where);
