@@ -9,6 +9,7 @@ add_library(fx
   src/states.cpp
   src/validate.cpp
   src/hlsl_emitter.cpp
+  src/asm_shader.cpp
   src/glslang_backend.cpp
   src/compiler_process.cpp
   src/glsl_backend.cpp

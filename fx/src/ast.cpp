@@ -24,6 +24,7 @@ std::unique_ptr<Expr> Expr::clone() const {
   e->name = name;
   e->loc = loc;
   e->name_loc = name_loc;
+  e->tokens = tokens;
   for (const auto& c : children) e->children.push_back(c->clone());
   for (const auto& s : states) {
     StateAssignment a;
@@ -222,6 +223,8 @@ std::string expr_to_hlsl(const Expr& e) {
       return "NULL";
     case Expr::Kind::SamplerState:
       return "sampler_state { ... }";
+    case Expr::Kind::Asm:
+      return "asm { ... }";
   }
   return "";
 }

@@ -32,7 +32,10 @@ class HlslWriter {
     for (uint32_t i = range.begin; i < range.end; ++i) {
       const Token& t = fx.tokens[i];
       if (t.kind == TokenKind::End) break;
-      bool new_line = !last.valid() || t.loc.file != last.file || t.loc.line != last.line;
+      // Generated code (asm_shader.h) keeps its own lines: tokens at one location that start
+      // a line.
+      bool new_line = !last.valid() || t.loc.file != last.file || t.loc.line != last.line ||
+                      (t.line_start && t.loc == last);
       if (new_line && last.valid()) newline();
       if (at_line_start()) {
         map_.lines.back().origin = t.loc;

@@ -82,7 +82,9 @@ class Lexer {
         space = true;
         continue;
       }
-      if (c == '/' && pos_ + 1 < s.size() && s[pos_ + 1] == '/') {
+      // D3D9 assembly (`asm { ... }`) comments with ';' to the end of the line, as fxc's
+      // assembler does; such a comment may hold anything ("don't", unbalanced quotes).
+      if ((c == '/' && pos_ + 1 < s.size() && s[pos_ + 1] == '/') || (c == ';' && asm_depth_ > 0)) {
         while (pos_ < s.size() && s[pos_] != '\n') advance();
         space = true;
         continue;
@@ -162,6 +164,7 @@ class Lexer {
       }
       t.text.assign(s, begin, pos_ - begin);
       if (!closed_string(t)) t.text += '"';
+      track_asm_block(t);
       out.push_back(std::move(t));
     }
     Token end;
@@ -185,6 +188,20 @@ class Lexer {
     e.loc = at;
     e.line_start = line_start;
     out.push_back(std::move(e));
+  }
+
+  // Follows `asm {` ... `}` so that ';' starts a comment inside (braces nest).
+  void track_asm_block(const Token& t) {
+    if (t.kind == TokenKind::Identifier && t.text == "asm" && asm_depth_ == 0) {
+      asm_open_ = true;
+      return;
+    }
+    if (t.kind == TokenKind::Punct && t.text == "{") {
+      if (asm_open_ || asm_depth_ > 0) ++asm_depth_;
+    } else if (t.kind == TokenKind::Punct && t.text == "}" && asm_depth_ > 0) {
+      --asm_depth_;
+    }
+    asm_open_ = false;
   }
 
   static std::string hex(unsigned v) {
@@ -248,6 +265,8 @@ class Lexer {
   uint32_t id_;
   Diagnostics& diags_;
   bool defer_ = false;  // lexical errors become Invalid tokens
+  bool asm_open_ = false;  // the last token was `asm`
+  int asm_depth_ = 0;      // brace depth inside an asm block
   size_t pos_ = 0;
   uint32_t line_ = 1, col_ = 1;
 };

@@ -8,6 +8,7 @@
 
 #include "fx/ast.h"
 #include "fx/validate.h"
+#include "asm_shader.h"
 #include "d3d10_objects.h"
 #include "d3d10_states.h"
 
@@ -613,8 +614,6 @@ class Parser {
       }
       expect("=", ("after state '" + s.name + "'").c_str());
       s.value_loc = peek().loc;
-      if (is_keyword(peek(), "asm"))
-        fail(peek(), "asm shader blocks are not supported; write the shader in HLSL");
       s.value = expression(false);
       // PixelShader = 0; is fxc's spelling of NULL, and <VS> a reference like (VS).
       if (iequals(s.name, "VertexShader") || iequals(s.name, "PixelShader")) {
@@ -840,6 +839,15 @@ class Parser {
         next();
         return make(Expr::Kind::Null, t, "NULL");
       }
+      if (t.text == "asm" && peek(1).is("{")) {
+        // D3D9 assembly: kept as tokens for lower_asm_shaders (asm_shader.h).
+        next();
+        auto e = make(Expr::Kind::Asm, t, "asm");
+        size_t open = pos_;
+        skip_group();
+        e->tokens = {uint32_t(open + 1), uint32_t(pos_ - 1)};
+        return e;
+      }
       if (t.text == "true" || t.text == "false") {
         next();
         return make(Expr::Kind::Bool, t, t.text);
@@ -896,6 +904,7 @@ std::unique_ptr<Effect> parse(std::vector<Token> tokens, Diagnostics& diags) {
   Parser(*fx, diags).run();
   lower_d3d10_objects(*fx);
   lower_state_objects(*fx, diags);
+  lower_asm_shaders(*fx, diags);
   return fx;
 }
 

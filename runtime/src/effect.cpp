@@ -512,6 +512,11 @@ Status Effect::apply_pass_states() {
       if (!st) return Status::fail("pass '" + pass.name + "': " + st.message);
       continue;
     }
+    if (info->cls == fx::StateClass::Texture || info->cls == fx::StateClass::SamplerBinding) {
+      Status st = apply_stage_binding(*info, s);
+      if (!st) return Status::fail("pass '" + pass.name + "': " + st.message);
+      continue;
+    }
     if (info->cls != fx::StateClass::Render && info->cls != fx::StateClass::Sampler) continue;
     std::optional<uint32_t> evaluated = state_dword(*info, s);
     if (!evaluated)
@@ -529,6 +534,44 @@ Status Effect::apply_pass_states() {
     }
   }
   return Status::success();
+}
+
+// Texture[n] = <t>; and Sampler[n] = (s); set the device's texture stage n, as D3DX does: what
+// samplers bound by register (register(s0), assembly and fixed-function passes) read. A
+// sampler's own sampler_state then applies to stage n like the pass's MinFilter[n] = ....
+Status Effect::apply_stage_binding(const fx::StateInfo& info, const fx::StateAssignment& s) {
+  const fx::Effect& fx = *compiled_->effect;
+  fx::ValueLookup lookup = [this](const std::string& n) { return current_value(n); };
+  uint32_t stage = 0;
+  if (s.index)
+    if (auto ix = fx::eval_number(fx, *s.index, nullptr, &lookup)) stage = uint32_t(*ix);
+  const fx::Expr* e = s.value.get();
+  while (e && e->kind == fx::Expr::Kind::TextureRef) e = e->children[0].get();
+  if (!e || e->kind == fx::Expr::Kind::Null) {
+    std::string err = renderer_.set_texture(stage, nullptr);
+    return err.empty() ? Status::success() : Status::fail(err);
+  }
+  const fx::Expr* texture = e;
+  if (info.cls == fx::StateClass::SamplerBinding) {
+    const fx::Variable* v = e->kind == fx::Expr::Kind::Name ? fx.find_variable(e->text) : nullptr;
+    if (!v || v->type.base != fx::BaseType::Sampler)
+      return Status::fail("state '" + s.name + "': '" + fx::expr_to_hlsl(*e) + "' is not a sampler");
+    texture = fx::sampler_texture(*v);
+    if (stage < impl_->pass_sampler_overrides.size() && v->initializer &&
+        v->initializer->kind == fx::Expr::Kind::SamplerState)
+      for (const fx::StateAssignment& a : v->initializer->states) {
+        const fx::StateInfo* si = fx::find_sampler_state(a.name);
+        if (!si || si->cls != fx::StateClass::Sampler) continue;
+        if (auto value = state_dword(*si, a)) impl_->pass_sampler_overrides[stage][si->d3d_id] = *value;
+      }
+  }
+  Texture* tex = nullptr;
+  if (texture) {
+    Handle h = parameter_by_name(kNoHandle, fx::expr_to_hlsl(*texture));
+    if (h != kNoHandle) tex = store().at(h).texture;
+  }
+  std::string err = renderer_.set_texture(stage, tex);
+  return err.empty() ? Status::success() : Status::fail("state '" + s.name + "': " + err);
 }
 
 // VertexShaderConstant4[0] = <World>; and friends: registers written on the device, as D3DX

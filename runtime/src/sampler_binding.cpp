@@ -74,13 +74,13 @@ void SamplerBinder::bind(const fx::Effect& fx, const ParameterStore& params, Ren
         Handle th = params.by_name(kNoHandle, fx::expr_to_hlsl(*t));
         if (th != kNoHandle) tex = params.at(th).texture;
       }
-      if (!tex) {
-        // No texture of its own (sampler s : register(s0)): the device's SetTexture(stage).
-        auto reg = parse_register(var->register_binding, ShaderStage::Pixel);
-        tex = renderer.texture(reg && reg->first == 's' ? reg->second : b.unit);
-      }
-      if (overrides && b.unit < overrides->size())
-        for (const auto& [id, value] : (*overrides)[b.unit]) apply(id, value);
+      // A sampler bound by register (sampler s : register(s0)) is D3D9's sampler stage: the
+      // pass's Texture[n] / MinFilter[n] states and SetTexture(n) reach it.
+      auto reg = parse_register(var->register_binding, ShaderStage::Pixel);
+      uint32_t stage = reg && reg->first == 's' ? reg->second : b.unit;
+      if (!tex) tex = renderer.texture(stage);
+      if (overrides && stage < overrides->size())
+        for (const auto& [id, value] : (*overrides)[stage]) apply(id, value);
       GLuint s = so->second;
       auto applied = applied_.find(s);
       bool same = applied != applied_.end() && applied->second == sv;

@@ -39,6 +39,7 @@ struct Expr {
     TextureRef,    // <t> (children[0]) as in Texture = <t>
     Null,          // NULL
     SamplerState,  // sampler_state { ... } (states in Expr::states)
+    Asm,           // asm { ... }: D3D9 assembly, the tokens between the braces in `tokens`
   };
   Kind kind = Kind::Int;
   std::string text;
@@ -47,6 +48,7 @@ struct Expr {
   std::vector<struct StateAssignment> states;  // SamplerState only
   SourceLoc loc;
   SourceLoc name_loc;  // Compile: where the function name is
+  TokenRange tokens;   // Asm: the assembly text's tokens (into Effect::tokens)
 
   Expr();
   ~Expr();

@@ -120,6 +120,7 @@ class Effect : public Parameters {
   std::optional<uint32_t> state_dword(const fx::StateInfo& info,
                                       const fx::StateAssignment& s) const;
   Status apply_shader_constant(const fx::StateInfo& info, const fx::StateAssignment& s);
+  Status apply_stage_binding(const fx::StateInfo& info, const fx::StateAssignment& s);
   Status draw(bool clip_space);
   bool pass_has_generated_vertex_stage() const;
   Renderer& renderer_;
