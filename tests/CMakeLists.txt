@@ -20,7 +20,8 @@ add_executable(fx_tests
   fx/golden_test.cpp
   fx/error_fixtures_test.cpp
   fx/compat_test.cpp
-  fx/targets_test.cpp)
+  fx/targets_test.cpp
+  fx/asm_test.cpp)
 target_link_libraries(fx_tests PRIVATE fx fx9_test_support fx9_warnings GTest::gtest_main)
 gtest_discover_tests(fx_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fx)
 

@@ -258,9 +258,11 @@ class AsmParser {
     ver = *v;
     ver.spelling = spelling;
     while (pos_ < end_) {
+      uint32_t start = pos_;
       if (!instruction(ver, out)) {
-        // Recover at the next line.
-        uint32_t line = t_[pos_ < end_ ? pos_ : end_ - 1].loc.line;
+        // Recover at the next line: skip what is left of the line the error was on.
+        uint32_t line = t_[pos_ > start ? pos_ - 1 : pos_].loc.line;
+        if (pos_ == start) ++pos_;
         while (pos_ < end_ && t_[pos_].loc.line == line) ++pos_;
       }
     }
@@ -544,8 +546,11 @@ class AsmParser {
       return error(in.loc, "'" + in.op + "' takes " + std::to_string(lo) +
                                (hi != lo ? " to " + std::to_string(hi) : "") + " source operand" +
                                (hi == 1 ? "" : "s") + ", found " + std::to_string(srcs));
-    for (const Operand& o : in.ops) {
+    for (size_t k = 0; k < in.ops.size(); ++k) {
+      const Operand& o = in.ops[k];
       if (o.is_number) continue;
+      if (!o.mod.empty() && !modifier_allowed(ver, o.mod))
+        return error(o.loc, "source modifier '_" + o.mod + "' is not available in " + ver.spelling);
       int n = register_count(ver, o.type);
       if (!n)
         return error(o.loc, "register '" + o.type + (o.type.size() == 1 ? std::to_string(o.index) : "") +
@@ -555,6 +560,15 @@ class AsmParser {
                                 ver.spelling + "'s " + o.type + "0.." + o.type + std::to_string(n - 1));
     }
     return true;
+  }
+
+  // Source modifiers per profile: vertex shaders and ps_2_0 negate only, *_3_0 add _abs,
+  // ps_1_x have _bias _bx2 and 1-x (ps_1_4 also _x2 and the _dz/_dw projections).
+  static bool modifier_allowed(const Version& ver, const std::string& mod) {
+    if (mod == "abs") return ver.v >= 30;
+    if (!is_pixel(ver) || ver.v > 14) return false;
+    if (mod == "bias" || mod == "bx2" || mod == "comp") return true;
+    return ver.v == 14 && (mod == "x2" || mod == "dz" || mod == "db" || mod == "dw" || mod == "da");
   }
 
   const std::vector<Token>& t_;

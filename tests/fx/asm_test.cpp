@@ -1,0 +1,105 @@
+// D3D9 assembly without a GL context: what the front end makes of `asm { }` blocks (the
+// generated HLSL, where its lines point, the uniforms and samplers it adds) and how malformed
+// assembly is reported. What the instructions compute is tests/runtime/asm_test.cpp's job; the
+// error messages per construct are tests/fx/errors/asm_*.fx.
+#include <gtest/gtest.h>
+
+#include "fx/effect_compiler.h"
+#include "glsl_check.h"
+
+namespace {
+
+std::unique_ptr<fx::CompiledEffect> compile(const std::string& source) {
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  return fx::compile_effect_source("asm.fx", source, options);
+}
+
+TEST(AsmFrontEnd, ShaderVariablesAndPassStatesBecomeCompiledFunctions) {
+  auto r = compile(R"(float4x4 M;
+VertexShader VS = asm {
+  vs_1_1
+  dcl_position v0
+  m4x4 oPos, v0, c0   ; it's a ';' comment: quotes inside are fine
+};
+technique T { pass P {
+  VertexShaderConstant4[0] = <M>;
+  VertexShader = (VS);
+  PixelShader = asm { ps.1.4 def c0, 1, 0.5, 0.25, 1 mov r0, c0 };
+} })");
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  const fx::PassProgram& p = *r->techniques.at(0).passes.at(0);
+  EXPECT_EQ(p.vertex.profile, "vs_1_1");
+  EXPECT_EQ(p.pixel.profile, "ps_1_4");
+  EXPECT_FALSE(p.generated_vertex);
+  EXPECT_FALSE(p.generated_pixel);
+  // One HLSL statement per instruction, reading the constant registers from the per-shader
+  // array the runtime fills from the device (register(vs, c0)).
+  EXPECT_NE(p.vertex.hlsl.find("dot(v0, fx9asm0_c[3])"), std::string::npos) << p.vertex.hlsl;
+  EXPECT_NE(p.pixel.hlsl.find("const float4 c0 = float4(1.0, 0.5, 0.25, 1.0);"), std::string::npos)
+      << p.pixel.hlsl;
+  const fx::Variable* c = r->effect->find_variable("fx9asm0_c");
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->register_binding, "vs,c0");
+  EXPECT_EQ(c->array_dims, std::vector<uint32_t>{4});
+  EXPECT_EQ(fx9_test::check_glsl_program(p.vertex.glsl, p.pixel.glsl), "");
+  // translate --hlsl lists it.
+  std::string listing = fx::format_listing(*r, true);
+  EXPECT_NE(listing.find("void fx9asm1("), std::string::npos);
+}
+
+TEST(AsmFrontEnd, GeneratedLinesPointAtTheirInstructions) {
+  // A glslang error in generated code would land on the instruction: check the line map through
+  // an instruction the emitter keeps on its own line.
+  auto r = compile("technique T { pass P { PixelShader = asm {\n  ps_2_0\n  def c0, 1, 2, 3, 4\n"
+                   "  mov r0, c0\n  mov oC0, r0.wzyx\n}; } }");
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  const fx::Function* f = nullptr;
+  for (const fx::Function& fn : r->effect->functions)
+    if (fn.name == "fx9asm0") f = &fn;
+  ASSERT_TRUE(f);
+  // The tokens of "oC0 = r0.wzyx" carry line 5, column 3 (the instruction's).
+  bool found = false;
+  for (uint32_t i = f->tokens.begin; i < f->tokens.end; ++i) {
+    const fx::Token& t = r->effect->tokens[i];
+    if (t.text == "wzyx") {
+      found = true;
+      EXPECT_EQ(t.loc.line, 5u);
+      EXPECT_EQ(t.loc.col, 3u);
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(AsmFrontEnd, ErrorsAreLocatedWithFileLineAndColumn) {
+  auto r = compile("technique T { pass P { PixelShader = asm {\n  ps_1_1\n  tex t0\n  mul r0, t0, c9\n}; } }");
+  ASSERT_FALSE(r->ok());
+  std::string text = r->format_diagnostics();
+  EXPECT_NE(text.find("asm.fx:4:15: error: register 'c9' is outside ps_1_1's c0..c7"), std::string::npos)
+      << text;
+}
+
+TEST(AsmFrontEnd, EveryProfileSpellingIsAccepted) {
+  for (const char* v : {"vs_1_1", "vs.1.1", "vs_2_0", "vs_2_x", "vs_2_sw", "vs_3_0", "VS_3_0"}) {
+    auto r = compile(std::string("technique T { pass P { VertexShader = asm { ") + v +
+                     "\n dcl_position v0\n" + (std::string(v).find('3') != std::string::npos ? " dcl_position o0\n mov o0, v0" : " mov oPos, v0") +
+                     " }; } }");
+    EXPECT_TRUE(r->ok()) << v << "\n" << r->format_diagnostics();
+  }
+  for (const char* v : {"ps_1_1", "ps_1_2", "ps_1_3", "ps.1.4", "ps_2_0", "ps_2_x", "ps_2_a", "ps_2_b", "ps_3_0"}) {
+    bool sm1 = std::string(v).find("1_") != std::string::npos || std::string(v).find("1.") != std::string::npos;
+    auto r = compile(std::string("technique T { pass P { PixelShader = asm { ") + v +
+                     (sm1 ? "\n mov r0, c0" : "\n mov oC0, c0") + " }; } }");
+    EXPECT_TRUE(r->ok()) << v << "\n" << r->format_diagnostics();
+  }
+}
+
+TEST(AsmFrontEnd, AnAsmBlockOutsideAShaderStateIsAnError) {
+  auto r = compile("technique T { pass P { ZEnable = asm { ps_2_0 }; } }");
+  ASSERT_FALSE(r->ok());
+  EXPECT_NE(r->format_diagnostics().find("an asm block can only be the value of VertexShader or PixelShader"),
+            std::string::npos)
+      << r->format_diagnostics();
+}
+
+}  // namespace
