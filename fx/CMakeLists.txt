@@ -10,6 +10,7 @@ add_library(fx
   src/validate.cpp
   src/hlsl_emitter.cpp
   src/asm_shader.cpp
+  src/fixed_function.cpp
   src/glslang_backend.cpp
   src/compiler_process.cpp
   src/glsl_backend.cpp

@@ -8,6 +8,7 @@
 
 #include "fx/states.h"
 #include "fx/validate.h"
+#include "fixed_function.h"
 
 namespace fx {
 
@@ -904,10 +905,7 @@ class AsmWriter {
     if (auto s = sampler_dims_.find(stage); s != sampler_dims_.end()) dim = s->second;
     if (dim == TextureDim::None && stages_ && stage < 16) dim = stages_->texture_dim[stage];
     if (dim == TextureDim::None || dim == TextureDim::Any) dim = TextureDim::Tex2D;
-    std::string name = "fx9stage" + num(stage);
-    if (dim == TextureDim::Cube) name += "_cube";
-    if (dim == TextureDim::Tex3D) name += "_3d";
-    if (dim == TextureDim::Tex1D) name += "_1d";
+    std::string name = stage_sampler_name(uint32_t(stage), dim);
     samplers_[name] = {name, dim, uint32_t(stage)};
     return name;
   }
@@ -1409,6 +1407,24 @@ class AsmLowering {
           if (c->kind == Expr::Kind::Asm) blocks.push_back(c.get());
       for (Expr* e : blocks) lower(*e, pass);
     }
+    // The samplers texture stages read (fixed-function passes and assembly): one per stage a
+    // pass binds with Texture[n] or Sampler[n].
+    for (const Technique& t : fx_.techniques)
+      for (const Pass& p : t.passes)
+        for (const StateAssignment& s : p.states) {
+          if (!iequals(s.name, "Texture") && !iequals(s.name, "Sampler")) continue;
+          uint32_t index = 0;
+          if (s.index && !(s.index->kind == Expr::Kind::Int &&
+                           (index = parse_bounded_uint(s.index->text, 15, 0).value_or(99)) < 16))
+            continue;
+          const Expr* e = s.value.get();
+          while (e && e->kind == Expr::Kind::TextureRef) e = e->children[0].get();
+          TextureDim dim = TextureDim::Tex2D;
+          if (e && e->kind == Expr::Kind::Name)
+            if (const Variable* v = fx_.find_variable(e->text))
+              if (v->type.dim == TextureDim::Cube || v->type.dim == TextureDim::Tex3D) dim = v->type.dim;
+          add_stage_sampler(index, dim, s.loc);
+        }
     for (Technique& t : fx_.techniques)
       for (Pass& p : t.passes)
         for (StateAssignment& s : p.states)
@@ -1477,15 +1493,7 @@ class AsmLowering {
       v.loc = e.loc;
       add_variable(std::move(v));
     }
-    for (const AsmShader::Sampler& s : shader->samplers) {
-      if (fx_.find_variable(s.name)) continue;
-      Variable v;
-      v.name = s.name;
-      v.type = *builtin_type(std::string("sampler") + texture_dim_suffix(s.dim));
-      v.register_binding = "s" + std::to_string(s.reg);
-      v.loc = e.loc;
-      add_variable(std::move(v));
-    }
+    for (const AsmShader::Sampler& s : shader->samplers) add_stage_sampler(s.reg, s.dim, e.loc);
     std::vector<std::pair<std::string, SourceLoc>> lines;
     if (!helpers_added_) {
       helpers_added_ = true;
@@ -1526,6 +1534,17 @@ class AsmLowering {
     e.name = name;
     e.name_loc = e.loc;
     e.children.clear();
+  }
+
+  void add_stage_sampler(uint32_t stage, TextureDim dim, SourceLoc loc) {
+    std::string name = stage_sampler_name(stage, dim);
+    if (fx_.find_variable(name)) return;
+    Variable v;
+    v.name = name;
+    v.type = *builtin_type(std::string("sampler") + texture_dim_suffix(dim));
+    v.register_binding = "s" + std::to_string(stage);
+    v.loc = loc;
+    add_variable(std::move(v));
   }
 
   void add_variable(Variable v) {

@@ -1,6 +1,7 @@
 #include "hlsl_emitter.h"
 
 #include "d3d10_objects.h"
+#include "fixed_function.h"
 
 #include <algorithm>
 #include <cctype>
@@ -119,8 +120,12 @@ class Emitter {
     body();
     if (fn)
       wrapper(*fn);
+    else if (vertex() && req_.fixed_function_transform)
+      fixed_function_stage(true);
     else if (vertex())
       generated_vertex_stage();
+    else if (req_.pass)
+      fixed_function_stage(false);
     else
       generated_pixel_stage();
     if (diags_.error_count() != errors) return std::nullopt;
@@ -692,6 +697,23 @@ class Emitter {
     w_.line(diffuse ? "  fx9_color0 = fx9_diffuse;" : "  fx9_color0 = float4(1, 1, 1, 1);", at);
     if (opt_.alpha_test) w_.line("  if (!fx9_alpha_pass(fx9_color0.a)) discard;", at);
     w_.line("}", at);
+  }
+
+  // D3D9's fixed-function vertex (transform and lighting) or pixel (texture stages) pipeline,
+  // from the pass's states: see fixed_function.h.
+  void fixed_function_stage(bool vertex_stage) {
+    FixedFunctionRequest rq;
+    rq.effect = &fx_;
+    rq.pass = req_.pass;
+    rq.values = req_.values;
+    rq.pixel_offset = opt_.d3d9_pixel_offset;
+    rq.alpha_test = opt_.alpha_test;
+    rq.transformed_by_fixed_function = req_.fixed_function_transform;
+    if (req_.available_varyings) rq.varyings = *req_.available_varyings;
+    rq.outputs = req_.fixed_function_outputs;
+    std::vector<std::string> lines = vertex_stage ? fixed_function_vertex_stage(rq, diags_)
+                                                  : fixed_function_pixel_stage(rq, diags_);
+    for (const std::string& l : lines) w_.line(l, req_.pass_loc);
   }
 
   // D3D9 feeds a pass without a vertex shader pre-transformed vertices (D3DFVF_XYZRHW): screen

@@ -56,6 +56,13 @@ struct StageRequest {
   std::vector<std::string> passthrough_semantics;
   // Pixel stage: the semantics the vertex stage writes (inputs outside it read zero).
   std::optional<std::set<std::string>> available_varyings;
+  // Generated stages: the pass whose fixed-function states they follow (fixed_function.h).
+  const Pass* pass = nullptr;
+  const ValueLookup* values = nullptr;
+  // Vertex stage without a shader: D3D9's transform and lighting, writing these semantics
+  // (else pre-transformed vertices). Pixel stage: fed by that transform stage.
+  bool fixed_function_transform = false;
+  std::vector<std::string> fixed_function_outputs;
 };
 
 std::optional<StageSource> emit_stage_hlsl(const Effect& effect, const StageRequest& request,

@@ -12,6 +12,7 @@
 #include "fx/preprocessor.h"
 #include "fx9/atomic_file.h"
 #include "hlsl_emitter.h"
+#include "fixed_function.h"
 #include "spirv_backends.h"
 
 namespace fx {
@@ -420,15 +421,23 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
     const Function* ps_fn = nullptr;
     if (!resolve_compile(fx, *ps->compile, preq.profile, ps_fn, diags)) return std::nullopt;
     if (!entry_interface(fx, *ps_fn, false, ps_inputs, diags)) return std::nullopt;
-  } else {
-    // PixelShader = NULL (or none): the fixed-function stage outputs the diffuse colour.
+  }
+  const ValueLookup* values = opt.parameter_value ? &opt.parameter_value : nullptr;
+  bool ff_transform = !vs->compile && uses_fixed_function_transform(pass);
+  if (!ps->compile) {
+    // PixelShader = NULL (or none): D3D9's texture stages, from the pass's states.
     out.generated_pixel = true;
     preq.profile = Profile{Stage::Pixel, 3, 0, "ps_3_0"};
-    InterfaceLeaf diffuse;
-    diffuse.semantic = "COLOR0";
-    diffuse.type.base = BaseType::Float;
-    diffuse.type.cols = 4;
-    ps_inputs.push_back(diffuse);
+    preq.pass = &pass;
+    preq.values = values;
+    preq.fixed_function_transform = ff_transform;
+    for (const std::string& sem : fixed_function_pixel_inputs(fx, pass, values, ff_transform)) {
+      InterfaceLeaf leaf;
+      leaf.semantic = sem;
+      leaf.type.base = BaseType::Float;
+      leaf.type.cols = 4;
+      ps_inputs.push_back(leaf);
+    }
   }
 
   StageRequest vreq;
@@ -442,6 +451,20 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
     std::vector<InterfaceLeaf> vs_out;
     if (!entry_interface(fx, *vs_fn, true, vs_out, diags)) return std::nullopt;
     for (const InterfaceLeaf& l : vs_out) vs_outputs.insert(l.semantic);
+  } else if (ff_transform) {
+    out.generated_vertex = true;
+    out.fixed_function_transform = true;
+    vreq.profile = Profile{Stage::Vertex, 3, 0, "vs_3_0"};
+    vreq.pass = &pass;
+    vreq.values = values;
+    vreq.fixed_function_transform = true;
+    for (const InterfaceLeaf& l : ps_inputs) {
+      bool known = l.semantic == "COLOR0" || l.semantic == "COLOR1" || l.semantic == "FOG0" ||
+                   l.semantic.rfind("TEXCOORD", 0) == 0;
+      if (!known || vs_outputs.count(l.semantic)) continue;
+      vreq.fixed_function_outputs.push_back(l.semantic);
+      vs_outputs.insert(l.semantic);
+    }
   } else {
     out.generated_vertex = true;
     vreq.profile = Profile{Stage::Vertex, 3, 0, "vs_3_0"};

@@ -60,7 +60,8 @@ std::array<QuadVertex, 4> quad_vertices(const Viewport& vp, bool pretransformed,
 
 std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
                       const StageBinding& vs, const StageBinding& ps, bool generated_vertex,
-                      const QuadVertex* vertices, size_t count, bool strip) {
+                      const QuadVertex* vertices, size_t count, bool strip,
+                      const std::vector<VertexElement>* layout, const float* data) {
   const Gl& g = renderer.gl();
   const Viewport& vp = renderer.viewport();
   float W = float(std::max(1u, vp.width)), H = float(std::max(1u, vp.height));
@@ -74,6 +75,15 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
         std::memcpy(&block[f.offset], v.data(), 16);
   };
   patch(vs.stage->reflection, *vs.block, "fx9_RenderTargetSize", {W, H, 1.0f / W, 1.0f / H});
+  // The fixed-function vertex stage takes its material colours from the vertex only when the
+  // vertex has them, as D3D9 does with ColorVertex.
+  auto has = [&](const char* semantic) {
+    if (!layout) return 0.0f;
+    for (const VertexElement& e : *layout)
+      if (e.semantic == semantic) return 1.0f;
+    return 0.0f;
+  };
+  patch(vs.stage->reflection, *vs.block, "fx9_VertexColors", {has("COLOR0"), has("COLOR1"), 0, 0});
   // D3D10 texture objects' GetDimensions and Load read the bound texture's size.
   for (int stage = 0; stage < 2; ++stage) {
     const fx::StageReflection& r = stage == 0 ? vs.stage->reflection : ps.stage->reflection;
@@ -108,10 +118,31 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
   ps.samplers->bind(*ps.effect, *ps.params, renderer, {&ps.stage->reflection}, ps.overrides);
   g.BindVertexArray(renderer.quad_vao());
   g.BindBuffer(GL_ARRAY_BUFFER, renderer.quad_vbo());
-  g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * sizeof(QuadVertex)), vertices, GL_STREAM_DRAW);
+  uint32_t stride = 0;
+  if (layout)
+    for (const VertexElement& e : *layout) stride += e.components;
+  if (layout)
+    g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * stride * sizeof(float)), data, GL_STREAM_DRAW);
+  else
+    g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * sizeof(QuadVertex)), vertices, GL_STREAM_DRAW);
   for (const fx::StageInput& in : vs.stage->reflection.inputs) {
     GLuint loc = in.location;
-    if (in.semantic == "POSITION0" || in.semantic == "TEXCOORD0") {
+    const VertexElement* element = nullptr;
+    uint32_t offset = 0;
+    if (layout)
+      for (const VertexElement& e : *layout) {
+        if (e.semantic == in.semantic) {
+          element = &e;
+          break;
+        }
+        offset += e.components;
+      }
+    if (element) {
+      g.EnableVertexAttribArray(loc);
+      g.VertexAttribPointer(loc, GLint(element->components), GL_FLOAT, GL_FALSE,
+                            GLsizei(stride * sizeof(float)),
+                            reinterpret_cast<const void*>(size_t(offset) * sizeof(float)));
+    } else if (!layout && (in.semantic == "POSITION0" || in.semantic == "TEXCOORD0")) {
       g.EnableVertexAttribArray(loc);
       bool pos = in.semantic == "POSITION0";
       g.VertexAttribPointer(loc, pos ? 4 : 2, GL_FLOAT, GL_FALSE, sizeof(QuadVertex),

@@ -28,9 +28,12 @@ struct StageBinding {
 };
 
 // Draws `count` vertices (a strip or a list) with `program`; "" or the GL errors.
+// With `layout`, `vertices` is ignored and `data` holds count vertices of that layout.
 std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
                       const StageBinding& vs, const StageBinding& ps, bool generated_vertex,
-                      const QuadVertex* vertices, size_t count, bool strip);
+                      const QuadVertex* vertices, size_t count, bool strip,
+                      const std::vector<VertexElement>* layout = nullptr,
+                      const float* data = nullptr);
 
 // A quad over the viewport as a clockwise strip (D3D9's front faces) with uv 0..1. With
 // D3D9's texel mapping (clip_space false): pre-transformed corners at -0.5 and W - 0.5, or

@@ -658,7 +658,10 @@ bool Effect::pass_has_generated_vertex_stage() const {
   const Impl::GlPass& gp =
       impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
                     size_t(current_pass_)];
-  return gp.current && gp.current->source->generated_vertex;
+  // D3D9's transform stage takes the quad as an application sends one through identity
+  // transforms (clip space); only the pre-transformed pass-through takes screen pixels.
+  return gp.current && gp.current->source->generated_vertex &&
+         !gp.current->source->fixed_function_transform;
 }
 
 Status Effect::draw(bool clip_space) {
@@ -668,6 +671,20 @@ Status Effect::draw(bool clip_space) {
 }
 
 Status Effect::draw_vertices(const Vertex* vertices, size_t count, bool strip) {
+  return draw_any(vertices, count, strip, nullptr, nullptr);
+}
+
+Status Effect::draw_primitive(const std::vector<VertexElement>& layout, const float* data,
+                              size_t count, bool strip) {
+  for (const VertexElement& e : layout)
+    if (e.components < 1 || e.components > 4)
+      return Status::fail("draw_primitive: element '" + e.semantic + "' has " +
+                          std::to_string(e.components) + " components (1..4)");
+  return draw_any(nullptr, count, strip, &layout, data);
+}
+
+Status Effect::draw_any(const Vertex* vertices, size_t count, bool strip,
+                        const std::vector<VertexElement>* layout, const float* data) {
   if (!in_pass_) return Status::fail("draw: invalid call outside BeginPass/EndPass");
   Impl::GlPass& gp =
       impl_->passes[impl_->technique_first_pass[size_t(current_technique_ - kTechniqueBase)] +
@@ -679,7 +696,8 @@ Status Effect::draw_vertices(const Vertex* vertices, size_t count, bool strip) {
   StageBinding ps{&prog.source->pixel, &fx, &store(), impl_->samplers.get(),
                   &impl_->pass_sampler_overrides, &prog.ps_block, impl_->commit_stamp};
   std::string err = draw_with(renderer_, prog.program, impl_->ubo, vs, ps,
-                              prog.source->generated_vertex, vertices, count, strip);
+                              prog.source->generated_vertex, vertices, count, strip, layout,
+                              data);
   if (!err.empty())
     return Status::fail("draw in technique '" + compiled_->techniques[gp.technique].name +
                         "', pass " + std::to_string(gp.pass) + ": " + err);

@@ -66,7 +66,10 @@ struct PassProgram {
   std::string technique, pass;
   StageProgram vertex, pixel;
   bool generated_vertex = false;  // the pass had no vertex shader (pre-transformed quads)
-  bool generated_pixel = false;   // the pass had no pixel shader (fixed function: diffuse)
+  bool generated_pixel = false;   // the pass had no pixel shader (fixed-function texture stages)
+  // The generated vertex stage is D3D9's transform and lighting (object-space vertices), not
+  // the pre-transformed pass-through.
+  bool fixed_function_transform = false;
 };
 
 // Translates pass `pass_index` of technique `technique_index`. The effect must have passed

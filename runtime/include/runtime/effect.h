@@ -91,6 +91,12 @@ class Effect : public Parameters {
   // XYZRHW screen pixels for passes without one) and a TEXCOORD0; a list or strip of triangles.
   using Vertex = QuadVertex;
   Status draw_vertices(const Vertex* vertices, size_t count, bool strip);
+  // DrawPrimitiveUP with a vertex declaration: `count` vertices of `layout` (normals, colours,
+  // several texture coordinates: what fixed-function lighting and texture stages read).
+  // Positions are object space for fixed-function transform passes, clip space for shader
+  // vertex stages, XYZRHW screen pixels for pre-transformed passes.
+  Status draw_primitive(const std::vector<VertexElement>& layout, const float* data, size_t count,
+                        bool strip);
 
   // ---- parameters (the rest are Parameters') ----
   // Annotations of a parameter, a technique or a pass.
@@ -122,6 +128,8 @@ class Effect : public Parameters {
   Status apply_shader_constant(const fx::StateInfo& info, const fx::StateAssignment& s);
   Status apply_stage_binding(const fx::StateInfo& info, const fx::StateAssignment& s);
   Status draw(bool clip_space);
+  Status draw_any(const Vertex* vertices, size_t count, bool strip,
+                  const std::vector<VertexElement>* layout, const float* data);
   bool pass_has_generated_vertex_stage() const;
   Renderer& renderer_;
   std::unique_ptr<fx::CompiledEffect> compiled_;

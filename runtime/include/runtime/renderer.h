@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <optional>
 
@@ -39,6 +40,14 @@ enum class ShaderStage { Vertex, Pixel };
 // XYZRHW screen pixels for generated ones) and TEXCOORD0.
 struct QuadVertex {
   float x, y, z, w, u, v;
+};
+
+// One element of a user vertex (DrawPrimitiveUP with a vertex declaration): a D3D9 semantic
+// (POSITION0, NORMAL0, COLOR0, TEXCOORD1, ...) and its float count (1..4). A vertex is the
+// elements' floats in order; shader inputs no element feeds read D3D9's defaults.
+struct VertexElement {
+  std::string semantic;
+  uint32_t components = 4;
 };
 
 // IDirect3DDevice9's shader constant registers of one stage: c (float4), i (int4), b (bool).
