@@ -88,7 +88,7 @@ constexpr E kTextureTransform[] = {{"DISABLE", 0}, {"COUNT1", 1}, {"COUNT2", 2},
 constexpr E kLightType[] = {{"POINT", 1}, {"SPOT", 2}, {"DIRECTIONAL", 3}};
 
 constexpr std::string_view kFixedFunction =
-    "fixed-function state; inert once both a vertex and a pixel shader are bound";
+    "fixed-function state: fx9 emulates it in passes without a vertex or a pixel shader; inert once both are bound";
 constexpr std::string_view kTessellation = "N-patch and adaptive tessellation have no GL emulation";
 constexpr uint32_t kOne = 0x3f800000u;  // 1.0f
 
