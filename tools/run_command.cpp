@@ -186,15 +186,22 @@ int run(const RunArgs& a) {
   // Every texture a technique samples must have an image (the chained one comes from the
   // previous technique).
   for (size_t i = 0; i < techniques.size(); ++i) {
-    for (const auto& pass : effect->compiled().techniques[size_t(techniques[i] - effect->technique(0))].passes) {
+    size_t t_index = size_t(techniques[i] - effect->technique(0));
+    const auto& passes = effect->compiled().techniques[t_index].passes;
+    for (size_t p = 0; p < passes.size(); ++p) {
+      const auto& pass = passes[p];
       if (!pass) continue;
+      const fx::Technique* tech = ast.find_technique(effect->technique_name(techniques[i]));
       for (const fx::StageReflection* r : {&pass->vertex.reflection, &pass->pixel.reflection})
         for (const fx::SamplerBinding& b : r->samplers) {
           const fx::Variable* sampler = ast.find_variable(b.name);
           if (!sampler) continue;
           const fx::Expr* t = fx::sampler_texture(*sampler);
+          auto stage = t ? std::nullopt : sampler_stage(*sampler);
+          // A stage sampler reads what the pass binds there with Texture[n] / Sampler[n].
+          if (stage && tech && p < tech->passes.size())
+            t = fx::pass_stage_texture(ast, tech->passes[p], *stage);
           if (!t) {
-            auto stage = sampler_stage(*sampler);
             if (stage && !renderer.texture(*stage))
               return fail("technique '" + effect->technique_name(techniques[i]) + "' samples '" + b.name +
                           "', which reads sampler stage s" + std::to_string(*stage) + " and has no image: give --tex " +

@@ -93,6 +93,28 @@ const Expr* sampler_texture(const Variable& sampler) {
   return found;
 }
 
+const Expr* pass_stage_texture(const Effect& effect, const Pass& pass, uint32_t stage) {
+  const Expr* found = nullptr;
+  for (const StateAssignment& s : pass.states) {
+    bool texture = iequals(s.name, "Texture");
+    if ((!texture && !iequals(s.name, "Sampler")) || !s.value) continue;
+    uint32_t index = 0;
+    if (s.index) {
+      if (s.index->kind != Expr::Kind::Int) continue;
+      index = parse_bounded_uint(s.index->text, 15, 0).value_or(99);
+    }
+    if (index != stage) continue;
+    const Expr* e = s.value.get();
+    while (e->kind == Expr::Kind::TextureRef) e = e->children[0].get();
+    if (!texture) {
+      const Variable* v = e->kind == Expr::Kind::Name ? effect.find_variable(e->text) : nullptr;
+      e = v && v->type.base == BaseType::Sampler ? sampler_texture(*v) : nullptr;
+    }
+    found = e && (e->kind == Expr::Kind::Name || e->kind == Expr::Kind::Index) ? e : nullptr;
+  }
+  return found;
+}
+
 const char* texture_dim_suffix(TextureDim dim) {
   switch (dim) {
     case TextureDim::Tex1D:

@@ -379,5 +379,21 @@ check "run: a truncated JPEG exits 1" test $? -eq 1
 check "run: a truncated JPEG names the file" grep -q "cut.jpg' is not a readable JPEG: Premature end of JPEG file" "$tmp/err"
 check "run: nothing written for a truncated JPEG" test ! -e "$tmp/cut.png"
 
+# Passes without HLSL: D3D9 assembly and the fixed-function pipeline.
+"$fx9" run tests/fx/compat/asm_grey.fx --tex inputImage=data/left01.jpg -o "$tmp/grey_asm.png" 2>"$tmp/err"
+check "run: a ps_1_1 assembly effect renders" test $? -eq 0 -a -s "$tmp/grey_asm.png"
+"$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg -o "$tmp/grey_hlsl.png" 2>>"$tmp/err"
+check "run: assembly grey == the thesis's HLSL grey, byte for byte" cmp -s "$tmp/grey_asm.png" "$tmp/grey_hlsl.png"
+"$fx9" check tests/fx/compat/fixed_function.fx >"$tmp/out" 2>&1
+check "check: passes with a vertex shader and no pixel shader, and with neither" grep -q "4 of 4 techniques valid, 0 errors" "$tmp/out"
+"$fx9" translate --hlsl tests/fx/compat/asm_sdk_style.fx >"$tmp/out" 2>&1
+check "translate --hlsl shows the HLSL made of assembly" grep -q "void fx9asm0(" "$tmp/out"
+"$fx9" translate --hlsl -t FixedFunctionLit tests/fx/compat/fixed_function.fx >"$tmp/out" 2>&1
+check "translate --hlsl shows the fixed-function stages" grep -q "float4 fx9_tex0 = tex2D(fx9stage0" "$tmp/out"
+check "translate --hlsl shows the lighting" grep -q "// light 1" "$tmp/out"
+"$fx9" check tests/fx/errors/asm_errors.fx >/dev/null 2>"$tmp/err"
+check "check: malformed assembly exits 1" test $? -eq 1
+check "check: assembly errors are file:line:col" grep -q "^tests/fx/errors/asm_errors.fx:8:13: error: unknown instruction 'mvo'" "$tmp/err"
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0

@@ -244,6 +244,10 @@ std::vector<std::string> identifiers_in(const std::vector<Token>& tokens, TokenR
 // `<t[1]>`): a Name or Index expression, or null when it names none.
 const Expr* sampler_texture(const Variable& sampler);
 
+// The texture a pass binds to sampler stage `stage` with Texture[n] = <t>, or with
+// Sampler[n] = (s) (s's texture): a Name or Index expression, or null when it binds none.
+const Expr* pass_stage_texture(const Effect& effect, const Pass& pass, uint32_t stage);
+
 // "1D", "2D", "3D" or "CUBE", as D3D9 spells sampler types and tex* intrinsics (Any: "2D").
 const char* texture_dim_suffix(TextureDim dim);
 
