@@ -423,4 +423,17 @@ std::string_view value_kind_name(ValueKind k) {
   return kNames[size_t(k)];
 }
 
+bool selects_fixed_function_code(std::string_view state) {
+  static const char* kStates[] = {
+      "ColorOp",       "ColorArg0",     "ColorArg1",      "ColorArg2",          "AlphaOp",
+      "AlphaArg0",     "AlphaArg1",     "AlphaArg2",      "ResultArg",          "TexCoordIndex",
+      "TextureTransformFlags", "LightEnable", "LightType", "Lighting",         "SpecularEnable",
+      "FogEnable",     "FogVertexMode", "FogTableMode",   "RangeFogEnable",     "LocalViewer",
+      "NormalizeNormals", "ColorVertex", "DiffuseMaterialSource", "SpecularMaterialSource",
+      "AmbientMaterialSource", "EmissiveMaterialSource"};
+  for (const char* s : kStates)
+    if (iequals(state, s)) return true;
+  return false;
+}
+
 }  // namespace fx

@@ -20,6 +20,14 @@ namespace {
 constexpr Handle kTechniqueBase = 1 << 20;
 constexpr Handle kPassBase = 2 << 20;
 
+// Whether an expression reads an effect parameter (not only literals and enum names).
+bool names_a_parameter(const fx::Effect& fx, const fx::Expr& e) {
+  if (e.kind == fx::Expr::Kind::Name && fx.find_variable(e.text)) return true;
+  for (const auto& c : e.children)
+    if (c && names_a_parameter(fx, *c)) return true;
+  return false;
+}
+
 }  // namespace
 
 struct Effect::Impl {
@@ -114,10 +122,14 @@ std::string Effect::init_impl(EffectPool* pool) {
       Impl::GlPass gp;
       gp.technique = t;
       gp.pass = p;
-      for (const fx::StateAssignment& s : fx.techniques[t].passes[p].states)
+      for (const fx::StateAssignment& s : fx.techniques[t].passes[p].states) {
         if ((fx::iequals(s.name, "VertexShader") || fx::iequals(s.name, "PixelShader")) &&
             s.value->kind == fx::Expr::Kind::Index)
           gp.shader_depends_on_parameters = true;
+        // ColorOp[0] = <op>: the fixed-function code follows the parameter.
+        if (fx::selects_fixed_function_code(s.name) && names_a_parameter(fx, *s.value))
+          gp.shader_depends_on_parameters = true;
+      }
       impl_->passes.push_back(std::move(gp));
     }
   }
@@ -231,12 +243,17 @@ Status Effect::link_pass(size_t index) {
     // The elements chosen are the key: a choice seen before reuses its program untranslated.
     std::string choice;
     fx::ValueLookup lookup = [this](const std::string& n) { return current_value(n); };
-    for (const fx::StateAssignment& s : compiled_->effect->techniques[gp.technique].passes[gp.pass].states)
+    for (const fx::StateAssignment& s : compiled_->effect->techniques[gp.technique].passes[gp.pass].states) {
       if ((fx::iequals(s.name, "VertexShader") || fx::iequals(s.name, "PixelShader")) &&
           s.value->kind == fx::Expr::Kind::Index && s.value->children.size() == 2) {
         auto ix = fx::eval_number(*compiled_->effect, *s.value->children[1], nullptr, &lookup);
         choice += (ix ? std::to_string(int64_t(*ix)) : std::string("?")) + ",";
       }
+      if (fx::selects_fixed_function_code(s.name) && names_a_parameter(*compiled_->effect, *s.value)) {
+        auto v = fx::eval_number(*compiled_->effect, *s.value, fx::find_pass_state(s.name), &lookup);
+        choice += s.name + "=" + (v ? std::to_string(int64_t(*v)) : std::string("?")) + ",";
+      }
+    }
     if (auto known = gp.by_choice.find(choice); known != gp.by_choice.end()) {
       gp.current = known->second;
       return Status::success();

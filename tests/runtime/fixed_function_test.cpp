@@ -211,6 +211,23 @@ TEST_P(FixedFunctionStages, DefaultStagesModulateTheTextureByDiffuse) {
     }
 }
 
+TEST_P(FixedFunctionStages, AnOperationFromAParameterFollowsItsValue) {
+  // ColorOp[0] = <Op>: D3DTOP_MODULATE (4) first, then D3DTOP_SELECTARG1 (2) after SetInt.
+  auto e = effect("int Op = 4; texture Tex; technique T { pass P { Texture[0] = <Tex>; MinFilter[0] = POINT; "
+                  "MagFilter[0] = POINT; ColorOp[0] = <Op>; ColorArg1[0] = TEXTURE; ColorArg2[0] = DIFFUSE; } }");
+  ASSERT_TRUE(e);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), tex_).ok);
+  rt::Image modulated = quad(*e);
+  ASSERT_TRUE(e->set_int(e->parameter_by_name(rt::kNoHandle, "Op"), 2).ok);
+  rt::Image selected = quad(*e);
+  for (uint32_t y = 0; y < 4; ++y)
+    for (uint32_t x = 0; x < 4; ++x)
+      for (uint32_t c = 0; c < 3; ++c) {
+        EXPECT_NEAR(modulated.at(x, y, c), texels_.at(x, y, c) * kDiffuse[c], 1e-5);
+        EXPECT_NEAR(selected.at(x, y, c), texels_.at(x, y, c), 1e-5);
+      }
+}
+
 // ---- transform and lighting ----
 
 struct Light {

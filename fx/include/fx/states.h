@@ -92,4 +92,9 @@ std::string suggest_state(std::string_view name, bool sampler_block);
 std::string_view support_name(Support s);
 std::string_view value_kind_name(ValueKind k);
 
+// Whether a state's value selects fixed-function code (ColorOp, LightType, FogEnable, ...)
+// rather than feeding a uniform: a pass whose such state reads a parameter is translated
+// again when the parameter's value changes.
+bool selects_fixed_function_code(std::string_view state);
+
 }  // namespace fx
