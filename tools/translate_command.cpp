@@ -262,6 +262,10 @@ std::vector<std::string> effect_files(const std::vector<std::string>& paths, boo
       std::string ext = it->path().extension().string();
       for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
       bool wanted = shaders ? (ext == ".hlsl" || ext == ".vsh" || ext == ".psh") : ext == ".fx";
+      // Without a profile, .vsh/.psh files written in assembly are shaders of their own.
+      if (!shaders && (ext == ".vsh" || ext == ".psh") && it->is_regular_file(ec))
+        if (auto text = fx::read_text_file(it->path().string()))
+          wanted = !fx::assembly_version(fx::decode_source_text(*text)).empty();
       if (it->is_regular_file(ec) && wanted) found.push_back(it->path().string());
     }
     if (ec) error = "cannot read folder '" + p + "': " + ec.message();

@@ -1,5 +1,6 @@
 #include "fx/effect_compiler.h"
 
+#include <cctype>
 #include <cstdlib>
 
 #include "fx/validate.h"
@@ -121,6 +122,30 @@ std::unique_ptr<CompiledEffect> compile_standalone_shader(const std::string& pat
   return out;
 }
 
+// A stand-alone assembly file (.vsh / .psh) is one pass: the generated effect includes it inside an asm block of the
+// state its version names, so errors keep the user's file, line and column.
+std::unique_ptr<CompiledEffect> compile_assembly_file(const std::string& path, const CompileOptions& options) {
+  auto out = std::make_unique<CompiledEffect>();
+  auto text = options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);
+  if (!text) {
+    out->diagnostics.error({}, "cannot read shader file '" + path + "'");
+    return out;
+  }
+  std::string version = assembly_version(decode_source_text(*text));
+  bool vertex = !version.empty() && (version[0] == 'v' || version[0] == 'V');
+  std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  std::string quoted;
+  for (char c : absolute) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  std::string effect = std::string("technique assembly { pass p0 { ") + (vertex ? "VertexShader" : "PixelShader") +
+                       " = asm {\n#include \"" + quoted + "\"\n}; } }\n";
+  uint32_t id = out->sources.add("<fx9 assembly " + path + ">", std::move(effect));
+  compile_loaded(*out, id, options);
+  return out;
+}
+
 }  // namespace
 
 std::string format_listing(const CompiledEffect& result, bool hlsl) {
@@ -146,6 +171,9 @@ std::string format_listing(const CompiledEffect& result, bool hlsl) {
 
 std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
                                                     const CompileOptions& options) {
+  // A .vsh/.psh in assembly (it starts with its version) is one pass, with or without /T.
+  if (auto text = options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path))
+    if (!assembly_version(decode_source_text(*text)).empty()) return compile_assembly_file(path, options);
   if (options.standalone) return compile_standalone_shader(path, options);
   auto out = std::make_unique<CompiledEffect>();
   auto text =

@@ -55,7 +55,11 @@ constexpr std::string_view kPuncts[] = {
 class Lexer {
  public:
   Lexer(const SourceFile& f, uint32_t id, Diagnostics& d, bool defer)
-      : file_(f), id_(id), diags_(d), defer_(defer) {}
+      : file_(f), id_(id), diags_(d), defer_(defer) {
+    // A stand-alone assembly file (.vsh, .psh: it starts with its version) is assembly
+    // throughout.
+    if (!assembly_version(f.text).empty()) asm_depth_ = 1 << 20;
+  }
 
   std::vector<Token> run() {
     std::vector<Token> out;
@@ -272,6 +276,33 @@ class Lexer {
 };
 
 }  // namespace
+
+std::string assembly_version(std::string_view text) {
+  size_t i = 0;
+  while (i < text.size()) {
+    char c = text[i];
+    if (c == ';' || (c == '/' && i + 1 < text.size() && text[i + 1] == '/')) {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
+      size_t end = text.find("*/", i + 2);
+      i = end == std::string_view::npos ? text.size() : end + 2;
+    } else if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+    } else {
+      size_t b = i;
+      while (i < text.size() && (is_ident_char(text[i]) || text[i] == '.')) ++i;
+      std::string w(text.substr(b, i - b));
+      for (char& ch : w) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+      for (char& ch : w)
+        if (ch == '.') ch = '_';
+      // vs_1_1, ps_1_4, ps_2_x, vs_3_sw, ps_2_0 ...
+      bool version = w.size() >= 6 && (w[0] == 'v' || w[0] == 'p') && w[1] == 's' && w[2] == '_' &&
+                     std::isdigit(static_cast<unsigned char>(w[3])) && w[4] == '_';
+      return version ? std::string(text.substr(b, i - b)) : "";
+    }
+  }
+  return "";
+}
 
 std::vector<Token> lex(const SourceFile& file, uint32_t file_id, Diagnostics& diags,
                        bool defer_errors) {

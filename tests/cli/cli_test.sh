@@ -391,6 +391,8 @@ check "translate --hlsl shows the HLSL made of assembly" grep -q "void fx9asm0("
 "$fx9" translate --hlsl -t FixedFunctionLit tests/fx/compat/fixed_function.fx >"$tmp/out" 2>&1
 check "translate --hlsl shows the fixed-function stages" grep -q "float4 fx9_tex0 = tex2D(fx9stage0" "$tmp/out"
 check "translate --hlsl shows the lighting" grep -q "// light 1" "$tmp/out"
+"$fx9" check tests/fx/standalone/asm_transform.vsh tests/fx/standalone/asm_modulate.psh >"$tmp/out" 2>&1
+check "check: stand-alone .vsh/.psh assembly files compile" grep -q "2 of 2 effects clean" "$tmp/out"
 "$fx9" check tests/fx/errors/asm_errors.fx >/dev/null 2>"$tmp/err"
 check "check: malformed assembly exits 1" test $? -eq 1
 check "check: assembly errors are file:line:col" grep -q "^tests/fx/errors/asm_errors.fx:8:13: error: unknown instruction 'mvo'" "$tmp/err"

@@ -103,3 +103,37 @@ TEST(AsmFrontEnd, AnAsmBlockOutsideAShaderStateIsAnError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(AsmFrontEnd, StandAloneAssemblyFilesAreOnePass) {
+  for (const char* file : {"tests/fx/standalone/asm_transform.vsh", "tests/fx/standalone/asm_modulate.psh"}) {
+    fx::CompileOptions options;
+    options.translate.use_cache = false;
+    auto r = fx::compile_effect_file(std::string(FX9_SOURCE_DIR) + "/" + file, options);
+    ASSERT_TRUE(r->ok()) << file << "\n" << r->format_diagnostics();
+    const fx::PassProgram& p = *r->techniques.at(0).passes.at(0);
+    bool vertex = std::string(file).find(".vsh") != std::string::npos;
+    EXPECT_EQ(vertex ? p.vertex.profile : p.pixel.profile, vertex ? "vs_1_1" : "ps_1_4");
+    EXPECT_EQ(vertex ? p.generated_pixel : p.generated_vertex, true);
+  }
+  // An HLSL .vsh is not assembly: it still needs a profile and an entry point.
+  EXPECT_EQ(fx::assembly_version("float4x4 M : register(c0);"), "");
+  EXPECT_EQ(fx::assembly_version("; comment\n// another\n  ps.1.4\n tex t0"), "ps.1.4");
+  EXPECT_EQ(fx::assembly_version("/* x */ vs_2_x"), "vs_2_x");
+}
+
+TEST(AsmFrontEnd, ErrorsInAStandAloneFileNameThatFile) {
+  fx::CompileOptions options;
+  options.preprocess.read_file = [](const std::string& path) -> std::optional<std::string> {
+    if (path.find("bad.psh") == std::string::npos) return std::nullopt;
+    return std::string("ps_2_0\n  mov oC0, c40\n");
+  };
+  auto r = fx::compile_effect_file("bad.psh", options);
+  ASSERT_FALSE(r->ok());
+  EXPECT_NE(r->format_diagnostics().find("bad.psh:2:12: error: register 'c40' is outside ps_2_0's c0..c31"),
+            std::string::npos)
+      << r->format_diagnostics();
+}
+
+}  // namespace

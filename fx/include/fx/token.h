@@ -56,4 +56,8 @@ std::optional<uint32_t> parse_bounded_uint(std::string_view text, uint32_t max, 
 // Case-insensitive ASCII comparison, as effect state and enum names are matched.
 bool iequals(std::string_view a, std::string_view b);
 
+// The version a stand-alone D3D9 assembly text starts with (vs_1_1, ps.1.4, ...; comments
+// skipped), or "" when it starts with something else (HLSL, an effect).
+std::string assembly_version(std::string_view text);
+
 }  // namespace fx
