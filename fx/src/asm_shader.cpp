@@ -287,6 +287,13 @@ class AsmParser {
   SourceLoc here() const { return at_end() ? t_[end_ - 1].loc : peek().loc; }
 
   bool instruction(const Version& ver, std::vector<Instruction>& out) {
+    // ';' starts a comment: the lexer drops those it sees inside `asm {`, but an asm block
+    // opened by a macro reaches here with them as tokens.
+    if (peek().is(";")) {
+      uint32_t line = peek().loc.line, file = peek().loc.file;
+      while (!at_end() && peek().loc.line == line && peek().loc.file == file) ++pos_;
+      return true;
+    }
     Instruction in;
     in.loc = peek().loc;
     if (accept("+")) in.coissue = true;
@@ -1180,7 +1187,9 @@ class AsmWriter {
     auto tn = [&]() { return src(in.ops[1]); };
     auto dot3 = [&](int stage) { return "dot(" + texcoord(stage) + ".xyz, (" + tn() + ").xyz)"; };
     if (op == "tex") {
-      line(tm + " = " + sample(m, texcoord(m)) + ";", at);
+      // TextureTransformFlags[m] = PROJECTED: the coordinates divide by their last component.
+      bool projected = stages_ && m < 8 && stages_->projected[m];
+      line(tm + " = " + (projected ? sample(m, texcoord(m), TextureDim::None, "proj") : sample(m, texcoord(m))) + ";", at);
     } else if (op == "texcoord") {
       line(tm + " = saturate(float4(" + texcoord(m) + ".xyz, 1.0));", at);
     } else if (op == "texbem" || op == "texbeml") {
@@ -1464,6 +1473,8 @@ class AsmLowering {
       for (int k = 0; k < 4; ++k)
         if (iequals(s.name, kMat[k]) && index < 8) st.bump_env_mat[index][k] = value;
       if (iequals(s.name, "BumpEnvLScale") && index < 8) st.bump_env_lscale[index] = value;
+      if (iequals(s.name, "TextureTransformFlags") && index < 8)
+        st.projected[index] = (uint32_t(eval_number(fx_, *s.value, find_pass_state(s.name)).value_or(0)) & 256) != 0;
       if (iequals(s.name, "BumpEnvLOffset") && index < 8) st.bump_env_loffset[index] = value;
       if (iequals(s.name, "Texture")) {
         const Expr* t = s.value.get();

@@ -30,6 +30,7 @@ struct AsmStageStates {
   std::string bump_env_mat[8][4];  // 00, 01, 10, 11
   std::string bump_env_lscale[8], bump_env_loffset[8];
   TextureDim texture_dim[16] = {};  // the texture bound to each stage, when the pass says
+  bool projected[8] = {};           // TextureTransformFlags[n] has D3DTTFF_PROJECTED
 };
 
 struct AsmShader {

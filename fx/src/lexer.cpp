@@ -196,6 +196,9 @@ class Lexer {
 
   // Follows `asm {` ... `}` so that ';' starts a comment inside (braces nest).
   void track_asm_block(const Token& t) {
+    // Inside a directive (#define X asm { ...) the block's text is not here: leave ';' alone.
+    if (t.line_start) in_directive_ = t.kind == TokenKind::Hash;
+    if (in_directive_) return;
     if (t.kind == TokenKind::Identifier && t.text == "asm" && asm_depth_ == 0) {
       asm_open_ = true;
       return;
@@ -270,6 +273,7 @@ class Lexer {
   Diagnostics& diags_;
   bool defer_ = false;  // lexical errors become Invalid tokens
   bool asm_open_ = false;  // the last token was `asm`
+  bool in_directive_ = false;  // on a '#' line
   int asm_depth_ = 0;      // brace depth inside an asm block
   size_t pos_ = 0;
   uint32_t line_ = 1, col_ = 1;
@@ -281,7 +285,8 @@ std::string assembly_version(std::string_view text) {
   size_t i = 0;
   while (i < text.size()) {
     char c = text[i];
-    if (c == ';' || (c == '/' && i + 1 < text.size() && text[i + 1] == '/')) {
+    // Comments and preprocessor lines (#define CV_ONE 1) may come before the version.
+    if (c == ';' || c == '#' || (c == '/' && i + 1 < text.size() && text[i + 1] == '/')) {
       while (i < text.size() && text[i] != '\n') ++i;
     } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
       size_t end = text.find("*/", i + 2);

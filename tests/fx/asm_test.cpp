@@ -121,6 +121,7 @@ TEST(AsmFrontEnd, StandAloneAssemblyFilesAreOnePass) {
   EXPECT_EQ(fx::assembly_version("float4x4 M : register(c0);"), "");
   EXPECT_EQ(fx::assembly_version("; comment\n// another\n  ps.1.4\n tex t0"), "ps.1.4");
   EXPECT_EQ(fx::assembly_version("/* x */ vs_2_x"), "vs_2_x");
+  EXPECT_EQ(fx::assembly_version("; header\n#define CV_ONE 1\n#define CV_MAT 4\nvs.1.1\n"), "vs.1.1");
 }
 
 TEST(AsmFrontEnd, ErrorsInAStandAloneFileNameThatFile) {
