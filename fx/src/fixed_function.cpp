@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "fx/states.h"
 
@@ -138,9 +139,13 @@ class PassStates {
       if (parts.size() > n) parts.resize(n);
       return pad(parts);
     }
-    if (e->kind == Expr::Kind::Int && color) {
-      // D3DCOLOR 0xAARRGGBB.
-      uint32_t v = uint32_t(std::strtoul(e->text.c_str(), nullptr, 0));
+    const Variable* named = e->kind == Expr::Kind::Name ? fx_.find_variable(e->text) : nullptr;
+    std::optional<double> constant;
+    if (color && !(named && named->type.base != BaseType::Int && named->type.base != BaseType::Uint))
+      constant = eval_number(fx_, *e, nullptr, values_);
+    if (constant) {
+      // D3DCOLOR 0xAARRGGBB (TextureFactor = -1 is opaque white).
+      uint32_t v = uint32_t(int64_t(*constant));
       std::vector<std::string> c = {flt(((v >> 16) & 255) / 255.0), flt(((v >> 8) & 255) / 255.0),
                                     flt((v & 255) / 255.0), flt(((v >> 24) & 255) / 255.0)};
       c.resize(n);
@@ -192,7 +197,9 @@ std::string stage_sampler_name(uint32_t stage, TextureDim dim) {
   return name;
 }
 
-bool uses_fixed_function_transform(const Pass& pass) {
+bool uses_fixed_function_transform(const Effect& fx, const Pass& pass, const ValueLookup* values) {
+  PassStates st(fx, pass, values);
+  if (st.has("FVF")) return (st.get("FVF", -1, 0x4) & 0x400e) != 0x4;  // the position bits
   static const char* kStates[] = {
       "WorldTransform", "ViewTransform",  "ProjectionTransform", "Lighting",         "LightEnable",
       "LightType",      "MaterialDiffuse", "MaterialAmbient",    "MaterialEmissive", "MaterialSpecular",
@@ -414,13 +421,15 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
   std::vector<std::string> params = {"in float4 fx9_pos : POSITION0", "in float4 fx9_normal_in : NORMAL0",
                                      "in float4 fx9_vdiffuse : COLOR0", "in float4 fx9_vspecular : COLOR1"};
   std::vector<std::string> body;
-  auto m = [&](const char* name, int index) {
+  auto m = [&](const char* name, int index, const char* device = nullptr) {
     std::string e = st.matrix(name, index);
-    return e.empty() ? std::string("float4x4(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1)") : e;
+    if (!e.empty()) return e;
+    // Not set by the pass: the device's SetTransform (identity unless the host sets one).
+    return device ? std::string(device) : std::string("float4x4(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1)");
   };
-  body.push_back("float4x4 fx9_world = " + m("WorldTransform", 0) + ";");
-  body.push_back("float4x4 fx9_view = " + m("ViewTransform", -1) + ";");
-  body.push_back("float4x4 fx9_proj = " + m("ProjectionTransform", -1) + ";");
+  body.push_back("float4x4 fx9_world = " + m("WorldTransform", 0, "fx9_DeviceWorld") + ";");
+  body.push_back("float4x4 fx9_view = " + m("ViewTransform", -1, "fx9_DeviceView") + ";");
+  body.push_back("float4x4 fx9_proj = " + m("ProjectionTransform", -1, "fx9_DeviceProjection") + ";");
   body.push_back("float4 fx9_cp = mul(mul(fx9_pos, fx9_world), fx9_view);");
   body.push_back("fx9_position = mul(fx9_cp, fx9_proj);");
   body.push_back("float3 fx9_n = mul(float4(mul(float4(fx9_normal_in.xyz, 0.0), fx9_world).xyz, 0.0), fx9_view).xyz;");
@@ -552,6 +561,9 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
   params.push_back("out float4 fx9_position : SV_Position");
   std::vector<std::string> out = {
       "float4 fx9_VertexColors;  // (vertex has COLOR0, has COLOR1, 0, 0), set per draw",
+      "float4x4 fx9_DeviceWorld;  // the device's SetTransform matrices",
+      "float4x4 fx9_DeviceView;",
+      "float4x4 fx9_DeviceProjection;",
       "float4 fx9_spheremap(float3 r) {",
       "  float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));",
       "  return float4(r.x / m + 0.5, r.y / m + 0.5, 0.0, 1.0);",

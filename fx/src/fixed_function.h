@@ -27,9 +27,10 @@ namespace fx {
 std::string stage_sampler_name(uint32_t stage, TextureDim dim);
 
 // A pass without a vertex shader gets D3D9's transform and lighting when it sets any
-// transform, light, material, lighting, vertex-fog or texture-coordinate state; otherwise its
-// vertices are pre-transformed (XYZRHW), as post-processing quads send them.
-bool uses_fixed_function_transform(const Pass& pass);
+// transform, light, material, lighting, vertex-fog or texture-coordinate state, or an FVF with
+// an untransformed position; otherwise (and with FVF = XYZRHW | ...) its vertices are
+// pre-transformed, as post-processing quads send them.
+bool uses_fixed_function_transform(const Effect& fx, const Pass& pass, const ValueLookup* values);
 
 struct FixedFunctionRequest {
   const Effect* effect = nullptr;

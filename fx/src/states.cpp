@@ -86,6 +86,13 @@ constexpr E kTexCoordIndex[] = {{"PASSTHRU", 0}, {"CAMERASPACENORMAL", 0x10000},
 constexpr E kTextureTransform[] = {{"DISABLE", 0}, {"COUNT1", 1}, {"COUNT2", 2}, {"COUNT3", 3},
                                    {"COUNT4", 4},  {"PROJECTED", 256}};
 constexpr E kLightType[] = {{"POINT", 1}, {"SPOT", 2}, {"DIRECTIONAL", 3}};
+// D3DFVF_*: the position type, then the per-vertex elements and the texture-coordinate count.
+constexpr E kFvf[] = {{"XYZ", 0x2}, {"XYZRHW", 0x4}, {"XYZB1", 0x6}, {"XYZB2", 0x8}, {"XYZB3", 0xa},
+                      {"XYZB4", 0xc}, {"XYZB5", 0xe}, {"XYZW", 0x4002}, {"NORMAL", 0x10},
+                      {"PSIZE", 0x20}, {"DIFFUSE", 0x40}, {"SPECULAR", 0x80}, {"TEX0", 0x000},
+                      {"TEX1", 0x100}, {"TEX2", 0x200}, {"TEX3", 0x300}, {"TEX4", 0x400},
+                      {"TEX5", 0x500}, {"TEX6", 0x600}, {"TEX7", 0x700}, {"TEX8", 0x800},
+                      {"LASTBETA_UBYTE4", 0x1000}, {"LASTBETA_D3DCOLOR", 0x8000}};
 
 constexpr std::string_view kFixedFunction =
     "fixed-function state: fx9 emulates it in passes without a vertex or a pixel shader; inert once both are bound";
@@ -294,8 +301,8 @@ constexpr StateInfo kPassOther[] = {
     {"MaterialPower", C::Material, V::Float, 0, {}, "", S::Ignored, kFixedFunction, 0, 0},
     {"ClipPlane", C::ClipPlane, V::Float4, 0, {}, "", S::Rejected,
      "user clip planes are not emulated", 6, 0},
-    {"FVF", C::Other, V::Dword, 0, {}, "", S::Ignored,
-     "vertex layout comes from the vertex shader's input semantics", 0, 0},
+    {"FVF", C::Other, V::Flags, 0, kFvf, "D3DFVF_", S::Ignored,
+     "vertex layout comes from the input semantics; XYZRHW marks pre-transformed vertices for a pass without a vertex shader", 0, 0},
     {"NPatchMode", C::Other, V::Float, 0, {}, "", S::Rejected, kTessellation, 0, 0},
     // Constant registers a pass writes on the device (D3D9's SetVertexShaderConstantF and
     // friends): they reach parameters declared with register(cN), (iN) or (bN). The id packs

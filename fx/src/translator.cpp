@@ -423,7 +423,7 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
     if (!entry_interface(fx, *ps_fn, false, ps_inputs, diags)) return std::nullopt;
   }
   const ValueLookup* values = opt.parameter_value ? &opt.parameter_value : nullptr;
-  bool ff_transform = !vs->compile && uses_fixed_function_transform(pass);
+  bool ff_transform = !vs->compile && uses_fixed_function_transform(fx, pass, values);
   if (!ps->compile) {
     // PixelShader = NULL (or none): D3D9's texture stages, from the pass's states.
     out.generated_pixel = true;

@@ -84,6 +84,21 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
     return 0.0f;
   };
   patch(vs.stage->reflection, *vs.block, "fx9_VertexColors", {has("COLOR0"), has("COLOR1"), 0, 0});
+  // The device's SetTransform matrices, for fixed-function passes that set no transform state.
+  for (const fx::UniformField& f : vs.stage->reflection.globals.fields) {
+    static const std::pair<const char*, uint32_t> kTransforms[] = {
+        {"fx9_DeviceWorld", 256}, {"fx9_DeviceView", 2}, {"fx9_DeviceProjection", 3}};
+    for (auto [name, state] : kTransforms) {
+      if (!f.internal || f.name != name || !f.is_matrix) continue;
+      const std::array<float, 16>& m = renderer.transform(state);
+      for (uint32_t r = 0; r < 4; ++r)
+        for (uint32_t c = 0; c < 4; ++c) {
+          // As the parameter store lays an HLSL column_major float4x4 out.
+          uint32_t at = f.offset + (f.row_major ? c * f.matrix_stride + r * 4 : r * f.matrix_stride + c * 4);
+          if (at + 4 <= vs.block->size()) std::memcpy(&(*vs.block)[at], &m[r * 4 + c], 4);
+        }
+    }
+  }
   // D3D10 texture objects' GetDimensions and Load read the bound texture's size.
   for (int stage = 0; stage < 2; ++stage) {
     const fx::StageReflection& r = stage == 0 ? vs.stage->reflection : ps.stage->reflection;

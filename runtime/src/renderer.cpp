@@ -397,6 +397,20 @@ Image Renderer::read_target(uint32_t index) {
   return out;
 }
 
+std::string Renderer::set_transform(uint32_t state, const float matrix[16]) {
+  if (!(state == 2 || state == 3 || (state >= 16 && state <= 23) || state == 256))
+    return "SetTransform: state " + std::to_string(state) +
+           " is not D3DTS_VIEW, D3DTS_PROJECTION, D3DTS_TEXTURE0..7 or D3DTS_WORLD";
+  std::copy(matrix, matrix + 16, transforms_[state].begin());
+  return "";
+}
+
+const std::array<float, 16>& Renderer::transform(uint32_t state) const {
+  static const std::array<float, 16> kIdentity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  auto it = transforms_.find(state);
+  return it == transforms_.end() ? kIdentity : it->second;
+}
+
 std::string Renderer::set_texture(uint32_t stage, Texture* texture) {
   if (stage >= textures_.size())
     return "SetTexture: stage " + std::to_string(stage) + " is out of range 0..15";

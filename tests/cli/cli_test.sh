@@ -385,7 +385,7 @@ check "run: a ps_1_1 assembly effect renders" test $? -eq 0 -a -s "$tmp/grey_asm
 "$fx9" run effects/grey.fx --tex inputImage=data/left01.jpg -o "$tmp/grey_hlsl.png" 2>>"$tmp/err"
 check "run: assembly grey == the thesis's HLSL grey, byte for byte" cmp -s "$tmp/grey_asm.png" "$tmp/grey_hlsl.png"
 "$fx9" check tests/fx/compat/fixed_function.fx >"$tmp/out" 2>&1
-check "check: passes with a vertex shader and no pixel shader, and with neither" grep -q "4 of 4 techniques valid, 0 errors" "$tmp/out"
+check "check: passes with a vertex shader and no pixel shader, and with neither" grep -q "5 of 5 techniques valid, 0 errors" "$tmp/out"
 "$fx9" translate --hlsl tests/fx/compat/asm_sdk_style.fx >"$tmp/out" 2>&1
 check "translate --hlsl shows the HLSL made of assembly" grep -q "void fx9asm0(" "$tmp/out"
 "$fx9" translate --hlsl -t FixedFunctionLit tests/fx/compat/fixed_function.fx >"$tmp/out" 2>&1

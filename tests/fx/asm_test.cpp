@@ -4,6 +4,8 @@
 // error messages per construct are tests/fx/errors/asm_*.fx.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "fx/effect_compiler.h"
 #include "glsl_check.h"
 
@@ -135,6 +137,34 @@ TEST(AsmFrontEnd, ErrorsInAStandAloneFileNameThatFile) {
   EXPECT_NE(r->format_diagnostics().find("bad.psh:2:12: error: register 'c40' is outside ps_2_0's c0..c31"),
             std::string::npos)
       << r->format_diagnostics();
+}
+
+}  // namespace
+
+namespace {
+
+TEST(FixedFunctionFrontEnd, FvfAndStatesChooseTheVertexStage) {
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  auto r = fx::compile_effect_file(std::string(FX9_SOURCE_DIR) + "/tests/fx/compat/fixed_function.fx", options);
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  auto pass = [&](const std::string& tech, size_t p) -> const fx::PassProgram& {
+    for (const fx::TechniqueResult& t : r->techniques)
+      if (t.name == tech) return *t.passes.at(p);
+    throw std::runtime_error("no technique " + tech);
+  };
+  EXPECT_TRUE(pass("FixedFunctionLit", 0).fixed_function_transform);
+  EXPECT_TRUE(pass("FlexibleVertexFormats", 0).fixed_function_transform);
+  EXPECT_FALSE(pass("FlexibleVertexFormats", 1).fixed_function_transform);  // XYZRHW
+  EXPECT_TRUE(pass("FlexibleVertexFormats", 1).generated_vertex);
+  EXPECT_FALSE(pass("NoShadersAtAll", 0).fixed_function_transform);
+  EXPECT_FALSE(pass("VertexShaderOnly", 0).generated_vertex);
+  EXPECT_TRUE(pass("VertexShaderOnly", 0).generated_pixel);
+  // TextureFactor = -1 is the D3DCOLOR 0xFFFFFFFF; the lit pass reads two textures and fogs.
+  EXPECT_NE(pass("FlexibleVertexFormats", 1).pixel.hlsl.find("fx9_tfactor = float4(1.0, 1.0, 1.0, 1.0)"), std::string::npos);
+  const std::string& lit = pass("FixedFunctionLit", 0).pixel.hlsl;
+  EXPECT_NE(lit.find("tex2D(fx9stage1"), std::string::npos);
+  EXPECT_NE(lit.find("fx9_fog"), std::string::npos);
 }
 
 }  // namespace

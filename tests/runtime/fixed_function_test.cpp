@@ -360,15 +360,24 @@ TEST_P(FixedFunctionLighting, UnlitPassesTheVertexColours) {
 
 TEST_P(FixedFunctionLighting, TransformsApplyWorldViewProjection) {
   // World scales by 0.5, View moves by (0.25, 0), Projection is identity: the triangle shrinks
-  // toward the origin, so the unlit white covers pixels whose centre lies inside it.
-  auto e = effect(R"(float4x4 W = {0.5,0,0,0, 0,0.5,0,0, 0,0,1,0, 0,0,0,1};
+  // toward the origin, so the unlit white covers pixels whose centre lies inside it. Once from
+  // the pass's transform states, once from the device's SetTransform.
+  auto from_states = effect(R"(float4x4 W = {0.5,0,0,0, 0,0.5,0,0, 0,0,1,0, 0,0,0,1};
 float4x4 V = {1,0,0,0, 0,1,0,0, 0,0,1,0, 0.25,0,0,1};
 technique T { pass P { WorldTransform[0] = <W>; ViewTransform = <V>; Lighting = false; } })");
-  ASSERT_TRUE(e);
+  auto from_device = effect("technique T { pass P { Lighting = false; } }");
+  ASSERT_TRUE(from_states && from_device);
   std::vector<float> data;
   for (int k = 0; k < 3; ++k)
     for (float f : {kCorners[k][0], kCorners[k][1], 0.5f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f}) data.push_back(f);
-  rt::Image got = draw(*e, {{"POSITION0", 4}, {"COLOR0", 4}}, data, 8, 8);
+  rt::Image got = draw(*from_states, {{"POSITION0", 4}, {"COLOR0", 4}}, data, 8, 8);
+  const float world[16] = {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const float view[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.25f, 0, 0, 1};
+  ASSERT_EQ(renderer_->set_transform(256, world), "");
+  ASSERT_EQ(renderer_->set_transform(2, view), "");
+  EXPECT_NE(renderer_->set_transform(7, view), "");
+  rt::Image device = draw(*from_device, {{"POSITION0", 4}, {"COLOR0", 4}}, data, 8, 8);
+  EXPECT_EQ(fx9_test::compare_images(device, got, 0.0f, 0.0f, "ff_device_transform_" + fx9_test::device_name({GetParam(), 0})), "");
   // Clip-space triangle (-0.25,-0.5) (-0.25,1.5) (1.75,-0.5): pixel (px, py) is inside when
   // x >= -0.25, y >= -0.5 and x + y <= 1.25 at D3D9's pixel centre (strictly inside here).
   for (uint32_t py = 0; py < 8; ++py)

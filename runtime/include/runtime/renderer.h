@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -95,6 +96,11 @@ class Renderer {
 
   // SetTexture(stage, t): what samplers bound by register (sampler s : register(s0)) and
   // without a texture of their own read. Stages 0..15.
+  // SetTransform: D3DTS_VIEW (2), D3DTS_PROJECTION (3), D3DTS_TEXTURE0..7 (16..23),
+  // D3DTS_WORLD (256); 16 floats as D3DX lays a matrix out (row-major, row vectors). What
+  // fixed-function transform passes use where they set no transform state. Identity by default.
+  std::string set_transform(uint32_t state, const float matrix[16]);
+  const std::array<float, 16>& transform(uint32_t state) const;
   std::string set_texture(uint32_t stage, Texture* texture);
   Texture* texture(uint32_t stage) const { return stage < textures_.size() ? textures_[stage] : nullptr; }
   // Set{Vertex,Pixel}ShaderConstant{F,I,B}: `count` registers from `start` (float4 / int4 /
@@ -152,6 +158,7 @@ class Renderer {
   Viewport viewport_;
   RenderStates states_;
   std::array<Texture*, 16> textures_{};
+  std::map<uint32_t, std::array<float, 16>> transforms_;
   ShaderConstants vs_constants_, ps_constants_;
   uint64_t stamp_ = 0;
   RenderStates applied_;  // what GL holds, when applied_valid_

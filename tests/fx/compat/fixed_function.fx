@@ -106,6 +106,30 @@ technique VertexShaderOnly
     }
 }
 
+technique FlexibleVertexFormats
+{
+    pass Untransformed
+    {
+        FVF = XYZ | Normal | Diffuse | Tex1;   // object-space vertices: transform and lighting
+        Lighting = False;
+        Texture[0] = <BaseTexture>;
+        ColorOp[0] = Modulate;
+        ColorArg1[0] = Texture;
+        ColorArg2[0] = Current;
+        ColorOp[1] = Disable;
+        AlphaOp[1] = Disable;
+    }
+    pass PreTransformed
+    {
+        FVF = XYZRHW | DIFFUSE | TEX1;          // screen pixels
+        TextureFactor = -1;                    // opaque white
+        ColorOp[0] = SelectArg1;
+        ColorArg1[0] = TFactor;
+        AlphaOp[0] = SelectArg1;
+        AlphaArg1[0] = Diffuse;
+    }
+}
+
 technique NoShadersAtAll
 {
     pass P0
