@@ -653,8 +653,10 @@ class AsmWriter {
       for (const Operand& o : in.ops) {
         if (o.is_number) continue;
         if (o.type == "c") {
-          if (!o.relative && defs_.count(o.index) && !(in.op[0] == 'm' && in.op.size() == 4)) continue;
-          int top = o.index + (in.op[0] == 'm' && in.op.size() == 4 ? in.op[3] - '0' : 1);
+          // m4x4 dst, v0, c0 reads c0..c3.
+          bool matrix = in.op.size() == 4 && in.op[0] == 'm' && in.op[2] == 'x';
+          if (!o.relative && defs_.count(o.index) && !matrix) continue;
+          int top = o.index + (matrix ? in.op[3] - '0' : 1);
           if (o.relative) relative_c_ = true;
           max_c_ = std::max(max_c_, top);
         }
@@ -1070,6 +1072,10 @@ class AsmWriter {
       line("if ((" + src(in.ops[0]) + ").x " + comparison(in.comp) + " (" + src(in.ops[1]) + ").x) {", at);
       ++flow_depth_;
     } else if (op == "else") {
+      if (flow_depth_ == 0) {
+        diags_.error(at, "'else' without a matching 'if'");
+        return;
+      }
       --flow_depth_;
       line("} else {", at);
       ++flow_depth_;
@@ -1183,6 +1189,11 @@ class AsmWriter {
     }
     // ps_1_1..1_3 texture-address instructions: t(m) from stage m and texcoord m.
     int m = d.index;
+    if ((op.rfind("texm3x3", 0) == 0 && op != "texm3x3pad" && m < 2) ||
+        ((op == "texm3x2tex" || op == "texm3x2depth") && m < 1)) {
+      diags_.error(d.loc, "'" + op + "' writes the last register of its matrix rows: t" + num(m) + " has no rows before it");
+      return;
+    }
     std::string tm = reg_name(d);
     auto tn = [&]() { return src(in.ops[1]); };
     auto dot3 = [&](int stage) { return "dot(" + texcoord(stage) + ".xyz, (" + tn() + ").xyz)"; };

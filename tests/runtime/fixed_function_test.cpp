@@ -49,6 +49,20 @@ class FixedFunction : public RenderTest {
     return renderer_->read_target(0);
   }
 
+  // The covering triangle at z = 0.5 with a normal per vertex, drawn; `ref` gives each vertex's
+  // reference from its position and normal, into `want`.
+  rt::Image draw_with_normals(rt::Effect& e, const V3 (&normals)[3], const std::function<V4(V3, V3)>& ref,
+                              std::array<V4, 3>& want) {
+    std::vector<float> data;
+    for (int k = 0; k < 3; ++k) {
+      V3 p = {kCorners[k][0], kCorners[k][1], 0.5f};
+      for (float f : {p[0], p[1], p[2], 1.0f}) data.push_back(f);
+      for (float f : normals[k]) data.push_back(f);
+      want[k] = ref(p, normals[k]);
+    }
+    return draw(e, {{"POSITION0", 4}, {"NORMAL0", 3}}, data);
+  }
+
   // The covering triangle's clip-space corners, clockwise on screen (D3D9's front faces).
   static constexpr float kCorners[3][2] = {{-1, -1}, {-1, 3}, {3, -1}};
 
@@ -297,16 +311,11 @@ class FixedFunctionLighting : public FixedFunction {
                     "Ambient = 0x00331A00; " +
                     light_states(L) + extra_states + " PixelShader = asm {\n" + ps + "\n}; } }");
     ASSERT_TRUE(e) << what;
-    std::vector<float> data;
     std::array<V4, 3> want;
-    for (int k = 0; k < 3; ++k) {
-      V3 p = {kCorners[k][0], kCorners[k][1], 0.5f};
-      for (float f : {p[0], p[1], p[2], 1.0f}) data.push_back(f);
-      for (float f : normals[k]) data.push_back(f);
-      auto [d, s] = d3d9_light(p, normals[k], L, cd, ca, ce, cs, 8, global);
-      want[k] = specular_out ? V4{s[0], s[1], s[2], 0} : d;
-    }
-    rt::Image got = draw(*e, {{"POSITION0", 4}, {"NORMAL0", 3}}, data);
+    rt::Image got = draw_with_normals(*e, normals, [&](V3 p, V3 n) {
+      auto [d, s] = d3d9_light(p, n, L, cd, ca, ce, cs, 8, global);
+      return specular_out ? V4{s[0], s[1], s[2], 0} : d;
+    }, want);
     expect_interpolated(got, want, what);
   }
 };
@@ -435,15 +444,9 @@ TEST_P(FixedFunctionLighting, TextureCoordinateGeneration) {
     auto e = effect(std::string("technique T { pass P { Lighting = false; TexCoordIndex[0] = ") + tci +
                     "; PixelShader = asm { ps_2_0\n dcl t0\n mov oC0, t0 }; } }");
     ASSERT_TRUE(e) << tci;
-    std::vector<float> data;
     std::array<V4, 3> want;
-    for (int k = 0; k < 3; ++k) {
-      V3 p = {kCorners[k][0], kCorners[k][1], 0.5f};
-      for (float f : {p[0], p[1], p[2], 1.0f}) data.push_back(f);
-      for (float f : normals[k]) data.push_back(f);
-      want[k] = ref(p, normals[k]);
-    }
-    expect_interpolated(draw(*e, {{"POSITION0", 4}, {"NORMAL0", 3}}, data), want, tci);
+    rt::Image got = draw_with_normals(*e, normals, ref, want);
+    expect_interpolated(got, want, tci);
   };
   run("CAMERASPACENORMAL", [](V3, V3 n) { return V4{n[0], n[1], n[2], 1}; });
   run("CAMERASPACEPOSITION", [](V3 p, V3) { return V4{p[0], p[1], p[2], 1}; });

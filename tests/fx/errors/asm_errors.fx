@@ -58,6 +58,23 @@ technique T
             mov r0, v0
         };
     }
+    pass Structure
+    {
+        PixelShader = asm {
+            ps_3_0
+            else            // expected-error {{'else' without a matching 'if'}}
+            mov oC0, c0
+        };
+        VertexShader = asm { vs_1_1 dcl_position v0 m4x4 oPos, v0, c0 };
+    }
+    pass TextureAddress
+    {
+        PixelShader = asm {
+            ps_1_1
+            tex t0
+            texm3x3tex t1, t0   // expected-error {{'texm3x3tex' writes the last register of its matrix rows: t1 has no rows before it}}
+        };
+    }
     pass Comparison
     {
         PixelShader = asm { ps_3_0 setp_gg p0, c0, c1 };  // expected-error {{unknown comparison '_gg'}}
