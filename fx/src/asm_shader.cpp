@@ -895,6 +895,11 @@ class AsmWriter {
     std::string name = reg_name(d);
     std::string mask = dst_mask(d);
     if (d.type == "oDepth" || d.type == "oFog" || d.type == "oPts") mask = "x";
+    // Instructions that write fewer components than four leave the rest alone.
+    if (d.swizzle.empty()) {
+      if (in.op == "m3x3" || in.op == "m4x3" || in.op == "crs") mask = "xyz";
+      if (in.op == "m3x2" || in.op == "sincos") mask = "xy";
+    }
     if (d.type == "a" && !pixel()) {
       // vs_1_1 mov to a0 rounds down; mova rounds to the nearest integer.
       v = in.op == "mova" ? "floor(" + v + " + 0.5)" : "floor(" + v + ")";
@@ -1259,7 +1264,10 @@ class AsmWriter {
     AsmShader out;
     out.profile = ver_.profile;
     out.function = name_;
+    // The signature and declarations point at the block, indented like its instructions.
     SourceLoc at = block_;
+    if (!code_.empty() && code_.front().loc.file == at.file && code_.front().loc.line != at.line)
+      at.col = code_.front().loc.col;
     std::vector<std::string> params;
     for (const auto& [name, decl] : inputs_) params.push_back(decl);
     bool color_result = ps1() && !outputs_.count("oC0");

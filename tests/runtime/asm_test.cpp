@@ -78,6 +78,8 @@ const Row kPixelRows[] = {
     // dp3 with c1, c2, c3: -1.75, 0.35, 0.5; w kept
     {"m3x3", "ps_2_0", "mov r0, c2\n m3x3 r0.xyz, c0, c1\n mov oC0, r0", {-1.75f, 0.35f, 0.5f, 0.4f}, 1e-5f},
     {"m3x2", "ps_2_0", "mov r0, c2\n m3x2 r0.xy, c0, c1\n mov oC0, r0", {-1.75f, 0.35f, 0.3f, 0.4f}, 1e-5f},
+    // Without a mask m3x3 still writes only xyz.
+    {"m3x3_no_mask", "ps_2_0", "mov r0, c2\n m3x3 r0, c0, c1\n mov oC0, r0", {-1.75f, 0.35f, 0.5f, 0.4f}, 1e-5f},
     // dp4 with c1, c2, c3
     {"m4x3", "ps_2_0", "mov r0, c4\n m4x3 r0.xyz, c0, c1\n mov oC0, r0", {-0.75f, 0.45f, 0.625f, -1.0f}, 1e-5f},
     // dp3 with c1..c4: -1.75, 0.35, 0.5, -3
