@@ -5,7 +5,9 @@
 // from a float render target, so the tolerance is float round-off (1e-5) except where the row
 // says otherwise (transcendental functions: 1e-4, llvmpipe's exp2/log2/sin/cos are not
 // correctly rounded).
+#include <array>
 #include <cmath>
+#include <functional>
 
 #include "render_fixture.h"
 
@@ -218,14 +220,15 @@ TEST_P(Asm, VertexInstructionsComputeD3D9sResults) {
 // A 4x4 texture of distinct texels, for the texture instructions.
 class AsmTexture : public Asm {
  protected:
-  rt::Texture& texture(rt::Image& img) {
+  // `salt` makes a second, different texture.
+  rt::Texture& texture(rt::Image& img, uint32_t salt = 0) {
     img = rt::Image(4, 4, 4);
     for (uint32_t y = 0; y < 4; ++y)
       for (uint32_t x = 0; x < 4; ++x) {
-        img.at(x, y, 0) = float(x) / 4.0f;
-        img.at(x, y, 1) = float(y) / 4.0f;
-        img.at(x, y, 2) = float((x * 3 + y) % 5) / 5.0f;
-        img.at(x, y, 3) = 1.0f - float(x + y) / 8.0f;
+        img.at(x, y, 0) = float((x + salt) % 4) / 4.0f;
+        img.at(x, y, 1) = float((y + 2 * salt) % 4) / 4.0f;
+        img.at(x, y, 2) = float((x * 3 + y + salt) % 5) / 5.0f;
+        img.at(x, y, 3) = 1.0f - float(x + y + salt) / 16.0f;
       }
     textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
                                                       rt::Format::A32B32G32R32F, 4, 4));
@@ -310,6 +313,99 @@ technique T { pass P {
   // texel (0 + 0.25 * 4 = 1 texel, 0), clamped, i.e. texel (1, 0).
   rt::Image got = render(*e, 2, 2);
   for (uint32_t c = 0; c < 4; ++c) EXPECT_NEAR(got.at(1, 1, c), img.at(1, 0, c), 1e-6) << c;
+}
+
+// The ps_1_1..1_3 texture-address instructions and ps_1_4's bem, on a pre-transformed quad
+// whose TEXCOORD1..3 are constant vectors: t0 is texel (x, y) of A (point sampled), and each
+// instruction's D3D9 definition gives the reference below (dot products of texture coordinates
+// with t0, or a lookup of B at coordinates made of t0's channels).
+TEST_P(AsmTexture, TextureAddressInstructions) {
+  rt::Image a, b;
+  rt::Texture& ta = texture(a);
+  rt::Texture& tb = texture(b, 1);
+  const float tc1[4] = {0.3f, 0.2f, 0.1f, 1}, tc2[4] = {0.15f, 0.35f, 0.2f, 1}, tc3[4] = {0.25f, 0.1f, 0.4f, 1};
+  std::vector<rt::VertexElement> layout = {
+      {"POSITION0", 4}, {"TEXCOORD0", 2}, {"TEXCOORD1", 4}, {"TEXCOORD2", 4}, {"TEXCOORD3", 4}};
+  std::vector<float> data;
+  auto v = [&](float x, float y) {
+    for (float f : {x - 0.5f, y - 0.5f, 0.5f, 1.0f, x / 4.0f, y / 4.0f}) data.push_back(f);
+    for (const float* t : {tc1, tc2, tc3})
+      for (int k = 0; k < 4; ++k) data.push_back(t[k]);
+  };
+  v(0, 0), v(4, 0), v(0, 4), v(4, 0), v(4, 4), v(0, 4);
+  using V4 = std::array<float, 4>;
+  // B's texels a point sample at (u, w) may return: both neighbours where a coordinate lies
+  // within float round-off of a texel edge.
+  auto lookups = [&](float u, float w) {
+    std::vector<V4> out;
+    for (float du : {-1e-4f, 1e-4f})
+      for (float dw : {-1e-4f, 1e-4f}) {
+        uint32_t x = uint32_t(std::min(3, std::max(0, int(std::floor((u + du) * 4)))));
+        uint32_t y = uint32_t(std::min(3, std::max(0, int(std::floor((w + dw) * 4)))));
+        out.push_back({b.at(x, y, 0), b.at(x, y, 1), b.at(x, y, 2), b.at(x, y, 3)});
+      }
+    return out;
+  };
+  auto dot3 = [](const float* t, const float* c) { return t[0] * c[0] + t[1] * c[1] + t[2] * c[2]; };
+  struct Case {
+    const char* name;
+    const char* ps;
+    std::function<std::vector<V4>(const float* t0)> want;  // any of these
+  };
+  const Case cases[] = {
+      {"texdp3", "ps_1_2\n tex t0\n texdp3 t1, t0\n mov r0, t1",
+       [&](const float* t0) { float d = dot3(tc1, t0); return std::vector<V4>{{d, d, d, d}}; }},
+      {"texm3x2tex", "ps_1_1\n tex t0\n texm3x2pad t1, t0\n texm3x2tex t2, t0\n mov r0, t2",
+       [&](const float* t0) { return lookups(dot3(tc1, t0), dot3(tc2, t0)); }},
+      {"texm3x3", "ps_1_2\n tex t0\n texm3x3pad t1, t0\n texm3x3pad t2, t0\n texm3x3 t3, t0\n mov r0, t3",
+       [&](const float* t0) { return std::vector<V4>{{dot3(tc1, t0), dot3(tc2, t0), dot3(tc3, t0), 1.0f}}; }},
+      {"texreg2ar", "ps_1_1\n tex t0\n texreg2ar t1, t0\n mov r0, t1",
+       [&](const float* t0) { return lookups(t0[3], t0[0]); }},
+      {"texreg2gb", "ps_1_1\n tex t0\n texreg2gb t1, t0\n mov r0, t1",
+       [&](const float* t0) { return lookups(t0[1], t0[2]); }},
+      // ps_1_4's texld r0 reads stage 0; bem r1.xy = r0.xy + BumpEnvMat[1] * r0.xy with
+      // M = ((0.5, 0), (0, 0.25)) (the matrix of the destination's stage); z, w from c0.
+      {"bem", "ps_1_4\n def c0, 0, 0, 0.5, 1\n texld r0, t0\n mov r1, c0\n bem r1.xy, r0, r0\n mov r0, r1",
+       [&](const float* t0) { return std::vector<V4>{{t0[0] * 1.5f, t0[1] * 1.25f, 0.5f, 1.0f}}; }},
+  };
+  for (const Case& k : cases) {
+    auto e = effect(std::string("texture A; texture B; technique T { pass P { Texture[0] = <A>; Texture[1] = <B>; "
+                                "Texture[2] = <B>; Texture[3] = <B>; BumpEnvMat00[1] = 0.5; BumpEnvMat11[1] = 0.25; "
+                                "MinFilter[0] = POINT; MagFilter[0] = POINT; MinFilter[1] = POINT; MagFilter[1] = POINT; "
+                                "MinFilter[2] = POINT; MagFilter[2] = POINT; AddressU[1] = CLAMP; AddressV[1] = CLAMP; "
+                                "AddressU[2] = CLAMP; AddressV[2] = CLAMP; PixelShader = asm {\n") +
+                    k.ps + "\n}; } }");
+    ASSERT_TRUE(e) << k.name;
+    ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "A"), &ta).ok);
+    ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "B"), &tb).ok);
+    textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
+                                                      rt::Format::A32B32G32R32F, 4, 4));
+    ASSERT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
+    uint32_t passes = 0;
+    ASSERT_TRUE(e->begin(&passes).ok);
+    ASSERT_TRUE(e->begin_pass(0).ok);
+    rt::Status st = e->draw_primitive(layout, data.data(), 6, false);
+    ASSERT_TRUE(st.ok) << st.message;
+    ASSERT_TRUE(e->end_pass().ok);
+    ASSERT_TRUE(e->end().ok);
+    rt::Image got = renderer_->read_target(0);
+    for (uint32_t y = 0; y < 4; ++y)
+      for (uint32_t x = 0; x < 4; ++x) {
+        float t0[4] = {a.at(x, y, 0), a.at(x, y, 1), a.at(x, y, 2), a.at(x, y, 3)};
+        bool matched = false;
+        std::string seen;
+        for (const V4& w : k.want(t0)) {
+          bool all = true;
+          for (uint32_t c = 0; c < 4; ++c) all = all && std::fabs(got.at(x, y, c) - w[c]) <= 1e-5f;
+          matched = matched || all;
+          seen += " (" + std::to_string(w[0]) + ", " + std::to_string(w[1]) + ", " + std::to_string(w[2]) + ", " +
+                  std::to_string(w[3]) + ")";
+        }
+        EXPECT_TRUE(matched) << k.name << " texel " << x << "," << y << ": got (" << got.at(x, y, 0) << ", "
+                             << got.at(x, y, 1) << ", " << got.at(x, y, 2) << ", " << got.at(x, y, 3)
+                             << "), expected one of" << seen;
+      }
+  }
 }
 
 // The same effect written in D3D9 assembly and in HLSL: a transform by VertexShaderConstant4
