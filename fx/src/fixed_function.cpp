@@ -200,14 +200,18 @@ std::string stage_sampler_name(uint32_t stage, TextureDim dim) {
 bool uses_fixed_function_transform(const Effect& fx, const Pass& pass, const ValueLookup* values) {
   PassStates st(fx, pass, values);
   if (st.has("FVF")) return (st.get("FVF", -1, 0x4) & 0x400e) != 0x4;  // the position bits
-  static const char* kStates[] = {
-      "WorldTransform", "ViewTransform",  "ProjectionTransform", "Lighting",         "LightEnable",
-      "LightType",      "MaterialDiffuse", "MaterialAmbient",    "MaterialEmissive", "MaterialSpecular",
-      "FogVertexMode",  "TexCoordIndex",  "NormalizeNormals",    "Ambient",          "TextureTransform",
-      "ColorVertex"};
+  // States that only mean something to transformed vertices. Switches set to their "off"
+  // value (Lighting = FALSE, as post-processing passes write defensively) do not count.
+  static const char* kAlways[] = {"WorldTransform",  "ViewTransform",    "ProjectionTransform",
+                                  "LightType",       "MaterialDiffuse",  "MaterialAmbient",
+                                  "MaterialEmissive", "MaterialSpecular", "TextureTransform"};
   for (const StateAssignment& s : pass.states)
-    for (const char* name : kStates)
+    for (const char* name : kAlways)
       if (iequals(s.name, name)) return true;
+  if (st.get("Lighting", -1, 0) || st.get("NormalizeNormals", -1, 0) || st.get("FogVertexMode", -1, 0))
+    return true;
+  for (int i = 0; i < 8; ++i)
+    if (st.get("LightEnable", i, 0) || (st.get("TexCoordIndex", i, 0) & 0xffff0000u)) return true;
   return false;
 }
 

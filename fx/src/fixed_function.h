@@ -26,10 +26,10 @@ namespace fx {
 // for every Texture[n] / Sampler[n] pass state, register(s<n>)).
 std::string stage_sampler_name(uint32_t stage, TextureDim dim);
 
-// A pass without a vertex shader gets D3D9's transform and lighting when it sets any
-// transform, light, material, lighting, vertex-fog or texture-coordinate state, or an FVF with
-// an untransformed position; otherwise (and with FVF = XYZRHW | ...) its vertices are
-// pre-transformed, as post-processing quads send them.
+// A pass without a vertex shader gets D3D9's transform and lighting when its FVF has an
+// untransformed position, or (without an FVF) it sets a transform, a light, a material,
+// Lighting = TRUE, vertex fog, NormalizeNormals or texture-coordinate generation; otherwise its
+// vertices are pre-transformed (XYZRHW), as post-processing quads send them.
 bool uses_fixed_function_transform(const Effect& fx, const Pass& pass, const ValueLookup* values);
 
 struct FixedFunctionRequest {

@@ -160,6 +160,14 @@ TEST(FixedFunctionFrontEnd, FvfAndStatesChooseTheVertexStage) {
   EXPECT_FALSE(pass("NoShadersAtAll", 0).fixed_function_transform);
   EXPECT_FALSE(pass("VertexShaderOnly", 0).generated_vertex);
   EXPECT_TRUE(pass("VertexShaderOnly", 0).generated_pixel);
+  // A post-processing pass that switches lighting off defensively keeps its screen-space quad.
+  auto post = fx::compile_effect_source("post.fx", R"(texture t; sampler s = sampler_state { Texture = <t>; };
+float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }
+technique T { pass P { Lighting = FALSE; FogEnable = FALSE; ZEnable = FALSE; PixelShader = compile ps_2_0 PS(); } })",
+                                        options);
+  ASSERT_TRUE(post->ok()) << post->format_diagnostics();
+  EXPECT_TRUE(post->techniques.at(0).passes.at(0)->generated_vertex);
+  EXPECT_FALSE(post->techniques.at(0).passes.at(0)->fixed_function_transform);
   // TextureFactor = -1 is the D3DCOLOR 0xFFFFFFFF; the lit pass reads two textures and fogs.
   EXPECT_NE(pass("FlexibleVertexFormats", 1).pixel.hlsl.find("fx9_tfactor = float4(1.0, 1.0, 1.0, 1.0)"), std::string::npos);
   const std::string& lit = pass("FixedFunctionLit", 0).pixel.hlsl;

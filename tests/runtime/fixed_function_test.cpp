@@ -354,7 +354,7 @@ TEST_P(FixedFunctionLighting, SpotLightFalloffBetweenThetaAndPhi) {
 }
 
 TEST_P(FixedFunctionLighting, UnlitPassesTheVertexColours) {
-  auto e = effect("technique T { pass P { Lighting = false; PixelShader = asm { ps_2_0\n dcl v0\n mov oC0, v0 }; } }");
+  auto e = effect("technique T { pass P { FVF = XYZ | DIFFUSE; Lighting = false; PixelShader = asm { ps_2_0\n dcl v0\n mov oC0, v0 }; } }");
   ASSERT_TRUE(e);
   std::vector<float> data;
   std::array<V4, 3> want;
@@ -374,7 +374,7 @@ TEST_P(FixedFunctionLighting, TransformsApplyWorldViewProjection) {
   auto from_states = effect(R"(float4x4 W = {0.5,0,0,0, 0,0.5,0,0, 0,0,1,0, 0,0,0,1};
 float4x4 V = {1,0,0,0, 0,1,0,0, 0,0,1,0, 0.25,0,0,1};
 technique T { pass P { WorldTransform[0] = <W>; ViewTransform = <V>; Lighting = false; } })");
-  auto from_device = effect("technique T { pass P { Lighting = false; } }");
+  auto from_device = effect("technique T { pass P { FVF = XYZ | DIFFUSE; Lighting = false; } }");
   ASSERT_TRUE(from_states && from_device);
   std::vector<float> data;
   for (int k = 0; k < 3; ++k)
