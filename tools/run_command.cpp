@@ -188,10 +188,10 @@ int run(const RunArgs& a) {
   for (size_t i = 0; i < techniques.size(); ++i) {
     size_t t_index = size_t(techniques[i] - effect->technique(0));
     const auto& passes = effect->compiled().techniques[t_index].passes;
+    const fx::Technique* tech = ast.find_technique(effect->technique_name(techniques[i]));
     for (size_t p = 0; p < passes.size(); ++p) {
       const auto& pass = passes[p];
       if (!pass) continue;
-      const fx::Technique* tech = ast.find_technique(effect->technique_name(techniques[i]));
       for (const fx::StageReflection* r : {&pass->vertex.reflection, &pass->pixel.reflection})
         for (const fx::SamplerBinding& b : r->samplers) {
           const fx::Variable* sampler = ast.find_variable(b.name);

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cstdlib>
+#include <optional>
 
 #include "fx/validate.h"
 
@@ -87,9 +88,22 @@ std::string entry_uniform_globals(const std::string& path, const std::string& te
   return globals;
 }
 
-// The shader file is included by a generated effect that compiles its entry point, so the
-// user's file keeps its own name, lines and relative includes in every diagnostic.
+// `#include "<path>"` with the path made absolute and quoted, for the generated effects that
+// wrap a stand-alone file (so the user's file keeps its name, lines and relative includes).
+std::string include_directive(const std::string& path) {
+  std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  std::string quoted;
+  for (char c : absolute) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  return "#include \"" + quoted + "\"\n";
+}
+
+// The shader file (`text`, as read) is included by a generated effect that compiles its entry
+// point, so every diagnostic lands in the user's file.
 std::unique_ptr<CompiledEffect> compile_standalone_shader(const std::string& path,
+                                                          const std::optional<std::string>& text,
                                                           const CompileOptions& options) {
   auto out = std::make_unique<CompiledEffect>();
   const CompileOptions::StandAlone& sa = *options.standalone;
@@ -99,20 +113,13 @@ std::unique_ptr<CompiledEffect> compile_standalone_shader(const std::string& pat
                                    "' (expected vs_1_1..vs_3_0, ps_2_0..ps_3_0 or a *_4_0_level_9_x)");
     return out;
   }
-  auto text = options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);
   if (!text) {
     out->diagnostics.error({}, "cannot read shader file '" + path + "'");
     return out;
   }
-  std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
-  std::string quoted;
-  for (char c : absolute) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c;
-  }
   const char* state = profile->stage == Stage::Vertex ? "VertexShader" : "PixelShader";
   std::string args;
-  std::string effect = "#include \"" + quoted + "\"\n" +
+  std::string effect = include_directive(path) +
                        entry_uniform_globals(path, *text, sa.entry, options, args) +
                        "technique standalone { pass p0 { " + state + " = compile " + sa.profile +
                        " " + sa.entry + "(" + args + "); } }\n";
@@ -122,25 +129,15 @@ std::unique_ptr<CompiledEffect> compile_standalone_shader(const std::string& pat
   return out;
 }
 
-// A stand-alone assembly file (.vsh / .psh) is one pass: the generated effect includes it inside an asm block of the
-// state its version names, so errors keep the user's file, line and column.
-std::unique_ptr<CompiledEffect> compile_assembly_file(const std::string& path, const CompileOptions& options) {
+// A stand-alone assembly file (.vsh / .psh) whose text starts with `version` is one pass: the
+// generated effect includes it inside an asm block of the state the version names, so errors
+// keep the user's file, line and column.
+std::unique_ptr<CompiledEffect> compile_assembly_file(const std::string& path, const std::string& version,
+                                                      const CompileOptions& options) {
   auto out = std::make_unique<CompiledEffect>();
-  auto text = options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);
-  if (!text) {
-    out->diagnostics.error({}, "cannot read shader file '" + path + "'");
-    return out;
-  }
-  std::string version = assembly_version(decode_source_text(*text));
-  bool vertex = !version.empty() && (version[0] == 'v' || version[0] == 'V');
-  std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
-  std::string quoted;
-  for (char c : absolute) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c;
-  }
+  bool vertex = version[0] == 'v' || version[0] == 'V';
   std::string effect = std::string("technique assembly { pass p0 { ") + (vertex ? "VertexShader" : "PixelShader") +
-                       " = asm {\n#include \"" + quoted + "\"\n}; } }\n";
+                       " = asm {\n" + include_directive(path) + "}; } }\n";
   uint32_t id = out->sources.add("<fx9 assembly " + path + ">", std::move(effect));
   compile_loaded(*out, id, options);
   return out;
@@ -171,13 +168,14 @@ std::string format_listing(const CompiledEffect& result, bool hlsl) {
 
 std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
                                                     const CompileOptions& options) {
-  // A .vsh/.psh in assembly (it starts with its version) is one pass, with or without /T.
-  if (auto text = options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path))
-    if (!assembly_version(decode_source_text(*text)).empty()) return compile_assembly_file(path, options);
-  if (options.standalone) return compile_standalone_shader(path, options);
-  auto out = std::make_unique<CompiledEffect>();
   auto text =
       options.preprocess.read_file ? options.preprocess.read_file(path) : read_text_file(path);
+  // A .vsh/.psh in assembly (it starts with its version) is one pass, with or without /T.
+  if (text)
+    if (std::string version = assembly_version(decode_source_text(*text)); !version.empty())
+      return compile_assembly_file(path, version, options);
+  if (options.standalone) return compile_standalone_shader(path, text, options);
+  auto out = std::make_unique<CompiledEffect>();
   if (!text) {
     out->diagnostics.error({}, "cannot read effect file '" + path + "'");
     return out;

@@ -4,6 +4,7 @@
 #include "fixed_function.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cctype>
 #include <map>
 #include <regex>
@@ -124,10 +125,8 @@ class Emitter {
       fixed_function_stage(true);
     else if (vertex())
       generated_vertex_stage();
-    else if (req_.pass)
-      fixed_function_stage(false);
     else
-      generated_pixel_stage();
+      fixed_function_stage(false);
     if (diags_.error_count() != errors) return std::nullopt;
     StageSource s = w_.finish();
     s.samplers = samplers_;
@@ -685,23 +684,10 @@ class Emitter {
     w_.line("}", at);
   }
 
-  // PixelShader = NULL: D3D9's fixed-function pixel stage. With no texture bound to stage 0 its
-  // default texture stages (MODULATE texture by diffuse) reduce to the diffuse colour, COLOR0,
-  // or opaque white when the vertex stage writes none. Texture stages are not emulated.
-  void generated_pixel_stage() {
-    SourceLoc at = req_.pass_loc;
-    bool diffuse = req_.available_varyings && req_.available_varyings->count("COLOR0");
-    w_.line("void fx9_entry(", at);
-    if (diffuse) w_.line("    in float4 fx9_diffuse : COLOR0,", at);
-    w_.line("    out float4 fx9_color0 : SV_Target0) {", at);
-    w_.line(diffuse ? "  fx9_color0 = fx9_diffuse;" : "  fx9_color0 = float4(1, 1, 1, 1);", at);
-    if (opt_.alpha_test) w_.line("  if (!fx9_alpha_pass(fx9_color0.a)) discard;", at);
-    w_.line("}", at);
-  }
-
   // D3D9's fixed-function vertex (transform and lighting) or pixel (texture stages) pipeline,
   // from the pass's states: see fixed_function.h.
   void fixed_function_stage(bool vertex_stage) {
+    assert(req_.pass && "the translator names the pass of a generated stage");
     FixedFunctionRequest rq;
     rq.effect = &fx_;
     rq.pass = req_.pass;

@@ -56,7 +56,8 @@ struct StageRequest {
   std::vector<std::string> passthrough_semantics;
   // Pixel stage: the semantics the vertex stage writes (inputs outside it read zero).
   std::optional<std::set<std::string>> available_varyings;
-  // Generated stages: the pass whose fixed-function states they follow (fixed_function.h).
+  // Generated stages: the pass whose fixed-function states they follow (fixed_function.h);
+  // required for a generated pixel stage.
   const Pass* pass = nullptr;
   const ValueLookup* values = nullptr;
   // Vertex stage without a shader: D3D9's transform and lighting, writing these semantics

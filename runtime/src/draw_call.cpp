@@ -93,8 +93,7 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
       const std::array<float, 16>& m = renderer.transform(state);
       for (uint32_t r = 0; r < 4; ++r)
         for (uint32_t c = 0; c < 4; ++c) {
-          // As the parameter store lays an HLSL column_major float4x4 out.
-          uint32_t at = f.offset + (f.row_major ? c * f.matrix_stride + r * 4 : r * f.matrix_stride + c * 4);
+          uint32_t at = f.offset + matrix_element_offset(f, r, c);
           if (at + 4 <= vs.block->size()) std::memcpy(&(*vs.block)[at], &m[r * 4 + c], 4);
         }
     }

@@ -259,10 +259,7 @@ void ParameterStore::fill_block(const fx::StageReflection& r, std::vector<uint8_
             for (uint32_t r2 = 0; r2 < R; ++r2)
               for (uint32_t c = 0; c < C; ++c) {
                 uint32_t w = word(r2 * C + c);
-                if (f.row_major)
-                  put(at + c * f.matrix_stride + r2 * 4, w);
-                else
-                  put(at + r2 * f.matrix_stride + c * 4, w);
+                put(at + matrix_element_offset(f, r2, c), w);
               }
           } else {
             for (uint32_t c = 0; c < q.elem_size && c < 4; ++c) put(at + c * 4, word(c));
@@ -325,8 +322,7 @@ void ParameterStore::overlay_device_constants(const fx::StageReflection& r,
         for (uint32_t c = 0; c < C; ++c) {
           auto w = hlsl_row_major ? word(base + r2, c) : word(base + c, r2);
           if (!w) continue;
-          put(f.row_major ? at + c * f.matrix_stride + r2 * 4 : at + r2 * f.matrix_stride + c * 4,
-              *w);
+          put(at + matrix_element_offset(f, r2, c), *w);
         }
     }
   }

@@ -29,6 +29,12 @@ float bits_float(uint32_t u);
 std::optional<std::pair<char, uint32_t>> parse_register(const std::string& binding,
                                                         ShaderStage stage);
 
+// Byte offset, from the start of matrix field `f` (one element), of HLSL element (row r,
+// column c): the block stores an HLSL column_major matrix (GL row_major) a column per vector.
+inline uint32_t matrix_element_offset(const fx::UniformField& f, uint32_t r, uint32_t c) {
+  return f.row_major ? c * f.matrix_stride + r * 4 : r * f.matrix_stride + c * 4;
+}
+
 // Numbers of an initializer ({1, 2}, float4(1, 2, 3, 4), nested lists), flattened.
 void flatten_initializer(const fx::Effect& fx, const fx::Expr& e, std::vector<double>& out);
 

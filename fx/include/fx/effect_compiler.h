@@ -28,7 +28,10 @@ struct CompileOptions {
   // A stand-alone shader (.hlsl, .vsh, .psh, as `fxc /T ps_3_0 /E main` compiles it): the file
   // holds no techniques; fx9 compiles `entry` with `profile` as the one pass of a technique
   // named "standalone" (the other stage is generated: a pass-through vertex stage, or the
-  // fixed-function diffuse pixel stage).
+  // fixed-function pixel stage, which with D3D9's default texture stages and no texture
+  // outputs the diffuse colour, alpha 1: a stage without a texture reads opaque white). A
+  // .vsh/.psh written in assembly needs none of this: it is recognised by its version line and
+  // compiled as one pass.
   struct StandAlone {
     std::string profile, entry;
   };
