@@ -86,13 +86,6 @@ class PassStates {
     auto v = eval_number(fx_, *s->value, find_pass_state(name), values_);
     return v ? uint32_t(int64_t(*v)) : fallback;
   }
-  float get_float(const char* name, int index, float fallback) const {
-    const StateAssignment* s = find(name, index);
-    if (!s) return fallback;
-    auto v = eval_number(fx_, *s->value, find_pass_state(name), values_);
-    return v ? float(*v) : fallback;
-  }
-
   // An HLSL expression of n floats for a vector, colour or scalar state; `fallback` when unset.
   std::string vec(const char* name, int index, uint32_t n, const std::string& fallback) const {
     const StateAssignment* s = find(name, index);
@@ -250,6 +243,15 @@ bool fog_on(const PassStates& st) {
   return st.get("FogEnable", -1, 0) != 0;
 }
 
+// D3D9's fog factor of distance `d` ("Fog Formulas"): LINEAR, EXP or EXP2; "" for another mode.
+std::string fog_factor(const PassStates& st, uint32_t mode, const std::string& d) {
+  std::string dens = st.vec("FogDensity", -1, 1, "1.0"), end = st.vec("FogEnd", -1, 1, "1.0");
+  if (mode == kFogLinear) return "(" + end + " - " + d + ") / (" + end + " - " + st.vec("FogStart", -1, 1, "0.0") + ")";
+  if (mode == kFogExp) return "exp(-" + d + " * " + dens + ")";
+  if (mode == kFogExp2) return "exp(-(" + d + " * " + dens + ") * (" + d + " * " + dens + "))";
+  return "";
+}
+
 }  // namespace
 
 std::vector<std::string> fixed_function_pixel_inputs(const Effect& fx, const Pass& pass,
@@ -292,6 +294,7 @@ std::vector<std::string> fixed_function_pixel_stage(const FixedFunctionRequest& 
   body.push_back("float4 fx9_temp = float4(0.0, 0.0, 0.0, 0.0);");
   body.push_back("float4 fx9_tfactor = " + st.vec("TextureFactor", -1, 4, "float4(1.0, 1.0, 1.0, 1.0)") + ";");
   std::string bump, luminance;  // the previous stage's BUMPENVMAP offset and luminance
+  std::set<uint32_t> declared_sets;  // texture-coordinate inputs already declared
   for (size_t i = 0; i < stages.size(); ++i) {
     const TextureStage& s = stages[i];
     std::string n = std::to_string(i);
@@ -299,10 +302,7 @@ std::vector<std::string> fixed_function_pixel_stage(const FixedFunctionRequest& 
     if (s.has_texture) {
       uint32_t set = rq.transformed_by_fixed_function ? uint32_t(i) : (s.tci & 0xffff);
       std::string tc = "fx9_tc" + std::to_string(set);
-      if (std::find_if(body.begin(), body.end(), [&](const std::string& l) {
-            return l.rfind("float4 " + tc + " ", 0) == 0;
-          }) == body.end())
-        input("TEXCOORD" + std::to_string(set), tc, "float4(0.0, 0.0, 0.0, 1.0)");
+      if (declared_sets.insert(set).second) input("TEXCOORD" + std::to_string(set), tc, "float4(0.0, 0.0, 0.0, 1.0)");
       std::string coord = tc;
       if (!bump.empty()) coord = "float4(" + tc + ".xy + " + bump + ", " + tc + ".zw)";
       std::string sampler = stage_sampler_name(uint32_t(i), s.dim);
@@ -395,17 +395,9 @@ std::vector<std::string> fixed_function_pixel_stage(const FixedFunctionRequest& 
     input("FOG0", "fx9_fog", "float4(1.0, 0.0, 0.0, 0.0)");
     uint32_t table = st.get("FogTableMode", -1, kFogNone);
     std::string f = "fx9_fog.x";
-    if (table != kFogNone) {
-      // Pixel (table) fog from the eye depth the vertex stage sends in FOG.
-      std::string d = "fx9_fog.x", dens = st.vec("FogDensity", -1, 1, "1.0");
-      if (table == kFogLinear)
-        f = "(" + st.vec("FogEnd", -1, 1, "1.0") + " - " + d + ") / (" + st.vec("FogEnd", -1, 1, "1.0") + " - " +
-            st.vec("FogStart", -1, 1, "0.0") + ")";
-      else if (table == kFogExp)
-        f = "exp(-" + d + " * " + dens + ")";
-      else
-        f = "exp(-(" + d + " * " + dens + ") * (" + d + " * " + dens + "))";
-    }
+    // Pixel (table) fog from the eye depth the vertex stage sends in FOG.
+    if (table != kFogNone)
+      f = fog_factor(st, table == kFogLinear || table == kFogExp ? table : kFogExp2, "fx9_fog.x");
     body.push_back("fx9_result.rgb = lerp(" + st.vec("FogColor", -1, 4, "float4(0.0, 0.0, 0.0, 0.0)") +
                    ".rgb, fx9_result.rgb, saturate(" + f + "));");
   }
@@ -521,14 +513,9 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
       uint32_t table = st.get("FogTableMode", -1, kFogNone);
       uint32_t vmode = st.get("FogVertexMode", -1, kFogNone);
       std::string d = st.get("RangeFogEnable", -1, 0) ? "length(fx9_cp.xyz)" : "abs(fx9_cp.z)";
-      std::string f = "1.0";
-      std::string dens = st.vec("FogDensity", -1, 1, "1.0");
-      if (table != kFogNone) f = "abs(fx9_cp.z)";  // the pixel stage applies the table formula
-      else if (vmode == kFogLinear)
-        f = "(" + st.vec("FogEnd", -1, 1, "1.0") + " - " + d + ") / (" + st.vec("FogEnd", -1, 1, "1.0") + " - " +
-            st.vec("FogStart", -1, 1, "0.0") + ")";
-      else if (vmode == kFogExp) f = "exp(-" + d + " * " + dens + ")";
-      else if (vmode == kFogExp2) f = "exp(-(" + d + " * " + dens + ") * (" + d + " * " + dens + "))";
+      // With table fog the pixel stage applies the formula to the eye depth sent here.
+      std::string f = table != kFogNone ? "abs(fx9_cp.z)" : fog_factor(st, vmode, d);
+      if (f.empty()) f = "1.0";
       body.push_back(out + " = float4(" + f + ", 0.0, 0.0, 0.0);");
     } else if (sem.rfind("TEXCOORD", 0) == 0) {
       uint32_t stage = uint32_t(std::atoi(sem.c_str() + 8));
