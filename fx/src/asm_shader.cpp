@@ -124,6 +124,12 @@ constexpr OpInfo kOps[] = {
 };
 // clang-format on
 
+// m4x4, m4x3, m3x4, m3x3, m3x2: how many rows (constant registers, instruction slots) the
+// matrix spans; 0 for any other instruction.
+int matrix_rows(const std::string& op) {
+  return op.size() == 4 && op[0] == 'm' && op[2] == 'x' ? op[3] - '0' : 0;
+}
+
 const OpInfo* find_op(const std::string& name) {
   for (const OpInfo& op : kOps)
     if (name == op.name) return &op;
@@ -314,14 +320,11 @@ class AsmParser {
     if (!opcode(name, ver, in)) return false;
     // Operands: the first, then one more after each ','.
     if (in.info->dst || in.info->max_srcs > 0) {
-      bool first_line = true;
-      for (;;) {
-        if (at_end() || (first_line && peek().line_start && in.ops.empty() && false)) break;
+      while (!at_end()) {
         Operand o;
         bool numeric = (in.op == "def" || in.op == "defi" || in.op == "defb") && !in.ops.empty();
         if (!operand(o, numeric)) return false;
         in.ops.push_back(std::move(o));
-        first_line = false;
         if (!accept(",")) break;
       }
     }
@@ -654,9 +657,9 @@ class AsmWriter {
         if (o.is_number) continue;
         if (o.type == "c") {
           // m4x4 dst, v0, c0 reads c0..c3.
-          bool matrix = in.op.size() == 4 && in.op[0] == 'm' && in.op[2] == 'x';
-          if (!o.relative && defs_.count(o.index) && !matrix) continue;
-          int top = o.index + (matrix ? in.op[3] - '0' : 1);
+          int rows = matrix_rows(in.op);
+          if (!o.relative && defs_.count(o.index) && !rows) continue;
+          int top = o.index + std::max(rows, 1);
           if (o.relative) relative_c_ = true;
           max_c_ = std::max(max_c_, top);
         }
@@ -692,7 +695,7 @@ class AsmWriter {
       bool is_tex = in.info->kind == OpKind::Texture;
       if (in.info->kind != OpKind::Arith && !is_tex) continue;
       int slots = 1;
-      if (in.op.size() == 4 && in.op[0] == 'm' && in.op[2] == 'x') slots = in.op[3] - '0';
+      if (int rows = matrix_rows(in.op)) slots = rows;
       if (in.coissue) slots = 0;
       if (is_tex && tex_limit) {
         if ((tex += slots) > tex_limit)
@@ -1019,8 +1022,8 @@ class AsmWriter {
              ").y, (" + a + ").y + " + bump(st, 1) + " * (" + b + ").x + " + bump(st, 3) + " * (" + b +
              ").y, 0.0, 0.0)";
     }
-    if (op.size() == 4 && op[0] == 'm' && op[2] == 'x') {
-      int cols = op[1] - '0', rows = op[3] - '0';
+    if (int rows = matrix_rows(op)) {
+      int cols = op[1] - '0';
       std::string v = s(1), parts;
       for (int k = 0; k < 4; ++k) {
         if (k >= rows) {
