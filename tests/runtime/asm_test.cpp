@@ -378,17 +378,7 @@ TEST_P(AsmTexture, TextureAddressInstructions) {
     ASSERT_TRUE(e) << k.name;
     ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "A"), &ta).ok);
     ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "B"), &tb).ok);
-    textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
-                                                      rt::Format::A32B32G32R32F, 4, 4));
-    ASSERT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
-    uint32_t passes = 0;
-    ASSERT_TRUE(e->begin(&passes).ok);
-    ASSERT_TRUE(e->begin_pass(0).ok);
-    rt::Status st = e->draw_primitive(layout, data.data(), 6, false);
-    ASSERT_TRUE(st.ok) << st.message;
-    ASSERT_TRUE(e->end_pass().ok);
-    ASSERT_TRUE(e->end().ok);
-    rt::Image got = renderer_->read_target(0);
+    rt::Image got = render_primitive(*e, layout, data, 4, 4);
     for (uint32_t y = 0; y < 4; ++y)
       for (uint32_t x = 0; x < 4; ++x) {
         float t0[4] = {a.at(x, y, 0), a.at(x, y, 1), a.at(x, y, 2), a.at(x, y, 3)};

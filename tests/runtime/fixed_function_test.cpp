@@ -30,23 +30,9 @@ float sat(float x) { return std::min(1.0f, std::max(0.0f, x)); }
 
 class FixedFunction : public RenderTest {
  protected:
-  // Draws `vertices` (a list) of `layout` through technique 0, pass 0 into a W x H float target.
   rt::Image draw(rt::Effect& e, const std::vector<rt::VertexElement>& layout, const std::vector<float>& data,
                  uint32_t w = 4, uint32_t h = 4) {
-    textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
-                                                      rt::Format::A32B32G32R32F, w, h));
-    EXPECT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
-    renderer_->clear(rt::kClearTarget, 0, 1.0f, 0);
-    uint32_t passes = 0;
-    EXPECT_TRUE(e.begin(&passes).ok);
-    EXPECT_TRUE(e.begin_pass(0).ok);
-    uint32_t stride = 0;
-    for (const auto& el : layout) stride += el.components;
-    rt::Status s = e.draw_primitive(layout, data.data(), data.size() / stride, false);
-    EXPECT_TRUE(s.ok) << s.message;
-    EXPECT_TRUE(e.end_pass().ok);
-    EXPECT_TRUE(e.end().ok);
-    return renderer_->read_target(0);
+    return render_primitive(e, layout, data, w, h);
   }
 
   // The covering triangle at z = 0.5 with a normal per vertex, drawn; `ref` gives each vertex's

@@ -61,6 +61,24 @@ rt::Image RenderTest::render(rt::Effect& e, uint32_t w, uint32_t h, rt::Format f
   return renderer_->read_target(0);
 }
 
+rt::Image RenderTest::render_primitive(rt::Effect& e, const std::vector<rt::VertexElement>& layout,
+                                       const std::vector<float>& data, uint32_t w, uint32_t h) {
+  textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
+                                                    rt::Format::A32B32G32R32F, w, h));
+  EXPECT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
+  renderer_->clear(rt::kClearTarget, 0, 1.0f, 0);
+  uint32_t passes = 0;
+  EXPECT_TRUE(e.begin(&passes).ok);
+  EXPECT_TRUE(e.begin_pass(0).ok);
+  uint32_t stride = 0;
+  for (const auto& el : layout) stride += el.components;
+  rt::Status s = e.draw_primitive(layout, data.data(), stride ? data.size() / stride : 0, false);
+  EXPECT_TRUE(s.ok) << s.message;
+  EXPECT_TRUE(e.end_pass().ok);
+  EXPECT_TRUE(e.end().ok);
+  return renderer_->read_target(0);
+}
+
 std::string device_name(const ::testing::TestParamInfo<rt::DeviceKind>& info) {
   return info.param == rt::DeviceKind::EGL ? "EGL" : "OSMesa";
 }

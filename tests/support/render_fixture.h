@@ -7,6 +7,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "runtime/device.h"
 #include "runtime/effect.h"
@@ -28,6 +29,10 @@ class RenderTest : public ::testing::TestWithParam<rt::DeviceKind> {
   rt::Image render(rt::Effect& e, uint32_t w, uint32_t h,
                    rt::Format format = rt::Format::A32B32G32R32F,
                    const std::string& technique = "");
+  // Draws `data` (a triangle list of `layout` vertices) with pass 0 of the current technique
+  // into a new, cleared W x H float target (DrawPrimitiveUP with a vertex declaration).
+  rt::Image render_primitive(rt::Effect& e, const std::vector<rt::VertexElement>& layout,
+                             const std::vector<float>& data, uint32_t w, uint32_t h);
 
   std::unique_ptr<rt::Device> device_;
   std::unique_ptr<rt::Renderer> renderer_;
