@@ -22,6 +22,7 @@ add_executable(fx_tests
   fx/compat_test.cpp
   fx/targets_test.cpp
   fx/asm_test.cpp
+  fx/asm_golden_test.cpp
   fx/bytecode_test.cpp)
 target_link_libraries(fx_tests PRIVATE fx fx9_test_support fx9_warnings GTest::gtest_main)
 # bytecode_test.cpp checks the decoder's instruction list itself (fx/src/bytecode/).

@@ -318,6 +318,7 @@ std::optional<StageProgram> compile_stage(
   p.profile = req.compile ? req.compile->text : "generated";
   p.function = req.compile ? req.compile->name : "fx9_entry";
   p.hlsl = src->text;
+  if (opt.hlsl_only) return p;
   SourceLoc fallback = req.compile ? req.compile->loc : req.pass_loc;
   std::string key;
   if (opt.use_cache) {

@@ -41,6 +41,9 @@ struct TranslateOptions {
   // null dereference on `tex2D(s, uv) ++ + 1`, found by the fuzzer), and a crash there must
   // become a located error, not take the host down. The process is forked once and reused.
   bool isolate_compiler = true;
+  // Stop after the HLSL emitter: each stage's `hlsl` is filled, glslang and SPIRV-Cross never
+  // run (no GLSL, no reflection). For fuzzing the front end and for HLSL goldens.
+  bool hlsl_only = false;
   // Values of parameters that select shader-array elements (VertexShader = (vs[i])); when it
   // returns nullopt, the parameter's initializer is used.
   std::function<std::optional<double>(const std::string& name)> parameter_value;
