@@ -1,7 +1,9 @@
 # runtime: runs effect techniques on OpenGL (OSMesa by default, EGL) with D3D9's conventions.
+# OSMesa and EGL are opened with dlopen when a device is created (src/gl_loader.cpp), so nothing
+# linking the runtime needs them installed to start; their headers give the types.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OSMESA REQUIRED osmesa)
+pkg_check_modules(EGL REQUIRED egl)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
@@ -16,6 +18,7 @@ target_link_libraries(fx9_image PRIVATE fx9_warnings PNG::PNG JPEG::JPEG OpenIma
 
 add_library(runtime
   src/gl.cpp
+  src/gl_loader.cpp
   src/device.cpp
   src/osmesa_device.cpp
   src/egl_device.cpp
@@ -36,4 +39,5 @@ target_include_directories(runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
 set_target_properties(runtime PROPERTIES OUTPUT_NAME fx9_runtime)
 target_link_libraries(runtime
   PUBLIC fx fx9_image
-  PRIVATE fx9_warnings PkgConfig::OSMESA PkgConfig::EGL)
+  PRIVATE fx9_warnings ${CMAKE_DL_LIBS})
+target_include_directories(runtime SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})

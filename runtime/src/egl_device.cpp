@@ -1,24 +1,52 @@
-#include <EGL/egl.h>
+#include <EGL/egl.h>  // types and constants only: the entry points come from dlopen
 #include <EGL/eglext.h>
 
 #include <vector>
 
 #include "device_backends.h"
+#include "gl_loader.h"
 
 namespace rt {
 
 namespace {
 
+// The EGL entry points fx9 calls, from libEGL.so.1 (GLVND's, which picks the vendor's driver)
+// opened on first use; extensions come through GetProcAddress.
+struct EglApi {
+  EglApi() {
+    lib.load(get_proc_address, "eglGetProcAddress");
+    lib.load(initialize, "eglInitialize");
+    lib.load(terminate, "eglTerminate");
+    lib.load(bind_api, "eglBindAPI");
+    lib.load(create_context, "eglCreateContext");
+    lib.load(destroy_context, "eglDestroyContext");
+    lib.load(make_current, "eglMakeCurrent");
+  }
+  GlLibrary lib{"libEGL.so.1", "EGL", "libegl1"};
+  decltype(&::eglGetProcAddress) get_proc_address = nullptr;
+  decltype(&::eglInitialize) initialize = nullptr;
+  decltype(&::eglTerminate) terminate = nullptr;
+  decltype(&::eglBindAPI) bind_api = nullptr;
+  decltype(&::eglCreateContext) create_context = nullptr;
+  decltype(&::eglDestroyContext) destroy_context = nullptr;
+  decltype(&::eglMakeCurrent) make_current = nullptr;
+};
+
+const EglApi& egl() {
+  static const EglApi api;  // thread-safe first use; never closed
+  return api;
+}
+
 void* egl_proc(const char* name) {
-  return reinterpret_cast<void*>(eglGetProcAddress(name));
+  return reinterpret_cast<void*>(egl().get_proc_address(name));
 }
 
 class EglDevice final : public Device {
  public:
   ~EglDevice() override {
     if (display_ != EGL_NO_DISPLAY) {
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-      if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+      egl().make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      if (context_ != EGL_NO_CONTEXT) egl().destroy_context(display_, context_);
       // No eglTerminate: the display is a per-process singleton that other devices may still
       // use, and terminating it unloads Mesa's driver (whose own allocations then show up as
       // unattributable leaks under LeakSanitizer).
@@ -27,8 +55,9 @@ class EglDevice final : public Device {
 
   std::string init() {
     kind_ = DeviceKind::EGL;
+    if (!egl().lib.error().empty()) return egl().lib.error();
     auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        egl().get_proc_address("eglGetPlatformDisplayEXT"));
     if (!get_platform_display) return "EGL has no eglGetPlatformDisplayEXT";
     std::string why;
     // Mesa's surfaceless platform first (llvmpipe or a Mesa GPU driver), then a GPU through the
@@ -37,7 +66,7 @@ class EglDevice final : public Device {
     if (display_ != EGL_NO_DISPLAY && try_display("surfaceless", why)) return finish();
     display_ = EGL_NO_DISPLAY;
     auto query_devices =
-        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(egl().get_proc_address("eglQueryDevicesEXT"));
     if (query_devices) {
       EGLDeviceEXT devices[8];
       EGLint count = 0;
@@ -55,19 +84,19 @@ class EglDevice final : public Device {
   }
 
   void make_current() override {
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+    egl().make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
   }
 
  private:
   bool try_display(const std::string& name, std::string& why) {
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(display_, &major, &minor)) {
+    if (!egl().initialize(display_, &major, &minor)) {
       why += name + ": eglInitialize failed; ";
       return false;
     }
-    if (!eglBindAPI(EGL_OPENGL_API)) {
+    if (!egl().bind_api(EGL_OPENGL_API)) {
       why += name + ": no desktop GL; ";
-      eglTerminate(display_);
+      egl().terminate(display_);
       return false;
     }
     const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
@@ -77,13 +106,13 @@ class EglDevice final : public Device {
                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                               EGL_NONE};
-    context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+    context_ = egl().create_context(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
     if (context_ == EGL_NO_CONTEXT ||
-        !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+        !egl().make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       why += name + ": no 4.5 core context without a surface; ";
-      if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+      if (context_ != EGL_NO_CONTEXT) egl().destroy_context(display_, context_);
       context_ = EGL_NO_CONTEXT;
-      eglTerminate(display_);
+      egl().terminate(display_);
       return false;
     }
     description_ = "EGL " + name + ": ";
