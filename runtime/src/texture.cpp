@@ -25,6 +25,7 @@ constexpr FormatInfo kFormats[] = {
     {"Q8W8V8U8", GL_RGBA8_SNORM, GL_RGBA, GL_FLOAT, {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA}, 4},
     {"L6V5U5", GL_RGB8_SNORM, GL_RGB, GL_FLOAT, {GL_RED, GL_GREEN, GL_BLUE, GL_ONE}, 3},
     {"X8L8V8U8", GL_RGB8_SNORM, GL_RGB, GL_FLOAT, {GL_RED, GL_GREEN, GL_BLUE, GL_ONE}, 3},
+    {"L16", GL_R16, GL_RED, GL_FLOAT, {GL_RED, GL_RED, GL_RED, GL_ONE}, 1},
 };
 }  // namespace
 
@@ -127,6 +128,25 @@ std::string Texture::upload(const Image& image, uint32_t level, uint32_t face) {
   gl_.TexSubImage2D(target_face, GLint(level), 0, 0, GLsizei(w), GLsizei(h), fi.format, GL_FLOAT,
                     conv.data.data());
   gl_.BindTexture(t, 0);
+  std::string err = take_gl_errors(gl_);
+  return err.empty() ? "" : "texture upload failed: " + err;
+}
+
+std::string Texture::upload_raw(const void* samples, size_t bytes) {
+  if (type_ != TextureType::Tex2D || (format_ != Format::L8 && format_ != Format::L16))
+    return std::string("raw samples upload into L8 or L16 2D textures only, not ") +
+           decode_format(format_).name;
+  size_t sample = format_ == Format::L16 ? 2 : 1;
+  if (bytes != size_t(width_) * height_ * sample)
+    return std::to_string(bytes) + " bytes of samples for a " + std::to_string(width_) + "x" +
+           std::to_string(height_) + " " + decode_format(format_).name + " texture (" +
+           std::to_string(size_t(width_) * height_ * sample) + " expected)";
+  auto kept = keep_gl_state_if(application_context_, gl_);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.BindTexture(GL_TEXTURE_2D, id_);
+  gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, GLsizei(width_), GLsizei(height_), GL_RED,
+                    format_ == Format::L16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE, samples);
+  gl_.BindTexture(GL_TEXTURE_2D, 0);
   std::string err = take_gl_errors(gl_);
   return err.empty() ? "" : "texture upload failed: " + err;
 }

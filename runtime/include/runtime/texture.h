@@ -11,10 +11,11 @@
 namespace rt {
 
 // The signed (bump-map) formats V8U8 .. X8L8V8U8 are textures only; they sample as D3D9 reads
-// them: U, V (and W, Q) in [-1, 1], L in [0, 1], missing channels 1.
+// them: U, V (and W, Q) in [-1, 1], L in [0, 1], missing channels 1. L16 holds 16-bit raw camera
+// frames (mono16, Bayer 16) as they arrive.
 enum class Format {
   A8R8G8B8, X8R8G8B8, L8, R32F, G32R32F, A16B16G16R16F, A32B32G32R32F,
-  V8U8, Q8W8V8U8, L6V5U5, X8L8V8U8
+  V8U8, Q8W8V8U8, L6V5U5, X8L8V8U8, L16
 };
 enum class TextureType { Tex2D, Cube, Tex3D };
 
@@ -40,6 +41,9 @@ class Texture {
 
   // Uploads a host image (its channels are mapped to the format's). face: cube face or 3D slice.
   std::string upload(const Image& image, uint32_t level = 0, uint32_t face = 0);
+  // Uploads level 0 of an L8 or L16 2D texture from samples as a camera delivers them: width x
+  // height bytes (L8) or native-endian uint16_t (L16), rows packed; `bytes` is checked.
+  std::string upload_raw(const void* samples, size_t bytes);
   // Reads back level 0 (cube: `face`) as floats with the format's channel count.
   Image download(uint32_t level = 0, uint32_t face = 0) const;
   void generate_mipmaps();
