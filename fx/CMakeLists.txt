@@ -10,6 +10,9 @@ add_library(fx
   src/validate.cpp
   src/hlsl_emitter.cpp
   src/asm_shader.cpp
+  src/asm/model.cpp
+  src/asm/text_parser.cpp
+  src/asm/hlsl_writer.cpp
   src/fixed_function.cpp
   src/glslang_backend.cpp
   src/compiler_process.cpp

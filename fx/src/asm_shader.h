@@ -19,39 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "asm/hlsl_writer.h"
+#include "asm/model.h"
 #include "fx/ast.h"
 #include "fx/diagnostics.h"
 
 namespace fx {
-
-// One texture-stage value an assembly shader reads from the pass (BumpEnvMat00[n], ...): an
-// HLSL expression, or empty for D3D9's default.
-struct AsmStageStates {
-  std::string bump_env_mat[8][4];  // 00, 01, 10, 11
-  std::string bump_env_lscale[8], bump_env_loffset[8];
-  TextureDim texture_dim[16] = {};  // the texture bound to each stage, when the pass says
-  bool projected[8] = {};           // TextureTransformFlags[n] has D3DTTFF_PROJECTED
-  uint32_t count[8] = {};           // TextureTransformFlags[n] & 0xff: D3DTTFF_COUNTn (0 disabled)
-};
-
-struct AsmShader {
-  std::string profile;        // the profile compile expressions name: vs_1_1, ps_1_4, ps_2_a, ...
-  std::string function;       // name of the generated function
-  // The HLSL function, a line per statement, each with the assembly line it came from.
-  std::vector<std::pair<std::string, SourceLoc>> lines;
-  // Uniforms and samplers the function reads, for the effect to declare.
-  struct Uniform {
-    std::string type, name, register_binding;
-    uint32_t count = 1;
-  };
-  std::vector<Uniform> uniforms;
-  struct Sampler {
-    std::string name;
-    TextureDim dim = TextureDim::Tex2D;
-    uint32_t reg = 0;
-  };
-  std::vector<Sampler> samplers;
-};
 
 // Parses and translates the assembly in `range` of `tokens` (the text between `asm {` and `}`).
 // `name` is the function to generate; `stages` may be null (D3D9 defaults). Errors are located
@@ -60,7 +33,15 @@ std::optional<AsmShader> translate_asm(const std::vector<Token>& tokens, TokenRa
                                        const std::string& name, const AsmStageStates* stages,
                                        SourceLoc block_loc, Diagnostics& diags);
 
-// The HLSL helper functions generated assembly calls (fx9asm_select, ...), once per effect.
+// The same from an instruction model another reader made (D3D9 bytecode: see
+// bytecode/shader_bytecode.h): the profile checks, then the HLSL writer.
+std::optional<AsmShader> translate_asm_program(const shader_asm::Program& program,
+                                               const std::string& name,
+                                               const AsmStageStates* stages, SourceLoc block_loc,
+                                               Diagnostics& diags);
+
+// The HLSL helper functions generated assembly calls (fx9asm_select, ...), once per effect
+// (asm/hlsl_writer.cpp).
 const std::string& asm_helper_source();
 
 // Replaces every `asm { ... }` shader of the effect (pass states and shader variables) by

@@ -12,7 +12,10 @@
 #include "bytecode/shader_bytecode.h"
 #include "fx/binary.h"
 #include "fx/effect_compiler.h"
+#include "asm/model.h"
+#include "asm/text_parser.h"
 #include "asm_pairs.h"
+#include "asm_shader.h"
 #include "fixtures.h"
 
 namespace {
@@ -59,6 +62,80 @@ TEST(Bytecode, DecodesToTheAssemblyPathsGeneratedHlsl) {
     ASSERT_TRUE(binary->ok()) << binary->format_diagnostics();
     EXPECT_EQ(stage_hlsl(*binary, pixel), stage_hlsl(*text, pixel));
   }
+}
+
+// The assembly text of a pair read by the text reader, and its tokens by the decoder.
+fx::shader_asm::Program text_model(const std::string& text, fx::Diagnostics& diags) {
+  fx::SourceFile file("pair.asm", text);
+  std::vector<fx::Token> tokens = fx::lex(file, 0, diags);
+  fx::shader_asm::Program program;
+  EXPECT_TRUE(fx::shader_asm::parse_text(tokens, {0, uint32_t(tokens.size() - 1)}, {}, diags, program))
+      << text;
+  return program;
+}
+
+std::optional<fx::bytecode::Shader> decoded(const std::vector<uint32_t>& words) {
+  std::string b = bytes_of(words);
+  fx::bytecode::Error e;
+  auto s = fx::bytecode::decode(reinterpret_cast<const uint8_t*>(b.data()), b.size(), e);
+  EXPECT_TRUE(s) << e.format();
+  return s;
+}
+
+std::string function_text(const fx::AsmShader& a) {
+  std::string out;
+  for (const auto& [line, loc] : a.lines) out += line + "\n";
+  for (const fx::AsmShader::Uniform& u : a.uniforms)
+    out += "uniform " + u.type + " " + u.name + "[" + std::to_string(u.count) + "] : " + u.register_binding + "\n";
+  for (const fx::AsmShader::Sampler& smp : a.samplers) out += "sampler " + smp.name + " s" + std::to_string(smp.reg) + "\n";
+  return out;
+}
+
+// The table test: fxc's tokens decode into the model the assembly text reader makes of their
+// text, field by field, and that model becomes the same HLSL function, straight from the
+// decoder (no text in between).
+TEST(Bytecode, TokensDecodeToTheTextReadersModel) {
+  for (const fx9_test::AsmPair& p : fx9_test::asm_pairs()) {
+    SCOPED_TRACE(p.text);
+    fx::Diagnostics diags;
+    fx::shader_asm::Program text = text_model(p.text, diags);
+    auto s = decoded(p.tokens);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(fx::shader_asm::dump(s->program), fx::shader_asm::dump(text));
+    ASSERT_EQ(s->program.code.size(), text.code.size());
+    auto from_text = fx::shader_asm::write_hlsl(text, "fx9asm0", nullptr, {}, diags);
+    auto from_tokens = fx::translate_asm_program(s->program, "fx9asm0", nullptr, {}, diags);
+    ASSERT_TRUE(from_text && from_tokens) << diags.format(nullptr, false);
+    EXPECT_EQ(function_text(*from_tokens), function_text(*from_text));
+    // Each decoded instruction knows the byte it came from.
+    EXPECT_EQ(s->program.code.front().offset, 4u);
+  }
+}
+
+// The profile checks run on a decoded model too: what the text reader refuses is refused when
+// it comes as tokens.
+TEST(Bytecode, DecodedModelsAreCheckedAgainstTheirProfile) {
+  fx::Diagnostics diags;
+  // vs_1_1 has no cmp.
+  auto s = decoded({0xfffe0101, 0x00000058, 0x800f0000, 0x80e40001, 0x80e40002, 0x80e40003, 0x0000ffff});
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(fx::translate_asm_program(s->program, "fx9asm0", nullptr, {}, diags));
+  EXPECT_NE(diags.format(nullptr, false).find("instruction 'cmp' is not available in vs_1_1"), std::string::npos)
+      << diags.format(nullptr, false);
+  // ps_2_0 has 32 constant registers.
+  fx::Diagnostics d2;
+  s = decoded({0xffff0200, 0x02000001, 0x800f0800, 0xa0e40040, 0x0000ffff});
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(fx::translate_asm_program(s->program, "fx9asm0", nullptr, {}, d2));
+  EXPECT_NE(d2.format(nullptr, false).find("register 'c64' is outside ps_2_0's c0..c31"), std::string::npos)
+      << d2.format(nullptr, false);
+  // A comparison that names none: what 'setp_' says in text.
+  fx::Diagnostics d3;
+  s = decoded({0xfffe0201, 0x0300005e, 0xb00f1000, 0x80e40000, 0xa0e40001, 0x0000ffff});
+  ASSERT_TRUE(s);
+  EXPECT_EQ(fx::bytecode::to_assembly(*s, false), "    vs_2_x\n    setp_ p0, r0, c1\n");
+  EXPECT_FALSE(fx::translate_asm_program(s->program, "fx9asm0", nullptr, {}, d3));
+  EXPECT_NE(d3.format(nullptr, false).find("unknown comparison '_'"), std::string::npos) << d3.format(nullptr, false);
 }
 
 TEST(Bytecode, PrintsFxcSpellings) {

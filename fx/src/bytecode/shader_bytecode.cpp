@@ -56,6 +56,35 @@ const OpInfo* find_op(uint32_t opcode) {
   return nullptr;
 }
 
+// One instruction as its tokens say it, before it becomes the model's (to_model below).
+struct Operand {
+  uint32_t type = 0;   // RegType
+  uint32_t index = 0;  // register number (c2048+ folded in)
+  // Destination: write mask (bits 0..3 = x..w). Source: swizzle, 2 bits per component.
+  uint32_t mask = 0xf;
+  uint32_t swizzle = 0xe4;
+  uint32_t src_modifier = 0;  // D3DSHADER_PARAM_SRCMOD_TYPE >> 24
+  uint32_t dst_modifier = 0;  // D3DSPDM_* >> 20: 1 saturate, 2 partial precision, 4 centroid
+  int shift = 0;              // ps_1_x result shift: 1 = _x2 .. -1 = _d2
+  bool relative = false;
+  uint32_t rel_type = kAddrOrTexture;  // a0 or aL
+  uint32_t rel_component = 0;          // 0..3
+};
+
+struct Instruction {
+  size_t offset = 0;  // byte offset of the instruction token
+  uint32_t opcode = 0;
+  uint32_t control = 0;  // bits 16..23: comparison (ifc, breakc, setp), texld's project/bias
+  bool coissue = false;
+  bool predicated = false;
+  Operand predicate;  // with predicated: p0, its swizzle, src_modifier 13 for '!'
+  bool has_dst = false;
+  std::vector<Operand> operands;  // destination first when has_dst
+  // dcl: usage, usage index, sampler texture type (D3DSAMPLER_TEXTURE_TYPE >> 27)
+  uint32_t usage = 0, usage_index = 0, sampler_type = 0;
+  uint32_t literal[4] = {0, 0, 0, 0};  // def/defi/defb values as their bits
+};
+
 std::string hex(uint32_t v) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%08x", v);
@@ -243,6 +272,145 @@ std::optional<ConstantTable> decode_constant_table(const uint8_t* data, size_t s
   return t;
 }
 
+namespace {
+
+const char* kComparisons[] = {"", "gt", "eq", "ge", "lt", "ne", "le", ""};
+const char kComp[] = "xyzw";
+
+// The register file as the model (and fxc's disassembler) names it; `index` is cleared for the
+// files that have one register (oPos, oDepth, aL, vPos, ...).
+std::string reg_file(const Shader& s, uint32_t type, uint32_t& index) {
+  uint32_t n = index;
+  index = 0;
+  switch (type) {
+    case kTemp: return index = n, "r";
+    case kInput: return index = n, "v";
+    case kConst: return index = n, "c";
+    case kAddrOrTexture: return index = n, s.pixel ? "t" : "a";
+    case kRastOut: return n == 0 ? "oPos" : n == 1 ? "oFog" : "oPts";
+    case kAttrOut: return index = n, "oD";
+    case kOutput: return index = n, s.major >= 3 ? "o" : "oT";
+    case kConstInt: return index = n, "i";
+    case kColorOut: return index = n, "oC";
+    case kDepthOut: return "oDepth";
+    case kSampler: return index = n, "s";
+    case kConstBool: return index = n, "b";
+    case kLoop: return "aL";
+    case kTempFloat16: return index = n, "half";  // no assembly spelling: an error in the profile checks
+    case kMiscType: return n == 0 ? "vPos" : "vFace";
+    case kLabel: return index = n, "l";
+    case kPredicate: return index = n, "p";
+    default: return index = n, "?";
+  }
+}
+
+shader_asm::Operand model_register(const Shader& s, const Operand& o) {
+  shader_asm::Operand m;
+  uint32_t index = o.index;
+  m.type = reg_file(s, o.type, index);
+  m.index = int(index);
+  if (o.relative) {
+    m.relative = true;
+    if (s.major < 2 || o.rel_type == kAddrOrTexture) {
+      m.rel_type = "a";
+      m.rel_comp = kComp[s.major < 2 ? 0 : o.rel_component];
+    } else {
+      m.rel_type = "aL";
+    }
+  }
+  return m;
+}
+
+shader_asm::Operand model_dst(const Shader& s, const Operand& o) {
+  shader_asm::Operand m = model_register(s, o);
+  if (o.mask != 0xf && o.mask != 0)
+    for (int i = 0; i < 4; ++i)
+      if (o.mask & (1u << i)) m.swizzle += kComp[i];
+  return m;
+}
+
+shader_asm::Operand model_src(const Shader& s, const Operand& o) {
+  shader_asm::Operand m = model_register(s, o);
+  // fxc's spelling: nothing for .xyzw, one letter for a replicate, trailing repeats dropped.
+  if (o.swizzle != 0xe4) {
+    for (int i = 0; i < 4; ++i) m.swizzle += kComp[(o.swizzle >> (2 * i)) & 3];
+    while (m.swizzle.size() > 1 && m.swizzle[m.swizzle.size() - 1] == m.swizzle[m.swizzle.size() - 2])
+      m.swizzle.pop_back();
+  }
+  static const char* kMods[] = {"", "", "bias", "bias", "bx2", "bx2", "comp", "x2", "x2", "dz", "dw", "abs", "abs", ""};
+  m.mod = o.src_modifier < 14 ? kMods[o.src_modifier] : "";
+  m.negate = o.src_modifier == 1 || o.src_modifier == 3 || o.src_modifier == 5 || o.src_modifier == 8 ||
+             o.src_modifier == 12 || o.src_modifier == 13;
+  m.negate_not = o.src_modifier == 13;
+  return m;
+}
+
+const char* usage_name(uint32_t u) {
+  static const char* kUsages[] = {"position", "blendweight", "blendindices", "normal", "psize",
+                                  "texcoord", "tangent",     "binormal",     "tessfactor",
+                                  "positiont", "color",      "fog",          "depth",  "sample"};
+  return u < 14 ? kUsages[u] : nullptr;
+}
+
+// The instruction in the model, as the assembly text reader makes it of fxc's disassembly.
+shader_asm::Instruction to_model(const Shader& s, const Instruction& in, const OpInfo& op) {
+  shader_asm::Instruction m;
+  m.offset = in.offset;
+  m.op = op.name;
+  if (in.opcode == kTex) {
+    if (!s.pixel || s.major >= 2) {
+      m.op = in.control & 1 ? "texldp" : in.control & 2 ? "texldb" : "texld";
+    } else {
+      m.op = s.minor == 4 ? "texld" : "tex";
+    }
+  }
+  if (in.opcode == kTexCoord && s.minor == 4 && s.major == 1) m.op = "texcrd";
+  if (in.opcode == 41 || in.opcode == 45 || in.opcode == 94) m.comp = kComparisons[in.control & 7];
+  if (in.opcode == kDcl && !in.operands.empty()) {
+    const Operand& d = in.operands[0];
+    if (d.type == kSampler) {
+      static const char* kTypes[] = {"", "1d", "2d", "cube", "volume"};
+      m.usage = in.sampler_type < 5 ? kTypes[in.sampler_type] : "";
+    } else if (d.type == kMiscType || (s.pixel && s.major < 3)) {
+      // ps_2_0's v#/t# and ps_3_0's vPos/vFace are declared without a usage.
+    } else if (const char* u = usage_name(in.usage)) {
+      m.usage = u;
+      m.usage_index = int(in.usage_index);
+    }
+  }
+  if (in.has_dst && !in.operands.empty()) {
+    const Operand& d = in.operands[0];
+    m.shift = d.shift > -4 && d.shift < 4 ? d.shift : 0;
+    m.sat = d.dst_modifier & 1;
+    m.pp = d.dst_modifier & 2;
+    m.centroid = d.dst_modifier & 4;
+  }
+  m.coissue = in.coissue;
+  if (in.predicated) {
+    m.predicated = true;
+    m.predicate = model_src(s, in.predicate);
+    if (m.predicate.negate_not) m.pred_not = true, m.predicate.negate = m.predicate.negate_not = false;
+    m.pred_swizzle = m.predicate.swizzle;
+  }
+  for (size_t k = 0; k < in.operands.size(); ++k)
+    m.ops.push_back(k == 0 && in.has_dst ? model_dst(s, in.operands[k]) : model_src(s, in.operands[k]));
+  auto literal = [&](std::string text) {
+    shader_asm::Operand n;
+    n.is_number = true;
+    n.number = std::move(text);
+    m.ops.push_back(std::move(n));
+  };
+  if (in.opcode == kDef)
+    for (int k = 0; k < 4; ++k) literal(number(in.literal[k]));
+  if (in.opcode == kDefI)
+    for (int k = 0; k < 4; ++k) literal(std::to_string(int32_t(in.literal[k])));
+  if (in.opcode == kDefB) literal(in.literal[0] ? "true" : "false");
+  m.info = shader_asm::find_op(m.op);
+  return m;
+}
+
+}  // namespace
+
 std::optional<Shader> decode(const uint8_t* data, size_t size, Error& error, size_t base) {
   Reader r(data, size, base, error);
   Shader s;
@@ -268,6 +436,8 @@ std::optional<Shader> decode(const uint8_t* data, size_t size, Error& error, siz
                   " (expected vs_1_1..vs_3_0 or ps_1_1..ps_3_0)");
     return std::nullopt;
   }
+  s.program.version = *shader_asm::parse_version(version_name(s));
+  s.program.version.spelling = version_name(s);
   const bool sm2 = s.major >= 2;
   // Every parameter token has bit 31 set; anything else is a wrong length or garbage.
   auto param = [&](uint32_t& tok, const char* what) {
@@ -432,7 +602,7 @@ std::optional<Shader> decode(const uint8_t* data, size_t size, Error& error, siz
       r.fail(at, std::string("instruction '") + op->name + "' has no destination");
       return std::nullopt;
     }
-    s.code.push_back(std::move(in));
+    s.program.code.push_back(to_model(s, in, *op));
   }
   s.size_bytes = r.pos();
   return s;
@@ -452,133 +622,6 @@ std::string profile_name(const Shader& s) {
   if (v == "vs_3_sw" || v == "ps_3_sw") return v.substr(0, 5) + "0";
   if (v == "vs_1_0") return "vs_1_1";
   return v;
-}
-
-namespace {
-
-const char* kComparisons[] = {"", "gt", "eq", "ge", "lt", "ne", "le", ""};
-
-std::string reg_name(const Shader& s, uint32_t type, uint32_t index) {
-  auto n = std::to_string(index);
-  switch (type) {
-    case kTemp: return "r" + n;
-    case kInput: return "v" + n;
-    case kConst: return "c" + n;
-    case kAddrOrTexture: return s.pixel ? "t" + n : "a" + n;
-    case kRastOut: return index == 0 ? "oPos" : index == 1 ? "oFog" : "oPts";
-    case kAttrOut: return "oD" + n;
-    case kOutput: return s.major >= 3 ? "o" + n : "oT" + n;
-    case kConstInt: return "i" + n;
-    case kColorOut: return "oC" + n;
-    case kDepthOut: return "oDepth";
-    case kSampler: return "s" + n;
-    case kConstBool: return "b" + n;
-    case kLoop: return "aL";
-    case kTempFloat16: return "half" + n;
-    case kMiscType: return index == 0 ? "vPos" : "vFace";
-    case kLabel: return "l" + n;
-    case kPredicate: return "p" + n;
-    default: return "?" + n;
-  }
-}
-
-const char kComp[] = "xyzw";
-
-std::string mask_text(uint32_t mask) {
-  if (mask == 0xf || mask == 0) return "";
-  std::string m = ".";
-  for (int i = 0; i < 4; ++i)
-    if (mask & (1u << i)) m += kComp[i];
-  return m;
-}
-
-// fxc's spelling: nothing for .xyzw, one letter for a replicate, trailing repeats dropped.
-std::string swizzle_text(uint32_t sw) {
-  if (sw == 0xe4) return "";
-  std::string c;
-  for (int i = 0; i < 4; ++i) c += kComp[(sw >> (2 * i)) & 3];
-  while (c.size() > 1 && c[c.size() - 1] == c[c.size() - 2]) c.pop_back();
-  return "." + c;
-}
-
-std::string relative_text(const Shader& s, const Operand& o) {
-  if (!o.relative) return "";
-  if (s.major < 2 || o.rel_type == kAddrOrTexture)
-    return std::string("[a0.") + kComp[s.major < 2 ? 0 : o.rel_component] + "]";
-  return "[aL]";
-}
-
-std::string dst_text(const Shader& s, const Operand& o) {
-  return reg_name(s, o.type, o.index) + relative_text(s, o) + mask_text(o.mask);
-}
-
-std::string src_text(const Shader& s, const Operand& o) {
-  std::string reg = reg_name(s, o.type, o.index);
-  std::string rel = relative_text(s, o), sw = swizzle_text(o.swizzle);
-  switch (o.src_modifier) {
-    case 1: return "-" + reg + rel + sw;
-    case 2: return reg + "_bias" + rel + sw;
-    case 3: return "-" + reg + "_bias" + rel + sw;
-    case 4: return reg + "_bx2" + rel + sw;
-    case 5: return "-" + reg + "_bx2" + rel + sw;
-    case 6: return "1 - " + reg + rel + sw;
-    case 7: return reg + "_x2" + rel + sw;
-    case 8: return "-" + reg + "_x2" + rel + sw;
-    case 9: return reg + "_dz" + rel + sw;
-    case 10: return reg + "_dw" + rel + sw;
-    case 11: return reg + "_abs" + rel + sw;
-    case 12: return "-" + reg + "_abs" + rel + sw;
-    case 13: return "!" + reg + rel + sw;
-    default: return reg + rel + sw;
-  }
-}
-
-const char* usage_name(uint32_t u) {
-  static const char* kUsages[] = {"position", "blendweight", "blendindices", "normal", "psize",
-                                  "texcoord", "tangent",     "binormal",     "tessfactor",
-                                  "positiont", "color",      "fog",          "depth",  "sample"};
-  return u < 14 ? kUsages[u] : nullptr;
-}
-
-}  // namespace
-
-std::string mnemonic(const Shader& s, const Instruction& in) {
-  const OpInfo* op = find_op(in.opcode);
-  std::string name = op ? op->name : "unknown";
-  if (in.opcode == kTex) {
-    if (!s.pixel || s.major >= 2) {
-      name = in.control & 1 ? "texldp" : in.control & 2 ? "texldb" : "texld";
-    } else {
-      name = s.minor == 4 ? "texld" : "tex";
-    }
-  }
-  if (in.opcode == kTexCoord && s.minor == 4 && s.major == 1) name = "texcrd";
-  if (in.opcode == 41) name = std::string("if_") + kComparisons[in.control & 7];
-  if (in.opcode == 45) name = std::string("break_") + kComparisons[in.control & 7];
-  if (in.opcode == 94) name = std::string("setp_") + kComparisons[in.control & 7];
-  if (in.opcode == kDcl && !in.operands.empty()) {
-    const Operand& d = in.operands[0];
-    if (d.type == kSampler) {
-      static const char* kTypes[] = {"", "_1d", "_2d", "_cube", "_volume"};
-      name += in.sampler_type < 5 ? kTypes[in.sampler_type] : "";
-    } else if (d.type == kMiscType || (s.pixel && s.major < 3)) {
-      // ps_2_0's v#/t# and ps_3_0's vPos/vFace are declared without a usage.
-    } else if (const char* u = usage_name(in.usage)) {
-      name += std::string("_") + u;
-      if (in.usage_index) name += std::to_string(in.usage_index);
-    }
-  }
-  if (in.has_dst && !in.operands.empty()) {
-    const Operand& d = in.operands[0];
-    static const char* kShifts[] = {"", "_x2", "_x4", "_x8"};
-    static const char* kDivides[] = {"", "_d2", "_d4", "_d8"};
-    if (d.shift > 0 && d.shift < 4) name += kShifts[d.shift];
-    if (d.shift < 0 && d.shift > -4) name += kDivides[-d.shift];
-    if (d.dst_modifier & 1) name += "_sat";
-    if (d.dst_modifier & 2) name += "_pp";
-    if (d.dst_modifier & 4) name += "_centroid";
-  }
-  return name;
 }
 
 std::string hlsl_type(const TypeInfo& t) {
@@ -635,28 +678,10 @@ std::string format_constant_table(const ConstantTable& t) {
 std::string to_assembly(const Shader& s, bool comments) {
   std::string out;
   if (comments && s.constants) out += format_constant_table(*s.constants) + "\n";
-  out += "    " + version_name(s) + "\n";
+  out += shader_asm::to_text(s.program);
   int slots = 0;
-  for (const Instruction& in : s.code) {
-    std::string line = "    ";
-    if (in.coissue) line += "+";
-    if (in.predicated) line += "(" + src_text(s, in.predicate) + ") ";
-    line += mnemonic(s, in);
-    if (in.opcode != kDcl && in.opcode != kDef && in.opcode != kDefI && in.opcode != kDefB &&
-        in.opcode != kPhase)
-      ++slots;
-    for (size_t k = 0; k < in.operands.size(); ++k) {
-      line += k ? ", " : " ";
-      bool is_dst = k == 0 && in.has_dst;
-      line += is_dst ? dst_text(s, in.operands[k]) : src_text(s, in.operands[k]);
-    }
-    if (in.opcode == kDef)
-      for (int k = 0; k < 4; ++k) line += ", " + number(in.literal[k]);
-    if (in.opcode == kDefI)
-      for (int k = 0; k < 4; ++k) line += ", " + std::to_string(int32_t(in.literal[k]));
-    if (in.opcode == kDefB) line += in.literal[0] ? ", true" : ", false";
-    out += line + "\n";
-  }
+  for (const shader_asm::Instruction& in : s.program.code)
+    if (in.op != "dcl" && in.op != "def" && in.op != "defi" && in.op != "defb" && in.op != "phase") ++slots;
   if (comments) out += "\n// approximately " + std::to_string(slots) + " instruction slots used\n";
   return out;
 }

@@ -1,9 +1,9 @@
 // D3D9 shader bytecode (the token stream of d3d9types.h: a version token, instruction tokens
 // with D3DSIO_* opcodes, D3DSPR_* register parameter tokens, comments, the end token), as fxc
 // writes it for vs_1_1..vs_3_0 and ps_1_1..ps_3_0, with the CTAB comment that names the
-// constant registers. Decoded into a plain instruction list (no text in it), which
-// `to_assembly` prints as the assembly fxc's disassembler writes; that text goes through fx9's
-// assembly path (asm_shader.cpp), so bytecode and assembly become the same generated HLSL.
+// constant registers. Decoded straight into fx9's assembly instruction model (asm/model.h), the
+// one the assembly text reader makes, so bytecode and its assembly become the same generated
+// HLSL (asm/hlsl_writer.h); `to_assembly` prints the model as fxc's disassembler writes it.
 //
 // Every read is bounds-checked against the buffer; counts from the data are checked against
 // what is left before anything is sized by them. Errors name the byte offset.
@@ -14,6 +14,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "asm/model.h"
 
 namespace fx::bytecode {
 
@@ -55,34 +57,6 @@ enum Opcode : uint32_t {
   kEnd = 0xffff,
 };
 
-struct Operand {
-  uint32_t type = 0;   // RegType
-  uint32_t index = 0;  // register number (c2048+ folded in)
-  // Destination: write mask (bits 0..3 = x..w). Source: swizzle, 2 bits per component.
-  uint32_t mask = 0xf;
-  uint32_t swizzle = 0xe4;
-  uint32_t src_modifier = 0;  // D3DSHADER_PARAM_SRCMOD_TYPE >> 24
-  uint32_t dst_modifier = 0;  // D3DSPDM_* >> 20: 1 saturate, 2 partial precision, 4 centroid
-  int shift = 0;              // ps_1_x result shift: 1 = _x2 .. -1 = _d2
-  bool relative = false;
-  uint32_t rel_type = kAddrOrTexture;  // a0 or aL
-  uint32_t rel_component = 0;          // 0..3
-};
-
-struct Instruction {
-  size_t offset = 0;  // byte offset of the instruction token
-  uint32_t opcode = 0;
-  uint32_t control = 0;  // bits 16..23: comparison (ifc, breakc, setp), texld's project/bias
-  bool coissue = false;
-  bool predicated = false;
-  Operand predicate;  // with predicated: p0, its swizzle, src_modifier 13 for '!'
-  bool has_dst = false;
-  std::vector<Operand> operands;  // destination first when has_dst
-  // dcl: usage, usage index, sampler texture type (D3DSAMPLER_TEXTURE_TYPE >> 27)
-  uint32_t usage = 0, usage_index = 0, sampler_type = 0;
-  uint32_t literal[4] = {0, 0, 0, 0};  // def/defi/defb values as their bits
-};
-
 // A D3DXSHADER_TYPEINFO: class (D3DXPARAMETER_CLASS), type (D3DXPARAMETER_TYPE).
 struct TypeInfo {
   uint32_t klass = 0, type = 0, rows = 0, columns = 0, elements = 0;
@@ -112,7 +86,9 @@ struct Shader {
   uint32_t version_token = 0;
   bool pixel = false;
   uint32_t major = 0, minor = 0;  // minor 1 for 2_x, 0xff for *_sw
-  std::vector<Instruction> code;  // without comments and the end token
+  // The instructions (without comments and the end token) in fx9's assembly model: each with
+  // its byte offset, profile checks not yet run (translate_asm_program runs them).
+  shader_asm::Program program;
   std::optional<ConstantTable> constants;
   // The preshader (a PRES comment: FXLVM code computing constant registers from parameters on
   // the CPU), its words after the FOURCC, and where they start.
@@ -140,12 +116,9 @@ std::string version_name(const Shader& s);
 // The profile fx9's compile expressions take for it: ps_2_x -> ps_2_a, *_sw -> ..._0 etc.
 std::string profile_name(const Shader& s);
 
-// The instruction's mnemonic as fxc writes it, modifiers included ("texldp", "setp_gt",
-// "mov_sat", "dcl_texcoord1", "add_x2").
-std::string mnemonic(const Shader& s, const Instruction& in);
-
 // The shader as fxc's disassembler writes it: the constant table as comments (with
-// `comments`), the version line, one instruction a line. fx9's assembly path reads it back.
+// `comments`), the version line, one instruction a line (shader_asm::to_text). fx9's assembly
+// path reads it back into the same model.
 std::string to_assembly(const Shader& s, bool comments = true);
 
 // The HLSL spelling of a constant-table type: float4, float4x4, row_major float3x4, sampler2D,
