@@ -123,6 +123,15 @@ target_compile_definitions(scene_tests PRIVATE FX9_SOURCE_DIR="${PROJECT_SOURCE_
 gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene
   ENVIRONMENT "LP_NUM_THREADS=2;FX9_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
 
+# capture/: timestamp pairing on synthetic streams, the threaded capture with in-memory sources,
+# GStreamer sources on videos made at test time, the error paths of devices not present.
+add_executable(capture_tests capture/pairing_test.cpp capture/sources_test.cpp
+  capture/frame_image_test.cpp)
+target_link_libraries(capture_tests PRIVATE capture fx9_warnings GTest::gtest_main)
+target_compile_definitions(capture_tests PRIVATE FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(capture_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capture
+  ENVIRONMENT "LP_NUM_THREADS=2")
+
 # hostmath without GL: synthetic scenes and the real chessboard pairs (images read through the
 # GL-free fx9_image). OpenCV, where installed, is a test-only oracle.
 add_library(fx9_stereo_data STATIC support/stereo_data.cpp)
