@@ -1,12 +1,14 @@
 # cmake --install: headers, the static (or -DBUILD_SHARED_LIBS=ON shared) libraries, the fx9
 # tool, the thesis effects, a CMake package (find_package(fx9 CONFIG) -> fx9::fx, fx9::runtime,
-# fx9::hostmath) and a pkg-config file. tests/install/ builds a consumer against the result.
+# fx9::hostmath, fx9::scene, fx9::vision) and a pkg-config file. tests/install/ builds consumers
+# against the result.
 include(CMakePackageConfigHelpers)
 
 set_target_properties(fx PROPERTIES EXPORT_NAME fx)
 set_target_properties(runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(hostmath PROPERTIES EXPORT_NAME hostmath)
 set_target_properties(scene PROPERTIES EXPORT_NAME scene)
+set_target_properties(vision PROPERTIES EXPORT_NAME vision)
 set_target_properties(fx9_base PROPERTIES EXPORT_NAME base)
 set_target_properties(fx9_image PROPERTIES EXPORT_NAME image)
 set_target_properties(fx9_warnings PROPERTIES EXPORT_NAME warnings)
@@ -14,7 +16,7 @@ set_target_properties(fx9_warnings PROPERTIES EXPORT_NAME warnings)
 # Shared (-DBUILD_SHARED_LIBS=ON): versioned sonames (libfx9_fx.so.0 -> .so.0.1.0) and only the
 # API namespaces exported (cmake/fx9.map).
 if(BUILD_SHARED_LIBS)
-  foreach(lib fx runtime hostmath scene fx9_base fx9_image)
+  foreach(lib fx runtime hostmath scene vision fx9_base fx9_image)
     set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION}
       SOVERSION ${PROJECT_VERSION_MAJOR})
     target_link_options(${lib} PRIVATE
@@ -23,7 +25,7 @@ if(BUILD_SHARED_LIBS)
   endforeach()
 endif()
 
-install(TARGETS fx runtime hostmath scene fx9_base fx9_image fx9_warnings EXPORT fx9Targets
+install(TARGETS fx runtime hostmath scene vision fx9_base fx9_image fx9_warnings EXPORT fx9Targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -35,6 +37,9 @@ endif()
 foreach(dir base/include/ fx/include/ hostmath/include/ runtime/include/ scene/include/)
   install(DIRECTORY ${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fx9)
 endforeach()
+# vision's OpenCV yardstick is a build-tree library only (vision/CMakeLists.txt): its header stays.
+install(DIRECTORY vision/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fx9
+  PATTERN "opencv_rectifier.h" EXCLUDE)
 install(DIRECTORY effects/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fx9/effects
   FILES_MATCHING PATTERN "*.fx" PATTERN "*.fxh" PATTERN "README.md")
 
@@ -65,7 +70,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION devel)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "glslang-dev, spirv-tools, libspirv-cross-c-shared-dev, libosmesa6-dev, libegl-dev, libeigen3-dev, nlohmann-json3-dev, libtinyxml2-dev, libyaml-dev, libpng-dev, libjpeg-dev, libopenimageio-dev, libassimp-dev, pkg-config")
+  "glslang-dev, spirv-tools, libspirv-cross-c-shared-dev, libosmesa6-dev, libegl-dev, libeigen3-dev, nlohmann-json3-dev, libtinyxml2-dev, libyaml-dev, libpng-dev, libjpeg-dev, libopenimageio-dev, libassimp-dev, libcairo2-dev, pkg-config")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)

@@ -158,15 +158,22 @@ else()
 endif()
 gtest_discover_tests(hostmath_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hostmath)
 
-# The command line's pieces (fx9_commands): frame lists and pictures without GL, the stereo
-# rectifier on the real chessboard pairs through OSMesa.
-add_executable(tools_tests tools/preprocess_test.cpp tools/stereo_test.cpp)
-target_link_libraries(tools_tests PRIVATE fx9_commands fx9_stereo_data fx9_render_support fx9_warnings
+# fx9::vision, the thesis's pipeline: pictures without GL, the stereo rectifier (three ways, the
+# hand-written GL yardstick, the copy floor) on the real chessboard pairs, matching and view
+# synthesis on the Middlebury pairs, through OSMesa; OpenCV, where installed, as the oracle.
+add_executable(vision_tests vision/rectifier_test.cpp vision/stereo_test.cpp)
+target_link_libraries(vision_tests PRIVATE vision fx9_stereo_data fx9_render_support fx9_warnings
   GTest::gtest_main)
-if(OpenCV_FOUND)
-  target_sources(tools_tests PRIVATE tools/opencv_oracle_test.cpp)
-  target_include_directories(tools_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-  target_link_libraries(tools_tests PRIVATE fx9_opencv_rectifier ${OpenCV_LIBS})
+target_compile_definitions(vision_tests PRIVATE FX9_EFFECTS_DIR="${PROJECT_SOURCE_DIR}/effects")
+if(TARGET vision_opencv)
+  target_sources(vision_tests PRIVATE vision/opencv_oracle_test.cpp)
+  target_include_directories(vision_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(vision_tests PRIVATE vision_opencv ${OpenCV_LIBS})
 endif()
-gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools
+gtest_discover_tests(vision_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vision
   ENVIRONMENT "LP_NUM_THREADS=2")
+
+# The command line's own pieces (fx9_commands) without GL: fx9 preprocess's frame lists.
+add_executable(tools_tests tools/frame_sequence_test.cpp)
+target_link_libraries(tools_tests PRIVATE fx9_commands fx9_warnings GTest::gtest_main)
+gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools)

@@ -1,25 +1,19 @@
 # The fx9 command line: every subcommand in fx9_commands (so tests reach the pieces, e.g. the
-# stereo rectifier and the frame lists), main.cpp on top.
-# Pictures (corner overlays, rectification proofs) are drawn with cairo.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# frame lists), main.cpp on top. The thesis's pipeline the commands drive is fx9::vision
+# (vision/); what is here parses options, reads and writes files and prints.
 add_library(fx9_commands STATIC
-  arguments.cpp translate_command.cpp run_command.cpp calibrate_command.cpp corners_command.cpp harris_detector.cpp
-  preprocess_command.cpp canvas.cpp frame_sequence.cpp stereo_rectifier.cpp stereo_setup.cpp
-  rectification_proof.cpp stereo_matcher.cpp stereo_command.cpp view_synthesizer.cpp
-  bench_command.cpp bench_plot.cpp frame_timing.cpp gl_rectifier.cpp disasm_command.cpp scene_args.cpp)
+  arguments.cpp translate_command.cpp run_command.cpp calibrate_command.cpp corners_command.cpp
+  preprocess_command.cpp frame_sequence.cpp stereo_command.cpp
+  bench_command.cpp bench_plot.cpp frame_timing.cpp disasm_command.cpp scene_args.cpp)
 target_include_directories(fx9_commands PUBLIC .)
-target_link_libraries(fx9_commands PUBLIC fx runtime hostmath scene fx9_base CLI11::CLI11 PkgConfig::CAIRO
+target_link_libraries(fx9_commands PUBLIC fx runtime hostmath scene vision fx9_base CLI11::CLI11
   PRIVATE fx9_warnings)
-# fx9 corners and fx9 preprocess run the bundled effects (--effects overrides the folder); fx9
-# preprocess with no arguments runs on the bundled pairs in data/.
-target_compile_definitions(fx9_commands PUBLIC FX9_EFFECTS_DIR="${PROJECT_SOURCE_DIR}/effects"
-  FX9_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # fx9 view: a GLFW window with a Dear ImGui panel. Debian's libimgui-dev ships the core as a
 # library and the GLFW and OpenGL 3 backends as sources; they build here without fx9's warning
 # flags (they are not fx9's code).
 find_package(glfw3 3.3 CONFIG QUIET)
+find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
 set(FX9_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends CACHE PATH
   "folder holding imgui_impl_glfw.cpp and imgui_impl_opengl3.cpp")
@@ -41,22 +35,12 @@ endif()
 target_compile_definitions(fx9_commands PUBLIC FX9_EFFECTS_DIR="${PROJECT_SOURCE_DIR}/effects"
   FX9_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
-# OpenCV's CPU remap of the same calibration (fx9_opencv_rectifier), built where OpenCV is
-# installed (scripts/setup --oracles): fx9 bench states the GPU paths against it, the OpenCV
-# oracle tests check it; without OpenCV the bench leaves that row out and says so.
+# fx9 bench compares with OpenCV's CPU remap (vision_opencv, built where OpenCV is installed).
 option(FX9_BENCH_OPENCV "compare fx9 bench with OpenCV's CPU remap when OpenCV is found" ON)
-find_package(OpenCV QUIET COMPONENTS core imgproc calib3d)
-if(OpenCV_FOUND)
-  add_library(fx9_opencv_rectifier STATIC opencv_rectifier.cpp)
-  target_include_directories(fx9_opencv_rectifier PUBLIC .)
-  target_include_directories(fx9_opencv_rectifier SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-  target_link_libraries(fx9_opencv_rectifier PUBLIC hostmath runtime PRIVATE ${OpenCV_LIBS}
-    fx9_warnings)
-  if(FX9_BENCH_OPENCV)
-    target_link_libraries(fx9_commands PRIVATE fx9_opencv_rectifier)
-    target_compile_definitions(fx9_commands PRIVATE FX9_HAVE_OPENCV=1)
-    message(STATUS "fx9: OpenCV ${OpenCV_VERSION} found: fx9 bench compares with its CPU remap")
-  endif()
+if(TARGET vision_opencv AND FX9_BENCH_OPENCV)
+  target_link_libraries(fx9_commands PRIVATE vision_opencv)
+  target_compile_definitions(fx9_commands PRIVATE FX9_HAVE_OPENCV=1)
+  message(STATUS "fx9: fx9 bench compares with OpenCV's CPU remap")
 endif()
 
 add_executable(fx9 main.cpp)

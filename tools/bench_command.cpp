@@ -23,14 +23,15 @@
 #include "bench_plot.h"
 #include "commands.h"
 #include "fx9/atomic_file.h"
-#include "gl_rectifier.h"
+#include "vision/chessboard_calibration.h"
+#include "vision/copy_floor.h"
+#include "vision/gl_rectifier.h"
 #ifdef FX9_HAVE_OPENCV
-#include "opencv_rectifier.h"
+#include "vision/opencv_rectifier.h"
 #endif
-#include "stereo_matcher.h"
-#include "stereo_rectifier.h"
-#include "stereo_setup.h"
-#include "view_synthesizer.h"
+#include "vision/stereo_matcher.h"
+#include "vision/stereo_rectifier.h"
+#include "vision/view_synthesizer.h"
 
 namespace fx9_tools {
 
@@ -53,16 +54,6 @@ struct Figure {
   std::string name, what;
   double min = 0, median = 0, max = 0;  // ms
 };
-
-// A plain textured copy: the least any full-screen pass costs on this device.
-const char* kCopyEffect = R"(
-texture inputImage;
-sampler s = sampler_state { Texture = <inputImage>; MinFilter = POINT; MagFilter = POINT;
-                            AddressU = CLAMP; AddressV = CLAMP; };
-float4 vs(float4 p : POSITION, inout float2 uv : TEXCOORD0) : POSITION { return p; }
-float4 ps(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }
-technique Copy { pass P0 { VertexShader = compile vs_3_0 vs(); PixelShader = compile ps_3_0 ps(); } }
-)";
 
 class Bench {
  public:
@@ -159,7 +150,7 @@ int bench(const BenchArgs& a) {
     calibration = *c;
   } else {
     std::cerr << "bench: calibrating the bundled chessboard pairs (--calib FILE skips this)\n";
-    auto c = calibrate_bundled_pairs();
+    auto c = vision::calibrate_bundled_pairs(FX9_DATA_DIR);
     if (!c) return fail(c.error());
     calibration = *c;
   }
@@ -171,7 +162,7 @@ int bench(const BenchArgs& a) {
   for (int k = 0; k < 2; ++k) {
     e = rt::read_image(std::string(FX9_DATA_DIR) + (k ? "/right01.jpg" : "/left01.jpg"), raw[k]);
     if (!e.empty()) return fail(e);
-    raw[k] = resize_image(raw[k].with_channels(3), width, height);
+    raw[k] = vision::resize_image(raw[k].with_channels(3), width, height);
   }
 
   auto device = rt::create_device(kind, e);
@@ -185,47 +176,35 @@ int bench(const BenchArgs& a) {
   };
 
   // The copy floor: both images through one point-sampled pass each.
-  auto copy = rt::Effect::create_from_memory(renderer, "copy.fx", kCopyEffect, {}, e);
-  if (!copy) return fail("copy.fx: " + e);
-  rt::Texture copy_src[2] = {
-      {*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, width, height},
-      {*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, width, height}};
-  rt::Texture copy_dst(*device, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, width, height);
+  auto copy = vision::CopyFloor::create(renderer, width, height, e);
+  if (!copy) return fail(e);
   for (int k = 0; k < 2; ++k)
-    if (!(e = copy_src[k].upload(raw[k])).empty()) return fail(e);
+    if (!(e = copy->upload(k, raw[k])).empty()) return fail(e);
   e = b.measure("copy floor", "a point-sampled copy of both images (the least a pass costs)",
-                [&]() -> std::string {
-                  for (auto& src : copy_src) {
-                    rt::Status st = copy->set_texture(
-                        copy->parameter_by_name(rt::kNoHandle, "inputImage"), &src);
-                    if (!st) return st.message;
-                    std::string err = draw_technique_into(renderer, *copy, "Copy", copy_dst);
-                    if (!err.empty()) return err;
-                  }
-                  return "";
-                });
+                [&] { return copy->render(); });
   if (!e.empty()) return fail(e);
   const double floor_ms = b.last().median;
 
   // Stand-alone preprocessing of both images, textures resident: fx9's three ways, the fused one
   // written by hand in GL, and OpenCV's remap on the CPU; in turn, run after run.
-  std::unique_ptr<StereoRectifier> rectifiers[3];
+  std::unique_ptr<vision::StereoRectifier> rectifiers[3];
   std::vector<Bench::Job> jobs;
-  for (RectifyMode mode : {RectifyMode::Fused, RectifyMode::TwoPass, RectifyMode::Map}) {
+  for (vision::RectifyMode mode :
+       {vision::RectifyMode::Fused, vision::RectifyMode::TwoPass, vision::RectifyMode::Map}) {
     auto& r = rectifiers[int(mode)];
-    r = StereoRectifier::create(renderer, a.effects_dir, calibration, mode, e);
+    r = vision::StereoRectifier::create(renderer, a.effects_dir, calibration, mode, e);
     if (!r) return fail(e);
     for (int k = 0; k < 2; ++k)
       if (!(e = r->upload(k, raw[k])).empty()) return fail(e);
     r->effect().set_timing(true);
-    jobs.push_back({std::string("preprocessing, ") + rectify_mode_name(mode),
+    jobs.push_back({std::string("preprocessing, ") + vision::rectify_mode_name(mode),
                     "distortion correction + rectification of both images, textures resident",
                     [&r] {
                       std::string err = r->render(0);
                       return err.empty() ? r->render(1) : err;
                     }});
   }
-  auto by_hand = GlRectifier::create(*device, calibration, e);
+  auto by_hand = vision::GlRectifier::create(*device, calibration, e);
   if (!by_hand) return fail(e);
   for (int k = 0; k < 2; ++k) by_hand->upload(k, raw[k]);
   jobs.push_back({kHandWrittenGl, "the fused pass written directly in GL 4.5, textures resident",
@@ -236,10 +215,11 @@ int bench(const BenchArgs& a) {
                     return err;
                   }});
 #ifdef FX9_HAVE_OPENCV
-  OpenCvRectifier opencv(calibration);
+  vision::OpenCvRectifier opencv(calibration);
   for (int k = 0; k < 2; ++k) opencv.set_image(k, raw[k]);
-  jobs.push_back({kOpenCv, "cv::remap of both images on the CPU (" + OpenCvRectifier::description() +
-                               "), maps made once",
+  jobs.push_back({kOpenCv,
+                  "cv::remap of both images on the CPU (" + vision::OpenCvRectifier::description() +
+                      "), maps made once",
                   [&] {
                     opencv.rectify(0);
                     opencv.rectify(1);
@@ -251,7 +231,7 @@ int bench(const BenchArgs& a) {
     take_gpu(r->effect(), a.runs + a.warmup);
     r->effect().set_timing(false);
   }
-  std::unique_ptr<StereoRectifier>& fused = rectifiers[int(RectifyMode::Fused)];
+  std::unique_ptr<vision::StereoRectifier>& fused = rectifiers[int(vision::RectifyMode::Fused)];
   const double standalone_ms = b.median("preprocessing, fused");
   // The paths agree (what makes their times comparable): largest difference from fx9's fused
   // output in grey levels; OpenCV's fixed-point maps round positions to 1/32 pixel.
@@ -284,15 +264,16 @@ int bench(const BenchArgs& a) {
   for (int k = 0; k < 2; ++k)
     if (!(e = fused->render(k)).empty()) return fail(e);
   rt::Image rectified[2] = {fused->read_back(0), fused->read_back(1)};
-  auto matcher = StereoMatcher::create(renderer, a.effects_dir, width, height, e);
+  auto matcher = vision::StereoMatcher::create(renderer, a.effects_dir, width, height, e);
   auto synthesizer =
-      matcher ? ViewSynthesizer::create(renderer, a.effects_dir, width, height, e) : nullptr;
+      matcher ? vision::ViewSynthesizer::create(renderer, a.effects_dir, width, height, e)
+              : nullptr;
   if (!synthesizer) return fail(e);
-  StereoOptions so;
+  vision::StereoOptions so;
   so.disparities = a.disparities, so.right_view = true;
   rt::Image disparity;
   if (!(e = matcher->match(rectified[0], rectified[1], so, disparity)).empty()) return fail(e);
-  SynthesisOptions vo;
+  vision::SynthesisOptions vo;
   matcher->effect().set_timing(true);
   synthesizer->effect().set_timing(true);
   // With and without in turn: the preprocessing is a percent or so of the frame, well inside

@@ -11,7 +11,7 @@
 #include "hostmath/corner_file.h"
 #include "hostmath/epipolar.h"
 #include "runtime/image.h"
-#include "stereo_setup.h"
+#include "vision/chessboard_calibration.h"
 
 namespace fx9_tools {
 
@@ -92,7 +92,7 @@ int run_calibrate(const CalibrateArgs& a) {
     if (!c) return fail(c.error());
     corners = *c;
   } else {
-    std::string e = detect_board_pairs(a.images, board, a.square, corners, std::cout);
+    std::string e = vision::detect_board_pairs(a.images, board, a.square, corners, std::cout);
     if (!e.empty()) return fail(e);
   }
   if (!a.corners_out.empty()) {
@@ -108,7 +108,7 @@ int run_calibrate(const CalibrateArgs& a) {
     stereo = file->stereo;
     rect = file->rectification;
   } else {
-    auto c = calibrate_corners(corners);
+    auto c = vision::calibrate_corners(corners);
     if (!c) return fail(c.error(), 1);
     stereo = c->stereo;
     rect = c->rectification;

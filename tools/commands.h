@@ -8,12 +8,6 @@
 
 #include <CLI/CLI.hpp>
 
-namespace rt {
-class Effect;
-class Renderer;
-class Texture;
-}
-
 namespace fx9_tools {
 
 // Options shared by every subcommand that loads an effect, named as fxc and glslangValidator
@@ -37,18 +31,6 @@ void add_effect_args(CLI::App& cmd, EffectArgs& args);
 
 // "fx9: error: MESSAGE" on stderr; returns 1, the exit code of a run that failed on its input.
 int fail(const std::string& message);
-
-// Every pass of `technique` drawn as a D3D9 screen quad into the renderer's current target:
-// "" or what failed (fx9 run and fx9 corners chain techniques with it).
-std::string draw_technique(rt::Effect& effect, int32_t technique);
-// The technique named `technique` drawn into `target` (render target 0, checked first); the
-// error names the technique.
-std::string draw_technique_into(rt::Renderer& renderer, rt::Effect& effect, const char* technique,
-                                rt::Texture& target);
-// One of the bundled effects (`effects_dir`/`file`, its #includes found beside it); null and
-// `error` (the diagnostics) when it does not compile.
-std::unique_ptr<rt::Effect> load_bundled_effect(rt::Renderer& renderer, const std::string& effects_dir,
-                                                const std::string& file, std::string& error);
 
 // The picture an effect's 2D textures show when nothing names a file for them (the bundled
 // Aloe image where the source tree is there, else "" for the placeholder checker).

@@ -14,14 +14,14 @@
 #include <map>
 #include <sstream>
 
-#include "canvas.h"
 #include "commands.h"
 #include "frame_timing.h"
-#include "harris_detector.h"
 #include "fx9/atomic_file.h"
 #include "runtime/chain.h"
 #include "runtime/effect.h"
 #include "runtime/image.h"
+#include "vision/canvas.h"
+#include "vision/harris_detector.h"
 
 namespace fx9_tools {
 
@@ -66,16 +66,16 @@ int corners(const CornersArgs& a) {
   auto device = rt::create_device(kind, error);
   if (!device) return fail("cannot create the " + a.device + " device: " + error);
   rt::Renderer renderer(*device);
-  auto detector = HarrisDetector::create(renderer, a.effects_dir, error);
+  auto detector = vision::HarrisDetector::create(renderer, a.effects_dir, error);
   if (!detector) {
     std::cerr << error;
     return 1;
   }
-  HarrisOptions options;
+  vision::HarrisOptions options;
   options.k = a.k, options.threshold = a.threshold, options.radius = a.radius;
   options.circle = a.nms == "circle", options.bilinear_gaussian = a.gaussian == "bilinear";
   options.subpixel = a.subpixel, options.width = width, options.height = height;
-  std::vector<Corner> found;
+  std::vector<vision::Corner> found;
   err = detector->detect(input, options, found);
   if (!err.empty()) return fail(a.image + ": " + err);
   if (a.time) {
@@ -103,15 +103,15 @@ int corners(const CornersArgs& a) {
     text << "# fx9 corners: x y response, in pixels of " << a.image << " (" << input.width << "x"
          << input.height << "), strongest first\n";
     text.precision(9);
-    for (const Corner& c : found) text << c.x << " " << c.y << " " << c.response << "\n";
+    for (const vision::Corner& c : found) text << c.x << " " << c.y << " " << c.response << "\n";
     if (!fx9::write_file_atomically(a.output, text.str()))
       return fail("cannot write " + a.output + ": " + std::strerror(errno));
   }
   if (!a.overlay.empty()) {
-    Canvas pic(input.width, input.height, {0, 0, 0});
+    vision::Canvas pic(input.width, input.height, {0, 0, 0});
     pic.paste(input, 0, 0);
     // The 50 strongest in yellow, the rest in red; rings and lines grow with the image.
-    const Colour red{1, 0.15, 0.15, 0.9}, yellow{1, 1, 0, 0.95};
+    const vision::Colour red{1, 0.15, 0.15, 0.9}, yellow{1, 1, 0, 0.95};
     double r = std::max(3.0, 4.0 * std::max(sx, sy)), line = std::max(1.5, 1.5 * std::max(sx, sy));
     for (size_t i = found.size(); i-- > 0;)  // the strongest drawn last, on top
       pic.circle(found[i].x, found[i].y, r, i < 50 ? yellow : red, line);

@@ -20,9 +20,9 @@
 #include "commands.h"
 #include "frame_sequence.h"
 #include "frame_timing.h"
-#include "rectification_proof.h"
-#include "stereo_rectifier.h"
-#include "stereo_setup.h"
+#include "vision/chessboard_calibration.h"
+#include "vision/rectification_proof.h"
+#include "vision/stereo_rectifier.h"
 
 namespace fx9_tools {
 
@@ -52,7 +52,7 @@ std::string size_text(uint32_t w, uint32_t h) {
 // The bundled chessboard pairs (data/, opencv-doc), calibrated, written to `path`.
 std::string calibrate_bundled(const std::string& path, hostmath::StereoCalibrationFile& out) {
   std::cerr << "fx9 preprocess: calibrating the 13 bundled chessboard pairs (" << FX9_DATA_DIR << ")\n";
-  auto c = calibrate_bundled_pairs();
+  auto c = vision::calibrate_bundled_pairs(FX9_DATA_DIR);
   if (!c) return c.error();
   out = *c;
   std::cerr << "fx9 preprocess: reprojection error " << out.stereo.rms << " px; wrote " << path << "\n";
@@ -125,18 +125,19 @@ std::string write_frame(const OutputNames& names, const rt::Image& left, const r
   std::string e = rt::write_image(names.left, left);
   if (e.empty()) e = rt::write_image(names.right, right);
   if (!e.empty() || !proof) return e;
-  RowCheck rows = check_rows(left, right);
+  vision::RowCheck rows = vision::check_rows(left, right);
   if (print_rows)
     std::printf(
         "rows: %zu features matched between the rectified images, vertical disparity median %.3f "
         "px, "
         "mean %.3f px, max %.3f px\n",
         rows.matches.size(), rows.median_dy, rows.mean_dy, rows.max_dy);
-  return rt::write_image(names.proof, rectification_proof(left, right, rows));
+  return rt::write_image(names.proof, vision::rectification_proof(left, right, rows));
 }
 
 // Per-pass GPU times and the stereo pairs per second with both images resident.
-std::string print_timing(rt::Device& device, StereoRectifier& rectifier, RectifyMode mode) {
+std::string print_timing(rt::Device& device, vision::StereoRectifier& rectifier,
+                         vision::RectifyMode mode) {
   constexpr int kFrames = 20;
   FrameTiming t;
   std::string e = time_frames(device, {&rectifier.effect()}, kFrames, [&] {
@@ -147,9 +148,10 @@ std::string print_timing(rt::Device& device, StereoRectifier& rectifier, Rectify
   std::cerr << "fx9: " << device.description() << "\n";
   for (const auto& [technique, ms] : t.gpu_ms)
     std::cerr << "  " << technique << ": " << ms / 2 << " ms per image (GPU timer query, mean)\n";
-  std::cerr << "  " << rectify_mode_name(mode) << ", both images: " << t.median_ms() << " ms, "
-            << 1000.0 / t.median_ms() << " stereo pairs/s (median wall clock of " << kFrames
-            << ", textures resident, GPU finished, " << size_text(rectifier.width(), rectifier.height())
+  std::cerr << "  " << vision::rectify_mode_name(mode) << ", both images: " << t.median_ms()
+            << " ms, " << 1000.0 / t.median_ms() << " stereo pairs/s (median wall clock of "
+            << kFrames << ", textures resident, GPU finished, "
+            << size_text(rectifier.width(), rectifier.height())
             << "; on llvmpipe the timer queries see flushes, the wall clock the work)\n";
   return "";
 }
@@ -157,9 +159,9 @@ std::string print_timing(rt::Device& device, StereoRectifier& rectifier, Rectify
 int preprocess(PreprocessArgs a) {
   if (int(a.fused) + int(a.two_pass) + int(a.map) > 1)
     return fail("--fused, --two-pass and --map exclude each other");
-  RectifyMode mode = a.two_pass ? RectifyMode::TwoPass
-                     : a.map    ? RectifyMode::Map
-                                : RectifyMode::Fused;
+  vision::RectifyMode mode = a.two_pass ? vision::RectifyMode::TwoPass
+                             : a.map    ? vision::RectifyMode::Map
+                                        : vision::RectifyMode::Fused;
   rt::DeviceKind kind;
   if (!rt::parse_device_kind(a.device, kind))
     return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
@@ -221,7 +223,8 @@ int preprocess(PreprocessArgs a) {
   auto device = rt::create_device(kind, error);
   if (!device) return fail("cannot create the " + a.device + " device: " + error);
   rt::Renderer renderer(*device);
-  auto rectifier = StereoRectifier::create(renderer, a.effects_dir, calibration, mode, error);
+  auto rectifier =
+      vision::StereoRectifier::create(renderer, a.effects_dir, calibration, mode, error);
   if (!rectifier) {
     std::cerr << error;
     return 1;
@@ -263,8 +266,8 @@ int preprocess(PreprocessArgs a) {
   double total_ms = ms_since(t0);
   std::cerr << "fx9 preprocess: " << frames.size()
             << (frames.size() == 1 ? " stereo pair" : " stereo pairs") << " ("
-            << rectify_mode_name(mode) << ", " << size_text(rectifier->width(), rectifier->height())
-            << ") -> " << a.output << "/";
+            << vision::rectify_mode_name(mode) << ", "
+            << size_text(rectifier->width(), rectifier->height()) << ") -> " << a.output << "/";
   if (!list.sequence) std::cerr << " left_rect.png right_rect.png" << (proof ? " proof.png" : "");
   std::cerr << "\n";
   if (a.time) {

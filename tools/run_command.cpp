@@ -13,13 +13,14 @@
 #include <sstream>
 
 #include "commands.h"
-#include "runtime/chain.h"
 #include "fx/token.h"
+#include "runtime/chain.h"
 #include "runtime/effect.h"
 #include "runtime/image.h"
 #include "runtime/texture_file.h"
 #include "scene/effect_scene.h"
 #include "scene_args.h"
+#include "vision/effects.h"
 
 namespace fx9_tools {
 
@@ -209,7 +210,7 @@ int run_chain(const RunArgs& a) {
       std::string err = targets.bind(renderer);
       if (!err.empty()) return err;
       renderer.clear(rt::kClearTarget, 0, 1.0f, 0);
-      err = draw_technique(*effect, techniques[i]);
+      err = vision::draw_technique(*effect, techniques[i]);
       if (!err.empty()) return err;
       if (finished) {
         device->gl().Finish();
@@ -355,34 +356,6 @@ std::string default_image() {
 int fail(const std::string& message) {
   std::cerr << "fx9: error: " << message << "\n";
   return 1;
-}
-
-std::string draw_technique(rt::Effect& effect, int32_t technique) {
-  rt::Status s = effect.set_technique(technique);
-  uint32_t passes = 0;
-  if (s) s = effect.begin(&passes);
-  for (uint32_t p = 0; s && p < passes; ++p) {
-    s = effect.begin_pass(p);
-    if (s) s = effect.draw_quad();
-    if (s) s = effect.end_pass();
-  }
-  if (s) s = effect.end();
-  return s ? "" : s.message;
-}
-
-std::string draw_technique_into(rt::Renderer& renderer, rt::Effect& effect, const char* technique,
-                                rt::Texture& target) {
-  std::string e = renderer.set_render_target(0, &target);
-  if (e.empty()) e = renderer.check_framebuffer();
-  if (e.empty()) e = draw_technique(effect, effect.technique_by_name(technique));
-  return e.empty() ? "" : std::string(technique) + ": " + e;
-}
-
-std::unique_ptr<rt::Effect> load_bundled_effect(rt::Renderer& renderer, const std::string& effects_dir,
-                                                const std::string& file, std::string& error) {
-  fx::CompileOptions options;
-  options.preprocess.include_dirs = {effects_dir};
-  return rt::Effect::create_from_file(renderer, effects_dir + "/" + file, options, error);
 }
 
 void register_run(CLI::App& app, int& exit_code) {

@@ -11,11 +11,11 @@
 #include <iostream>
 #include <map>
 
-#include "canvas.h"
-#include "frame_timing.h"
 #include "commands.h"
-#include "stereo_matcher.h"
-#include "view_synthesizer.h"
+#include "frame_timing.h"
+#include "vision/canvas.h"
+#include "vision/stereo_matcher.h"
+#include "vision/view_synthesizer.h"
 
 namespace fx9_tools {
 
@@ -33,7 +33,7 @@ struct StereoArgs {
 
 // A perceptually ordered colour map (dark blue -> teal -> green -> yellow, as viridis runs),
 // piecewise linear between five anchors.
-Colour map_colour(double t) {
+vision::Colour map_colour(double t) {
   static const double anchors[5][3] = {{0.267, 0.005, 0.329},
                                        {0.230, 0.322, 0.546},
                                        {0.128, 0.567, 0.551},
@@ -54,11 +54,12 @@ rt::Image colour_picture(const rt::Image& d, int disparities) {
   for (uint32_t y = 0; y < d.height; ++y)
     for (uint32_t x = 0; x < d.width; ++x) {
       double v = d.at(x, y, 0);
-      Colour c = v < 0 ? Colour{0, 0, 0} : map_colour(v / std::max(1, disparities - 1));
+      vision::Colour c =
+          v < 0 ? vision::Colour{0, 0, 0} : map_colour(v / std::max(1, disparities - 1));
       mapped.at(x, y, 0) = float(c.r), mapped.at(x, y, 1) = float(c.g),
                       mapped.at(x, y, 2) = float(c.b);
     }
-  Canvas canvas(d.width + bar, std::max<uint32_t>(d.height, 120), {0.1, 0.1, 0.1});
+  vision::Canvas canvas(d.width + bar, std::max<uint32_t>(d.height, 120), {0.1, 0.1, 0.1});
   canvas.paste(mapped, 0, 0);
   const double top = 22, bottom = canvas.height() - 12, x0 = d.width + 8;
   for (double y = top; y <= bottom; y += 1) {
@@ -93,8 +94,10 @@ std::string load_pair(const StereoArgs& a, rt::Image& left, rt::Image& right, ui
            " (the processed image is " + std::to_string(width) + " pixels wide), got " +
            std::to_string(a.disparities);
   if (a.radius < 0 || a.radius > 16) return "--radius takes 0..16";
-  if (width != left.width || height != left.height)
-    left = resize_image(left, width, height), right = resize_image(right, width, height);
+  if (width != left.width || height != left.height) {
+    left = vision::resize_image(left, width, height);
+    right = vision::resize_image(right, width, height);
+  }
   return "";
 }
 
@@ -116,12 +119,12 @@ int stereo(const StereoArgs& a) {
   auto device = rt::create_device(kind, e);
   if (!device) return fail("cannot create the " + a.device + " device: " + e);
   rt::Renderer renderer(*device);
-  auto matcher = StereoMatcher::create(renderer, a.effects_dir, width, height, e);
+  auto matcher = vision::StereoMatcher::create(renderer, a.effects_dir, width, height, e);
   if (!matcher) {
     std::cerr << e;
     return 1;
   }
-  StereoOptions o;
+  vision::StereoOptions o;
   o.disparities = a.disparities, o.radius = a.radius, o.consistency = a.consistency,
   o.fill = !a.no_fill;
   rt::Image disparity;
@@ -134,7 +137,7 @@ int stereo(const StereoArgs& a) {
     // 8-bit files (Middlebury's PNGs) hold disparities as grey levels, PFM as floats.
     bool floats = a.gt.size() > 4 && a.gt.compare(a.gt.size() - 4, 4, ".pfm") == 0;
     double scale = a.gt_scale > 0 ? a.gt_scale : (floats ? 1.0 : 255.0) * width / gt.width;
-    DisparityQuality q = disparity_quality(disparity, gt, scale);
+    vision::DisparityQuality q = vision::disparity_quality(disparity, gt, scale);
     std::printf(
         "bad pixels (error > 1 px): %.2f %%, (> 2 px): %.2f %%, mean error %.2f px, over %zu "
         "pixels with "
@@ -185,24 +188,25 @@ int synthesize(const SynthesizeArgs& s) {
   if (!s.reference.empty()) {
     if (!(e = rt::read_image(s.reference, reference)).empty()) return fail(e);
     if (reference.width != width || reference.height != height)
-      reference = resize_image(reference, width, height);
+      reference = vision::resize_image(reference, width, height);
   }
   auto device = rt::create_device(kind, e);
   if (!device) return fail("cannot create the " + a.device + " device: " + e);
   rt::Renderer renderer(*device);
-  auto matcher = StereoMatcher::create(renderer, a.effects_dir, width, height, e);
+  auto matcher = vision::StereoMatcher::create(renderer, a.effects_dir, width, height, e);
   auto synthesizer =
-      matcher ? ViewSynthesizer::create(renderer, a.effects_dir, width, height, e) : nullptr;
+      matcher ? vision::ViewSynthesizer::create(renderer, a.effects_dir, width, height, e)
+              : nullptr;
   if (!synthesizer) {
     std::cerr << e;
     return 1;
   }
-  StereoOptions o;
+  vision::StereoOptions o;
   o.disparities = a.disparities, o.radius = a.radius, o.consistency = a.consistency,
   o.right_view = true;
   rt::Image disparity;
   if (!(e = matcher->match(left, right, o, disparity)).empty()) return fail(e);
-  SynthesisOptions so;
+  vision::SynthesisOptions so;
   so.alpha = s.alpha, so.use_left = s.from != "right", so.use_right = s.from != "left";
   if (!(e = synthesizer->render(*matcher, a.disparities, so)).empty()) return fail(e);
   rt::Image view = synthesizer->read_back();
@@ -211,7 +215,7 @@ int synthesize(const SynthesizeArgs& s) {
   if (!s.reference.empty())
     std::printf(
         "PSNR against %s: %.2f dB (the %u columns either side a camera cannot see left out)\n",
-        s.reference.c_str(), psnr(view, reference, uint32_t(a.disparities)),
+        s.reference.c_str(), vision::psnr(view, reference, uint32_t(a.disparities)),
         unsigned(a.disparities));
   if (a.time) {
     constexpr int kFrames = 10;

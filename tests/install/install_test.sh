@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # cmake --install into a scratch prefix, then what a user of the installed tree does: a CMake
 # project (examples/headless) through find_package(fx9 CONFIG), the same program through
-# pkg-config, and the installed fx9 tool; then the .deb from cpack, unpacked and run.
+# pkg-config, a stereo pair rectified through fx9::vision (examples/rectify, both ways, on the
+# bundled data), and the installed fx9 tool; then the .deb from cpack, unpacked and run.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -uo pipefail
 build=$1 src=$2
@@ -28,6 +29,20 @@ check "the same program builds through pkg-config --static" bash -c "c++ -std=c+
   -DEFFECTS_DIR='\"$(pkg-config --variable=effectsdir fx9)\"' '$src/examples/headless/main.cpp' \
   \$(pkg-config --cflags --libs --static fx9) -o '$tmp/pc_example'"
 check "and runs" "$tmp/pc_example"
+# fx9::vision: its headers without the build-tree-only OpenCV yardstick, a consumer that
+# rectifies the bundled pair 01 and writes the rectified pair.
+check "vision's library and headers are installed (not the OpenCV yardstick's)" test -f \
+  "$prefix/lib/libfx9_vision.a" -a -f "$prefix/include/fx9/vision/stereo_rectifier.h" \
+  -a ! -e "$prefix/include/fx9/vision/opencv_rectifier.h"
+check "a vision consumer configures with find_package(fx9 CONFIG)" \
+  cmake -S "$src/examples/rectify" -B "$tmp/rectify" -DCMAKE_PREFIX_PATH="$prefix"
+check "it builds against fx9::vision" cmake --build "$tmp/rectify"
+check "it rectifies the bundled pair 01 and writes the rectified pair" bash -c "'$tmp/rectify/rectify_example' \
+  '$src/data' '$tmp/rectified' && test -s '$tmp/rectified/left_rect.png' -a -s '$tmp/rectified/right_rect.png'"
+check "the rectify example builds through pkg-config --static" bash -c "c++ -std=c++20 \
+  -DEFFECTS_DIR='\"$(pkg-config --variable=effectsdir fx9)\"' '$src/examples/rectify/main.cpp' \
+  \$(pkg-config --cflags --libs --static fx9) -o '$tmp/pc_rectify'"
+check "and rectifies the pair" "$tmp/pc_rectify" "$src/data" "$tmp/pc_rectified"
 check "the installed fx9 tool runs" bash -c "'$prefix/bin/fx9' --version | grep -q '^fx9 '"
 # man fx9: generated from the tool's help, so every subcommand has its section.
 if command -v help2man >/dev/null && command -v man >/dev/null; then

@@ -10,18 +10,18 @@
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "commands.h"
-#include "harris_detector.h"
 #include "render_fixture.h"
 #include "runtime/renderer.h"
 #include "stereo_data.h"
-#include "stereo_matcher.h"
-#include "opencv_rectifier.h"
-#include "stereo_rectifier.h"
+#include "vision/effects.h"
+#include "vision/harris_detector.h"
+#include "vision/opencv_rectifier.h"
+#include "vision/stereo_matcher.h"
+#include "vision/stereo_rectifier.h"
 
 namespace {
 
-using namespace fx9_tools;
+using namespace vision;
 
 cv::Mat to_cv_grey(const rt::Image& image) {
   rt::Image g = image.with_channels(1);
@@ -96,7 +96,7 @@ TEST_F(OpenCVOracle, ThesisGaussianMatchesGaussianBlurWithReplicatedBorders) {
   for (const char* technique : {"aLive_HorizontalConvolution", "aLive_VerticalConvolution"}) {
     ASSERT_TRUE(fx->set_texture(fx->parameter_by_name(rt::kNoHandle, "inputImage"), source).ok);
     ASSERT_EQ(targets.bind(*renderer_), "");
-    ASSERT_EQ(draw_technique(*fx, fx->technique_by_name(technique)), "");
+    ASSERT_EQ(vision::draw_technique(*fx, fx->technique_by_name(technique)), "");
     targets.swap();
     source = &targets.read();
   }

@@ -8,12 +8,12 @@
 #include "render_fixture.h"
 #include "runtime/renderer.h"
 #include "stereo_data.h"
-#include "stereo_matcher.h"
-#include "view_synthesizer.h"
+#include "vision/stereo_matcher.h"
+#include "vision/view_synthesizer.h"
 
 namespace {
 
-using namespace fx9_tools;
+using namespace vision;
 
 class Stereo : public fx9_test::OSMesaTest {
  protected:

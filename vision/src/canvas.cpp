@@ -1,10 +1,10 @@
-#include "canvas.h"
+#include "vision/canvas.h"
 
 #include <cairo.h>
 #include <algorithm>
 #include <cmath>
 
-namespace fx9_tools {
+namespace vision {
 
 struct Canvas::Cairo {
   cairo_surface_t* surface = nullptr;
@@ -105,4 +105,4 @@ rt::Image Canvas::image() const {
   return out;
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -1,11 +1,11 @@
-#include "stereo_setup.h"
+#include "vision/chessboard_calibration.h"
 
 #include <filesystem>
 #include <sstream>
 
 #include "hostmath/chessboard.h"
 
-namespace fx9_tools {
+namespace vision {
 
 namespace {
 
@@ -76,16 +76,16 @@ hostmath::Result<hostmath::StereoCalibrationFile> calibrate_corners(
   return hostmath::StereoCalibrationFile{std::move(*s), *r};
 }
 
-hostmath::Result<hostmath::StereoCalibrationFile> calibrate_bundled_pairs() {
+hostmath::Result<hostmath::StereoCalibrationFile> calibrate_bundled_pairs(
+    const std::string& data_dir) {
   std::vector<std::string> images;
   for (const char* id :
        {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
     for (const char* side : {"left", "right"})
-      images.push_back(std::string(FX9_DATA_DIR) + "/" + side + id + ".jpg");
+      images.push_back(data_dir + "/" + side + id + ".jpg");
   std::error_code ec;
   if (!std::filesystem::exists(images[0], ec))
-    return hostmath::Error{"the bundled data is not at " + std::string(FX9_DATA_DIR) +
-                           "; give --calib FILE"};
+    return hostmath::Error{"the bundled data is not at " + data_dir + "; give --calib FILE"};
   hostmath::CornerFile corners;
   std::ostringstream log;
   std::string e = detect_board_pairs(images, {9, 6}, 25.0, corners, log);
@@ -93,4 +93,4 @@ hostmath::Result<hostmath::StereoCalibrationFile> calibrate_bundled_pairs() {
   return calibrate_corners(corners);
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -1,10 +1,10 @@
-#include "gl_rectifier.h"
+#include "vision/gl_rectifier.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace fx9_tools {
+namespace vision {
 
 namespace {
 
@@ -182,4 +182,4 @@ rt::Image GlRectifier::read_back(int camera) {
   return out;
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -1,18 +1,18 @@
-#include "harris_detector.h"
+#include "vision/harris_detector.h"
 
 #include <algorithm>
 
-#include "commands.h"
 #include "hostmath/matching.h"
+#include "vision/effects.h"
 
-namespace fx9_tools {
+namespace vision {
 
 std::unique_ptr<HarrisDetector> HarrisDetector::create(rt::Renderer& renderer,
                                                        const std::string& effects_dir,
                                                        std::string& error) {
   std::unique_ptr<HarrisDetector> d(new HarrisDetector);
   d->renderer_ = &renderer;
-  d->effect_ = load_bundled_effect(renderer, effects_dir, "harris_pipeline.fx", error);
+  d->effect_ = load_effect(renderer, effects_dir, "harris_pipeline.fx", error);
   return d->effect_ ? std::move(d) : nullptr;
 }
 
@@ -92,4 +92,4 @@ std::string HarrisDetector::run(bool read_back) {
   return "";
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

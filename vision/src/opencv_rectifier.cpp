@@ -1,11 +1,11 @@
-#include "opencv_rectifier.h"
+#include "vision/opencv_rectifier.h"
 
 #include <Eigen/Core>  // before OpenCV's eigen.hpp, which needs it
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace fx9_tools {
+namespace vision {
 
 struct OpenCvRectifier::State {
   cv::Mat map1[2], map2[2];  // CV_16SC2 + CV_16UC1: integer positions and interpolation weights
@@ -61,4 +61,4 @@ std::string OpenCvRectifier::description() {
   return "OpenCV " CV_VERSION ", " + std::to_string(cv::getNumThreads()) + " threads";
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -1,14 +1,14 @@
-#include "rectification_proof.h"
+#include "vision/rectification_proof.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "canvas.h"
 #include "hostmath/matching.h"
-#include "stereo_setup.h"
+#include "vision/canvas.h"
+#include "vision/chessboard_calibration.h"
 
-namespace fx9_tools {
+namespace vision {
 
 namespace {
 
@@ -108,4 +108,4 @@ rt::Image rectification_proof(const rt::Image& left, const rt::Image& right,
   return canvas.image();
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -1,11 +1,11 @@
-#include "stereo_matcher.h"
+#include "vision/stereo_matcher.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "commands.h"
+#include "vision/effects.h"
 
-namespace fx9_tools {
+namespace vision {
 
 std::unique_ptr<StereoMatcher> StereoMatcher::create(rt::Renderer& renderer,
                                                      const std::string& effects_dir, uint32_t width,
@@ -13,7 +13,7 @@ std::unique_ptr<StereoMatcher> StereoMatcher::create(rt::Renderer& renderer,
   std::unique_ptr<StereoMatcher> m(new StereoMatcher);
   m->renderer_ = &renderer;
   m->width_ = width, m->height_ = height;
-  m->effect_ = load_bundled_effect(renderer, effects_dir, "stereo.fx", error);
+  m->effect_ = load_effect(renderer, effects_dir, "stereo.fx", error);
   if (!m->effect_) return nullptr;
   const rt::Device& device = renderer.device();
   auto texture = [&](rt::Format f) {
@@ -202,4 +202,4 @@ DisparityQuality disparity_quality(const rt::Image& disparity, const rt::Image& 
   return q;
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -1,8 +1,8 @@
-#include "stereo_rectifier.h"
+#include "vision/stereo_rectifier.h"
 
-#include "commands.h"
+#include "vision/effects.h"
 
-namespace fx9_tools {
+namespace vision {
 
 namespace {
 
@@ -52,7 +52,7 @@ std::unique_ptr<StereoRectifier> StereoRectifier::create(
   r->calibration_ = calibration;
   r->width_ = uint32_t(calibration.stereo.first.size.width);
   r->height_ = uint32_t(calibration.stereo.first.size.height);
-  r->effect_ = load_bundled_effect(renderer, effects_dir, "rectify.fx", error);
+  r->effect_ = load_effect(renderer, effects_dir, "rectify.fx", error);
   if (!r->effect_) return nullptr;
   const rt::Device& device = renderer.device();
   for (int k = 0; k < 2; ++k) {
@@ -144,4 +144,4 @@ rt::Image StereoRectifier::read_back(int camera) {
   return renderer_->read_target(0).with_channels(3);
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

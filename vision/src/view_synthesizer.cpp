@@ -1,11 +1,11 @@
-#include "view_synthesizer.h"
+#include "vision/view_synthesizer.h"
 
 #include <cmath>
 #include <limits>
 
-#include "commands.h"
+#include "vision/effects.h"
 
-namespace fx9_tools {
+namespace vision {
 
 std::unique_ptr<ViewSynthesizer> ViewSynthesizer::create(rt::Renderer& renderer,
                                                          const std::string& effects_dir,
@@ -14,7 +14,7 @@ std::unique_ptr<ViewSynthesizer> ViewSynthesizer::create(rt::Renderer& renderer,
   std::unique_ptr<ViewSynthesizer> s(new ViewSynthesizer);
   s->renderer_ = &renderer;
   s->width_ = width, s->height_ = height;
-  s->effect_ = load_bundled_effect(renderer, effects_dir, "synthesis.fx", error);
+  s->effect_ = load_effect(renderer, effects_dir, "synthesis.fx", error);
   if (!s->effect_) return nullptr;
   const rt::Device& device = renderer.device();
   s->warped_ = std::make_unique<rt::Texture>(device, rt::TextureType::Tex2D,
@@ -74,4 +74,4 @@ double psnr(const rt::Image& a, const rt::Image& b, uint32_t border) {
   return 10 * std::log10(1.0 / (sum / double(n)));
 }
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -9,7 +9,7 @@
 
 #include "runtime/image.h"
 
-namespace fx9_tools {
+namespace vision {
 
 struct Colour {
   double r, g, b, a = 1.0;
@@ -43,4 +43,4 @@ class Canvas {
   uint32_t width_, height_;
 };
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -12,7 +12,7 @@
 #include "runtime/device.h"
 #include "runtime/image.h"
 
-namespace fx9_tools {
+namespace vision {
 
 class GlRectifier {
  public:
@@ -41,4 +41,4 @@ class GlRectifier {
   std::array<GLuint, 2> raw_{}, target_{}, framebuffer_{}, uniforms_{};
 };
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -12,7 +12,7 @@
 #include "runtime/effect.h"
 #include "runtime/image.h"
 
-namespace fx9_tools {
+namespace vision {
 
 struct HarrisOptions {
   float k = 0.04f;                 // det - k trace^2
@@ -54,4 +54,4 @@ class HarrisDetector {
   rt::Image response_, selected_;
 };
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -10,7 +10,7 @@
 #include "hostmath/calibration_io.h"
 #include "runtime/image.h"
 
-namespace fx9_tools {
+namespace vision {
 
 class OpenCvRectifier {
  public:
@@ -31,4 +31,4 @@ class OpenCvRectifier {
   std::unique_ptr<State> state_;
 };
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -10,7 +10,7 @@
 #include "hostmath/camera.h"
 #include "runtime/image.h"
 
-namespace fx9_tools {
+namespace vision {
 
 struct RowMatch {
   hostmath::Vec2 left, right;  // pixels of each rectified image
@@ -33,4 +33,4 @@ RowCheck check_rows(const rt::Image& left, const rt::Image& right, double max_dy
 // The proof picture (RGB): a title band, then left | right.
 rt::Image rectification_proof(const rt::Image& left, const rt::Image& right, const RowCheck& check);
 
-}  // namespace fx9_tools
+}  // namespace vision

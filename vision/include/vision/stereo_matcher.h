@@ -12,7 +12,7 @@
 #include "runtime/image.h"
 #include "runtime/texture.h"
 
-namespace fx9_tools {
+namespace vision {
 
 struct StereoOptions {
   int disparities = 64;      // 0 .. disparities - 1
@@ -79,4 +79,4 @@ struct DisparityQuality {
 DisparityQuality disparity_quality(const rt::Image& disparity, const rt::Image& gt,
                                    double gt_scale);
 
-}  // namespace fx9_tools
+}  // namespace vision

@@ -17,7 +17,7 @@
 #include "runtime/image.h"
 #include "runtime/texture.h"
 
-namespace fx9_tools {
+namespace vision {
 
 enum class RectifyMode { Fused, TwoPass, Map };
 const char* rectify_mode_name(RectifyMode mode);
@@ -63,4 +63,4 @@ class StereoRectifier {
 // that rectified pixel (x, y) samples (pixel centres at integers).
 rt::Image backward_map(const hostmath::StereoCalibrationFile& calibration, int camera);
 
-}  // namespace fx9_tools
+}  // namespace vision

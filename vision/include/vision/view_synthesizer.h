@@ -8,9 +8,9 @@
 
 #include "runtime/image.h"
 #include "runtime/texture.h"
-#include "stereo_matcher.h"
+#include "vision/stereo_matcher.h"
 
-namespace fx9_tools {
+namespace vision {
 
 struct SynthesisOptions {
   float alpha = 0.5f;  // 0 the left camera, 1 the right
@@ -41,4 +41,4 @@ class ViewSynthesizer {
 // left and right edges left out), infinity when they are equal.
 double psnr(const rt::Image& a, const rt::Image& b, uint32_t border = 0);
 
-}  // namespace fx9_tools
+}  // namespace vision
