@@ -35,6 +35,7 @@ hyperfine --style basic --warmup 1 --runs 5 --prepare "rm -rf $tmp/cold" \
 echo "-- peak resident memory"
 for args in "--version" "check --cache-dir $cache $effect"; do
   # shellcheck disable=SC2086
-  kib=$( { /usr/bin/time -f "%M" "$fx9" $args >/dev/null 2>/dev/null; } 2>&1 | tail -1)
+  /usr/bin/time -o "$tmp/rss" -f "%M" "$fx9" $args >/dev/null 2>&1
+  kib=$(tail -1 "$tmp/rss")
   echo "fx9 $args: $((kib / 1024)) MiB ($kib KiB)"
 done

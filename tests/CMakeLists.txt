@@ -35,6 +35,18 @@ add_test(NAME cli_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_tests PROPERTIES LABELS cli)
 
+# The compiler with no GL installed: fx9 check / translate / disasm work and fx9 run says what is
+# missing, with the GL libraries hidden from the dynamic loader by an rtld-audit library (built
+# without sanitizers: it runs inside the loader); readelf and ldd check what fx9 links.
+add_library(fx9_hide_libraries MODULE cli/hide_libraries.c)
+target_compile_options(fx9_hide_libraries PRIVATE -fno-sanitize=all)
+target_link_options(fx9_hide_libraries PRIVATE -fno-sanitize=all)
+add_test(NAME no_gl_tests
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_gl_test.sh $<TARGET_FILE:fx9> $<TARGET_FILE:fx9-gl>
+          $<TARGET_FILE:fx9_hide_libraries> $<TARGET_FILE:fx> $<TARGET_FILE:runtime>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(no_gl_tests PROPERTIES LABELS cli ENVIRONMENT "LP_NUM_THREADS=2")
+
 # The installed tree as a user meets it: cmake --install, a find_package(fx9) consumer
 # (examples/headless), the same through pkg-config, the installed tool. Not in sanitizer builds:
 # their static libraries need the consumer to link the sanitizer runtimes too.

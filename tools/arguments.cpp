@@ -63,12 +63,23 @@ std::vector<std::string> translate_fxc_arguments(int argc, char** argv) {
   return out;
 }
 
+int fail(const std::string& message) {
+  std::cerr << "fx9: error: " << message << "\n";
+  return 1;
+}
+
 std::string bundled_effects_dir() {
   std::error_code ec;
   if (std::filesystem::is_directory(FX9_EFFECTS_DIR, ec)) return FX9_EFFECTS_DIR;
   std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "fx9" / "effects";
-  return !ec && std::filesystem::is_directory(installed, ec) ? installed.string() : FX9_EFFECTS_DIR;
+  if (ec) return FX9_EFFECTS_DIR;
+  // bin/fx9 is one level under the prefix, libexec/fx9/fx9-gl (the GL tools) two.
+  for (std::filesystem::path prefix :
+       {exe.parent_path().parent_path(), exe.parent_path().parent_path().parent_path()}) {
+    std::filesystem::path installed = prefix / "share" / "fx9" / "effects";
+    if (std::filesystem::is_directory(installed, ec)) return installed.string();
+  }
+  return FX9_EFFECTS_DIR;
 }
 
 }  // namespace fx9_tools

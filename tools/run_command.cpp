@@ -353,11 +353,6 @@ std::string default_image() {
   return std::filesystem::exists(bundled, ec) ? bundled : "";
 }
 
-int fail(const std::string& message) {
-  std::cerr << "fx9: error: " << message << "\n";
-  return 1;
-}
-
 void register_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd =
