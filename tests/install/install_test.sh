@@ -44,6 +44,8 @@ check "the rectify example builds through pkg-config --static" bash -c "c++ -std
   \$(pkg-config --cflags --libs --static fx9) -o '$tmp/pc_rectify'"
 check "and rectifies the pair" "$tmp/pc_rectify" "$src/data" "$tmp/pc_rectified"
 check "the installed fx9 tool runs" bash -c "'$prefix/bin/fx9' --version | grep -q '^fx9 '"
+check "the installed front end draws through the GL tools in libexec/fx9" bash -c "test -x '$prefix/libexec/fx9/fx9-gl' \
+  && '$prefix/bin/fx9' run '$prefix/share/fx9/effects/grey.fx' -o '$tmp/installed_grey.png' && test -s '$tmp/installed_grey.png'"
 # man fx9: generated from the tool's help, so every subcommand has its section.
 if command -v help2man >/dev/null && command -v man >/dev/null; then
   check "man fx9 works from the installed tree" bash -c "MANPAGER=cat man -M '$prefix/share/man' fx9 | grep -q 'run Direct3D 9 effect files'"
@@ -54,11 +56,24 @@ fi
 # The installed tool compiles an installed effect.
 check "the installed tool compiles an installed effect" "$prefix/bin/fx9" check "$prefix/share/fx9/effects/grey.fx"
 # The Debian package: built by cpack, unpacked into a scratch root (dpkg -x), run from there.
-check "cpack -G DEB builds the package" cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp/deb"
+# Three packages: fx9 (the compiler, no GL), fx9-gl (the commands that draw), fx9-dev.
+check "cpack -G DEB builds the packages" cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp/deb"
 deb=$(ls "$tmp"/deb/fx9_*.deb 2>/dev/null | head -1)
-check "the package depends on the Debian packages fx9 uses" bash -c "dpkg-deb -f '$deb' Depends | tee /dev/stderr \
-  | grep -q 'libosmesa6' && dpkg-deb -f '$deb' Depends | grep -q 'glslang-dev'"
-check "dpkg -x unpacks it" dpkg -x "$deb" "$tmp/root"
-check "fx9 --version runs from the unpacked package" bash -c "'$tmp/root/usr/bin/fx9' --version | grep -q '^fx9 '"
-check "the unpacked tool compiles the packaged effects" "$tmp/root/usr/bin/fx9" check "$tmp/root/usr/share/fx9/effects"
+gl_deb=$(ls "$tmp"/deb/fx9-gl_*.deb 2>/dev/null | head -1)
+dev_deb=$(ls "$tmp"/deb/fx9-dev_*.deb 2>/dev/null | head -1)
+check "the compiler's package needs no GL (nor OpenCV, OpenImageIO, Assimp, cairo, GLFW)" bash -c "dpkg-deb -f '$deb' Depends \
+  | tee /dev/stderr | grep -q 'libc6' && ! dpkg-deb -f '$deb' Depends | grep -Eiq 'mesa|egl|libgl|opencv|openimageio|assimp|cairo|glfw'"
+check "fx9-gl depends on fx9 and on OSMesa and EGL, which the runtime opens" bash -c "dpkg-deb -f '$gl_deb' Depends \
+  | tee /dev/stderr | grep -q 'fx9 (= ' && dpkg-deb -f '$gl_deb' Depends | grep -q 'libosmesa6' \
+  && dpkg-deb -f '$gl_deb' Depends | grep -q 'libegl1'"
+check "fx9-dev depends on the Debian packages fx9 builds on" bash -c "dpkg-deb -f '$dev_deb' Depends | tee /dev/stderr \
+  | grep -q 'glslang-dev'"
+check "dpkg -x unpacks the compiler's package alone" dpkg -x "$deb" "$tmp/compiler"
+check "fx9 --version runs from it" bash -c "'$tmp/compiler/usr/bin/fx9' --version | grep -q '^fx9 '"
+check "the compiler alone checks the packaged effects" "$tmp/compiler/usr/bin/fx9" check "$tmp/compiler/usr/share/fx9/effects"
+check "without fx9-gl, fx9 run exits 1 naming the package" bash -c "'$tmp/compiler/usr/bin/fx9' run \
+  '$tmp/compiler/usr/share/fx9/effects/grey.fx' -o '$tmp/none.png' 2>'$tmp/err'; test \$? -eq 1 && grep -q 'fx9-gl' '$tmp/err'"
+check "dpkg -x unpacks fx9 and fx9-gl" bash -c "dpkg -x '$deb' '$tmp/root' && dpkg -x '$gl_deb' '$tmp/root'"
+check "fx9 run draws from the unpacked packages" bash -c "'$tmp/root/usr/bin/fx9' run \
+  '$tmp/root/usr/share/fx9/effects/grey.fx' -o '$tmp/deb_grey.png' && test -s '$tmp/deb_grey.png'"
 exit $((failures > 0))
