@@ -96,6 +96,36 @@ TEST(AsmFrontEnd, EveryProfileSpellingIsAccepted) {
   }
 }
 
+// ps_3_0 reads its input registers by the loop counter (v[aL + n]); the profiles without
+// indexed inputs say so at the operand.
+TEST(AsmFrontEnd, InputRegistersIndexedByTheLoopCounter) {
+  auto r = compile(R"(technique T { pass P {
+  PixelShader = asm {
+    ps_3_0
+    defi i0, 2, 1, 1, 0
+    dcl_texcoord0 v0
+    dcl_texcoord1 v1
+    dcl_texcoord2 v2
+    mov r0, v0
+    loop aL, i0
+      add r0, r0, v[aL]
+      add r0, r0, v0[aL + 1]
+    endloop
+    mov oC0, r0
+  };
+} })");
+  ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+  const std::string& h = r->techniques.at(0).passes.at(0)->pixel.hlsl;
+  EXPECT_NE(h.find("fx9_v[int(aL)]"), std::string::npos) << h;
+  EXPECT_NE(h.find("fx9_v[int(aL) + 1]"), std::string::npos) << h;
+  EXPECT_NE(h.find("fx9_v[2] = v2;"), std::string::npos) << h;
+  EXPECT_NE(h.find("fx9_v[3] = float4(0.0, 0.0, 0.0, 0.0);"), std::string::npos) << h;
+  auto old = compile("technique T { pass P { PixelShader = asm { ps_2_0 dcl t0 mov r0, v[aL] mov oC0, r0 }; } }");
+  EXPECT_FALSE(old->ok());
+  EXPECT_NE(old->format_diagnostics().find("input registers are indexed only in ps_3_0, by aL"), std::string::npos)
+      << old->format_diagnostics();
+}
+
 TEST(AsmFrontEnd, AnAsmBlockOutsideAShaderStateIsAnError) {
   auto r = compile("technique T { pass P { ZEnable = asm { ps_2_0 }; } }");
   ASSERT_FALSE(r->ok());

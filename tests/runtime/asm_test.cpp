@@ -218,6 +218,51 @@ TEST_P(Asm, VertexInstructionsComputeD3D9sResults) {
   }
 }
 
+// ps_3_0 indexes its input registers by the loop counter: a vs_3_0 writes four texture
+// coordinates of distinct magnitudes, the pixel shader sums v0 + v[aL] + v0[aL + 1] over
+// aL = 1, 2 (v0 + v1 + v2 + v2 + v3), so a wrong register shows in the digits; an undeclared
+// v4 read through the index is zero (aL = 3 in the second loop).
+TEST_P(Asm, PixelInputsIndexedByTheLoopCounter) {
+  const char* vs = R"(vs_3_0
+    def c0, 0.001, 0.002, 0.003, 0.004
+    def c1, 0.01, 0.02, 0.03, 0.04
+    def c2, 0.1, 0.2, 0.3, 0.4
+    def c3, 1.0, 2.0, 3.0, 4.0
+    dcl_position v0
+    dcl_position o0
+    dcl_texcoord0 o1
+    dcl_texcoord1 o2
+    dcl_texcoord2 o3
+    dcl_texcoord3 o4
+    mov o0, v0
+    mov o1, c0
+    mov o2, c1
+    mov o3, c2
+    mov o4, c3)";
+  const char* ps = R"(ps_3_0
+    defi i0, 2, 1, 1, 0
+    defi i1, 1, 3, 1, 0
+    dcl_texcoord0 v0
+    dcl_texcoord1 v1
+    dcl_texcoord2 v2
+    dcl_texcoord3 v3
+    mov r0, v0
+    loop aL, i0
+      add r0, r0, v[aL]
+      add r0, r0, v0[aL + 1]
+    endloop
+    loop aL, i1
+      add r0, r0, v[aL + 1]
+    endloop
+    mov oC0, r0)";
+  auto e = effect(std::string("technique T { pass P { VertexShader = asm {\n") + vs +
+                  "\n}; PixelShader = asm {\n" + ps + "\n}; } }");
+  ASSERT_TRUE(e);
+  rt::Image got = render(*e, 1, 1);
+  const float want[4] = {1.211f, 2.422f, 3.633f, 4.844f};  // 0.001 + 0.01 + 2 * 0.1 + 1, ...
+  for (uint32_t c = 0; c < 4; ++c) EXPECT_NEAR(got.at(0, 0, c), want[c], 1e-5f) << "channel " << c;
+}
+
 // A 4x4 texture of distinct texels, for the texture instructions.
 class AsmTexture : public Asm {
  protected:

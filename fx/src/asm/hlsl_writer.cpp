@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -173,8 +174,18 @@ class AsmWriter {
     if (t == "p") return uses_p0_ = true, "p0";
     if (t == "v") {
       if (o.relative) {
-        diags_.error(o.loc, "relative addressing of input registers is not supported");
-        return "v0";
+        // ps_3_0 indexes its input registers with the loop counter, vs_3_0 with aL or a0:
+        // v[aL + n] reads a local array of the declared inputs (finish()).
+        if (ver_.v < 30 || (pixel() && o.rel_type != "aL")) {
+          diags_.error(o.loc, pixel() ? "input registers are indexed only in ps_3_0, by aL (v[aL + n])"
+                                      : "input registers are indexed only in vs_3_0 (v[aL + n], v[a0.x + n])");
+          return "v0";
+        }
+        relative_v_ = true;
+        std::string a = o.rel_type == "aL" ? "aL" : std::string("a0.") + o.rel_comp;
+        if (o.rel_type == "aL") uses_aL_ = true;
+        else uses_a0_ = true;
+        return "fx9_v[int(" + a + ")" + (o.index ? " + " + num(o.index) : "") + "]";
       }
       return input(o.type, o.index);
     }
@@ -713,6 +724,11 @@ class AsmWriter {
     SourceLoc at = block_;
     if (!code_.empty() && code_.front().loc.file == at.file && code_.front().loc.line != at.line)
       at.col = code_.front().loc.col;
+    // An indexed input may be any declared one: each is an input of the function.
+    if (relative_v_)
+      for (const auto& [name, d] : dcls_)
+        if (name.size() > 1 && name[0] == 'v' && std::isdigit(static_cast<unsigned char>(name[1])))
+          input("v", std::atoi(name.c_str() + 1));
     std::vector<std::string> params;
     for (const auto& [name, decl] : inputs_) params.push_back(decl);
     bool color_result = ps1() && !outputs_.count("oC0");
@@ -730,6 +746,16 @@ class AsmWriter {
     if (uses_a0_) L.push_back({"  float4 a0 = float4(0.0, 0.0, 0.0, 0.0);", at});
     if (uses_aL_) L.push_back({"  float aL = 0.0;", at});
     if (uses_p0_) L.push_back({"  bool4 p0 = bool4(false, false, false, false);", at});
+    if (relative_v_) {
+      // The input registers as an array for v[aL + n]; registers the shader does not declare
+      // read zero. Assigned one by one (glslang mishandles some initializer lists of vectors).
+      int n = register_count(ver_, "v");
+      L.push_back({"  float4 fx9_v[" + num(n) + "];", at});
+      for (int k = 0; k < n; ++k) {
+        std::string v = "v" + num(k);
+        L.push_back({"  fx9_v[" + num(k) + "] = " + (inputs_.count(v) ? v : "float4(0.0, 0.0, 0.0, 0.0)") + ";", at});
+      }
+    }
     if (relative_c_ && !defs_.empty()) {
       // Relative reads must see the def values too: a local copy of the constant registers.
       L.push_back({"  float4 c[" + num(c_count()) + "] = " + cname() + ";", at});
@@ -782,7 +808,7 @@ class AsmWriter {
   std::set<int> temps_, t_regs_;
   std::vector<std::pair<std::string, SourceLoc>> body_;
   int max_c_ = 0, max_i_ = 0, max_b_ = 0;
-  bool relative_c_ = false, uses_a0_ = false, uses_aL_ = false, uses_p0_ = false;
+  bool relative_c_ = false, relative_v_ = false, uses_a0_ = false, uses_aL_ = false, uses_p0_ = false;
   int flow_depth_ = 0, loop_id_ = 0, pad_count_ = 0, pads_used_ = 0;
 };
 
