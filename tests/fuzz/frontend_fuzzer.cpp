@@ -1,0 +1,59 @@
+// Fuzzes fx9's front end up to the HLSL glslang would compile, and no further
+// (TranslateOptions::hlsl_only): decoding, lexer, preprocessor, parser, D3D10 lowering, the
+// assembly reader and HLSL writer, validation, the fixed-function generator and the HLSL
+// emitter of every pass. Without glslang each input takes microseconds, so a run reaches
+// thousands of executions a second where fx_fuzzer (the whole path) reaches tens.
+//
+// The input is the file "fuzz.fx" as compile_effect_file reads it, so it may also be an
+// assembly shader (a version line first) or a compiled binary (by its magic). Includes resolve
+// to the few headers the seed corpus uses, held in memory: runs never touch the disk.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "fx/effect_compiler.h"
+
+namespace {
+
+const std::map<std::string, std::string>& headers() {
+  static const std::map<std::string, std::string> h = [] {
+    std::map<std::string, std::string> m;
+    for (const char* rel : {"effects/common.fxh", "effects/undistort.fx",
+                            "tests/fx/errors/common.fxh", "tests/fx/golden/features.fxh"}) {
+      std::string path = std::string(FX9_SOURCE_DIR) + "/" + rel;
+      if (auto text = fx::read_text_file(path))
+        m[std::filesystem::path(rel).filename().string()] = *text;
+    }
+    return m;
+  }();
+  return h;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size > 64 * 1024) return 0;
+  const std::string input(reinterpret_cast<const char*>(data), size);
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  options.translate.hlsl_only = true;  // stop before glslang
+  options.preprocess.max_include_depth = 8;
+  options.preprocess.read_file = [&input](const std::string& path) -> std::optional<std::string> {
+    std::string name = std::filesystem::path(path).filename().string();
+    if (name == "fuzz.fx") return input;
+    auto it = headers().find(name);
+    if (it == headers().end()) return std::nullopt;
+    return it->second;
+  };
+  auto result = fx::compile_effect_file("fuzz.fx", options);
+  // Formatting walks every location: it must stay in bounds. Caret lines (which read the
+  // source line back) for the first few only: a mangled input can have thousands of errors on
+  // one long line, and printing each with its line was most of a run's time.
+  size_t n = 0;
+  for (const fx::Diagnostic& d : result->diagnostics.list())
+    (void)fx::Diagnostics::format_one(d, &result->sources, n++ < 8);
+  if (result->effect) (void)fx::dump_ast(*result->effect);
+  return 0;
+}
