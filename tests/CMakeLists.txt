@@ -34,6 +34,11 @@ add_test(NAME cli_tests
   COMMAND ${CMAKE_COMMAND} -E env FX9=$<TARGET_FILE:fx9> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_tests PROPERTIES LABELS cli)
+# fx9 capture on two videos made by gst-launch-1.0 from the bundled pairs, and live test sources.
+add_test(NAME capture_cli_tests
+  COMMAND ${CMAKE_COMMAND} -E env FX9=$<TARGET_FILE:fx9> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/capture_test.sh
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(capture_cli_tests PROPERTIES LABELS cli ENVIRONMENT "LP_NUM_THREADS=2")
 
 # The compiler with no GL installed: fx9 check / translate / disasm work and fx9 run says what is
 # missing, with the GL libraries hidden from the dynamic loader by an rtld-audit library (built

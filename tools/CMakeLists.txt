@@ -20,6 +20,9 @@ add_library(fx9_commands STATIC
 target_include_directories(fx9_commands PUBLIC .)
 target_link_libraries(fx9_commands PUBLIC fx9_compiler_commands fx runtime hostmath scene vision
   fx9_base CLI11::CLI11 PRIVATE fx9_warnings)
+# fx9 capture: two cameras or videos (fx9::capture) paired and rectified.
+target_sources(fx9_commands PRIVATE capture_command.cpp)
+target_link_libraries(fx9_commands PRIVATE capture)
 
 # fx9 view: a GLFW window with a Dear ImGui panel. Debian's libimgui-dev ships the core as a
 # library and the GLFW and OpenGL 3 backends as sources; they build here without fx9's warning

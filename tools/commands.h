@@ -51,6 +51,7 @@ void register_run(CLI::App& app, int& exit_code);
 void register_calibrate(CLI::App& app, int& exit_code);
 void register_corners(CLI::App& app, int& exit_code);
 void register_preprocess(CLI::App& app, int& exit_code);
+void register_capture(CLI::App& app, int& exit_code);
 void register_stereo(CLI::App& app, int& exit_code);
 void register_synthesize(CLI::App& app, int& exit_code);
 void register_bench(CLI::App& app, int& exit_code);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   fx9_tools::register_calibrate(app, exit_code);
   fx9_tools::register_corners(app, exit_code);
   fx9_tools::register_preprocess(app, exit_code);
+  fx9_tools::register_capture(app, exit_code);
   fx9_tools::register_stereo(app, exit_code);
   fx9_tools::register_synthesize(app, exit_code);
   fx9_tools::register_bench(app, exit_code);

@@ -22,6 +22,9 @@ inline constexpr GlCommand kGlCommands[] = {
     {"preprocess",
      "undistort + rectify a stereo pair or two sequences on the GPU, with a picture that proves "
      "it"},
+    {"capture",
+     "grab two cameras (or video files), pair their frames by timestamp and rectify each pair "
+     "on the GPU as fx9 preprocess does, with a sync report"},
     {"stereo", "dense disparity of a rectified stereo pair on the GPU"},
     {"synthesize", "a view between the two cameras of a rectified pair, on the GPU"},
     {"bench",

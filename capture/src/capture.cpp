@@ -119,7 +119,7 @@ SyncReport PairedCapture::report() const {
   r.overflow_pairs = overflow_pairs_;
   r.end = finished_ ? end_ : "running";
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-  r.fps = r.seconds > 0 ? double(delivered_) / r.seconds : 0;
+  r.fps = r.seconds > 0 ? double(delivered_) / r.seconds : 0;  // pairs the consumer took
   return r;
 }
 

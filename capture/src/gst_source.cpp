@@ -102,19 +102,33 @@ class GstSource : public FrameSource {
       gst_element_set_base_time(pipeline_, shared_base_time(clock));
       gst_object_unref(clock);
     }
-    GstStateChangeReturn ret = gst_element_set_state(pipeline_, GST_STATE_PLAYING);
+    // PAUSED first: a live source (a camera) says so by not prerolling.
+    GstStateChangeReturn ret = gst_element_set_state(pipeline_, GST_STATE_PAUSED);
+    if (ret != GST_STATE_CHANGE_FAILURE) {
+      live_ = ret == GST_STATE_CHANGE_NO_PREROLL;
+      ret = gst_element_set_state(pipeline_, GST_STATE_PLAYING);
+    }
     if (ret == GST_STATE_CHANGE_FAILURE) {
       std::string e = take_error(pipeline_);
       return "the pipeline does not start" + (e.empty() ? std::string() : ": " + e);
     }
-    live_ = ret == GST_STATE_CHANGE_NO_PREROLL;
-    // A file's first sample, or an error before it, settles whether it opened at all.
+    // A file prerolls its first frame, or posts an error (not a video, no decoder): either
+    // settles whether it opened at all.
     if (!live_) {
-      ret = gst_element_get_state(pipeline_, nullptr, nullptr, 10 * GST_SECOND);
-      if (ret == GST_STATE_CHANGE_FAILURE) {
-        std::string e = take_error(pipeline_);
-        return "the pipeline does not start" + (e.empty() ? std::string() : ": " + e);
+      GstBus* bus = gst_element_get_bus(pipeline_);
+      GstMessage* m = gst_bus_timed_pop_filtered(
+          bus, 10 * GST_SECOND, GstMessageType(GST_MESSAGE_ASYNC_DONE | GST_MESSAGE_ERROR));
+      gst_object_unref(bus);
+      if (!m) return "the pipeline does not start: no frame within 10 s";
+      std::string e;
+      if (GST_MESSAGE_TYPE(m) == GST_MESSAGE_ERROR) {
+        GError* failure = nullptr;
+        gst_message_parse_error(m, &failure, nullptr);
+        e = failure ? failure->message : "unknown GStreamer error";
+        g_clear_error(&failure);
       }
+      gst_message_unref(m);
+      if (!e.empty()) return "the pipeline does not start: " + e;
     }
     return "";
   }

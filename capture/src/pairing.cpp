@@ -127,7 +127,8 @@ std::string to_json(const SyncReport& r) {
   std::ostringstream o;
   o << "{\"tolerance_us\": " << double(r.tolerance_ns) / 1000.0
     << ", \"frames_left\": " << r.frames_left << ", \"frames_right\": " << r.frames_right
-    << ", \"pairs_kept\": " << r.kept << ", \"pairs_dropped\": " << r.dropped_pairs()
+    << ", \"pairs_in_sync\": " << r.kept << ", \"pairs_kept\": " << r.delivered_pairs()
+    << ", \"pairs_dropped\": " << r.dropped_pairs()
     << ", \"pairs_beyond_tolerance\": " << r.dropped_beyond_tolerance
     << ", \"pairs_dropped_consumer_slow\": " << r.overflow_pairs
     << ", \"unmatched_left\": " << r.unmatched_left << ", \"unmatched_right\": " << r.unmatched_right
@@ -147,14 +148,14 @@ std::string to_text(const SyncReport& r) {
       buf, sizeof buf,
       "sync report (tolerance %.1f us; timestamps: left %s clock, right %s clock)\n"
       "  frames received: left %llu, right %llu\n"
-      "  pairs kept: %llu; dropped: %llu (%llu beyond tolerance, %llu while the consumer was "
-      "busy)\n"
+      "  pairs kept: %llu; dropped: %llu (%llu beyond tolerance, %llu in sync but dropped while "
+      "the consumer was busy)\n"
       "  frames without a partner: left %llu, right %llu; dropped waiting: left %llu, right %llu\n"
       "  skew of kept pairs: mean %.1f us, max %.1f us\n"
       "  %.2f s, %.1f pairs/s; end: %s\n",
       double(r.tolerance_ns) / 1000.0, timestamp_clock_name(r.clock_left),
       timestamp_clock_name(r.clock_right), (unsigned long long)r.frames_left,
-      (unsigned long long)r.frames_right, (unsigned long long)r.kept,
+      (unsigned long long)r.frames_right, (unsigned long long)r.delivered_pairs(),
       (unsigned long long)r.dropped_pairs(), (unsigned long long)r.dropped_beyond_tolerance,
       (unsigned long long)r.overflow_pairs, (unsigned long long)r.unmatched_left,
       (unsigned long long)r.unmatched_right, (unsigned long long)r.overflow_left,

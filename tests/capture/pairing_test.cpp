@@ -240,6 +240,7 @@ TEST(PairedCapture, LiveSourcesDropPairsAtTheSourceWhenTheConsumerIsSlowerCounte
   auto r = c.report();
   EXPECT_GT(r.overflow_pairs, 0u);
   EXPECT_EQ(n + r.overflow_pairs, r.kept) << "every kept pair delivered or counted as dropped";
+  EXPECT_EQ(r.delivered_pairs(), n);
   // Every frame accounted for: paired, dropped in a pair, partner-less, or dropped waiting.
   EXPECT_EQ(r.kept + r.dropped_beyond_tolerance + r.unmatched_left + r.overflow_left, 200u);
   EXPECT_EQ(r.kept + r.dropped_beyond_tolerance + r.unmatched_right + r.overflow_right, 200u);

@@ -53,6 +53,14 @@ TEST(Sources, GstPipelineGivesFramesWithPtsTimestamps) {
   }
 }
 
+TEST(Sources, ALivePipelineSaysItIsLive) {
+  std::string error;
+  auto s = open("gst:videotestsrc is-live=true num-buffers=2 ! video/x-raw,width=8,height=8", error);
+  ASSERT_TRUE(s) << error;
+  EXPECT_TRUE(s->live());
+  EXPECT_EQ(read_all(*s).size(), 2u);
+}
+
 TEST(Sources, Mono16AndRgbComeConverted) {
   std::string error;
   auto s = open("gst:videotestsrc num-buffers=1 pattern=white ! video/x-raw,width=8,height=4",
