@@ -5,9 +5,9 @@ target_link_libraries(fx_fuzzer PRIVATE fx fx9_warnings)
 target_compile_definitions(fx_fuzzer PRIVATE FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_options(fx_fuzzer PRIVATE -fsanitize=fuzzer)
 
-# The front end alone, stopping before glslang (TranslateOptions::hlsl_only): thousands of
-# executions a second over the lexer, preprocessor, parser, validator, assembly, fixed-function
-# and HLSL emitter.
+# The front end alone, stopping before glslang (TranslateOptions::hlsl_only): about ten times
+# fx_fuzzer's executions a second over the lexer, preprocessor, parser, validator, assembly,
+# fixed-function and HLSL emitter.
 add_executable(frontend_fuzzer frontend_fuzzer.cpp)
 target_link_libraries(frontend_fuzzer PRIVATE fx fx9_warnings)
 target_compile_definitions(frontend_fuzzer PRIVATE FX9_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,8 +1,8 @@
 // Fuzzes fx9's front end up to the HLSL glslang would compile, and no further
 // (TranslateOptions::hlsl_only): decoding, lexer, preprocessor, parser, D3D10 lowering, the
 // assembly reader and HLSL writer, validation, the fixed-function generator and the HLSL
-// emitter of every pass. Without glslang each input takes microseconds, so a run reaches
-// thousands of executions a second where fx_fuzzer (the whole path) reaches tens.
+// emitter of every pass. Without glslang (and its compiler process) a run makes about ten
+// times fx_fuzzer's executions a second from the same seeds.
 //
 // The input is the file "fuzz.fx" as compile_effect_file reads it, so it may also be an
 // assembly shader (a version line first) or a compiled binary (by its magic). Includes resolve
