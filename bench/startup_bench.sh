@@ -20,17 +20,17 @@ echo "== $fx9 ($(nproc) cores)"
 echo "-- start-up: --version and --help, and glslangValidator --version beside them"
 beside=()
 command -v glslangValidator >/dev/null && beside=("glslangValidator --version")
-"${hf[@]}" "$fx9 --version" "$fx9 --help" "${beside[@]}" 2>&1 | grep -E "^Benchmark|Time"
+"${hf[@]}" "$fx9 --version" "$fx9 --help" "${beside[@]}" 2>&1 | grep -E "^Benchmark|Time|Range"
 
 echo "-- fx9 check $effect, every stage in the disk cache"
 "$fx9" check --cache-dir "$cache" "$effect" >/dev/null
-"${hf[@]}" "$fx9 check --cache-dir $cache $effect" 2>&1 | grep -E "^Benchmark|Time"
+"${hf[@]}" "$fx9 check --cache-dir $cache $effect" 2>&1 | grep -E "^Benchmark|Time|Range"
 
 echo "-- fx9 check effects/ (the bundled effects), empty cache then cached"
 hyperfine --style basic --warmup 1 --runs 5 --prepare "rm -rf $tmp/cold" \
-  "$fx9 check --cache-dir $tmp/cold effects" 2>&1 | grep -E "^Benchmark|Time"
+  "$fx9 check --cache-dir $tmp/cold effects" 2>&1 | grep -E "^Benchmark|Time|Range"
 "$fx9" check --cache-dir "$cache" effects >/dev/null
-"${hf[@]}" "$fx9 check --cache-dir $cache effects" 2>&1 | grep -E "^Benchmark|Time"
+"${hf[@]}" "$fx9 check --cache-dir $cache effects" 2>&1 | grep -E "^Benchmark|Time|Range"
 
 echo "-- peak resident memory"
 for args in "--version" "check --cache-dir $cache $effect"; do
