@@ -335,4 +335,24 @@ TEST(Translator, UnreachableBrokenHelpersDoNotMatter) {
   EXPECT_TRUE(t.result->ok()) << t.result->format_diagnostics();
 }
 
+// TranslateOptions::hlsl_only (the front-end fuzzer's and the assembly goldens' seam): every
+// pass gets its HLSL, glslang never runs, so what only glslang would refuse passes.
+TEST(Translator, HlslOnlyStopsBeforeGlslang) {
+  const char* src = "float4 PS(float2 uv : TEXCOORD0) : COLOR { return not_declared_anywhere(uv); }\n"
+                    "technique T { pass P { PixelShader = compile ps_3_0 PS(); } }";
+  fx::CompileOptions options;
+  options.translate.use_cache = false;
+  options.translate.hlsl_only = true;
+  auto front = fx::compile_effect_source("hlsl_only.fx", src, options);
+  ASSERT_TRUE(front->ok()) << front->format_diagnostics();
+  const fx::PassProgram& p = *front->techniques.at(0).passes.at(0);
+  EXPECT_NE(p.pixel.hlsl.find("not_declared_anywhere"), std::string::npos) << p.pixel.hlsl;
+  EXPECT_FALSE(p.vertex.hlsl.empty());
+  EXPECT_TRUE(p.pixel.glsl.empty());
+  EXPECT_TRUE(p.vertex.glsl.empty());
+  options.translate.hlsl_only = false;
+  auto whole = fx::compile_effect_source("hlsl_only.fx", src, options);
+  EXPECT_FALSE(whole->ok());
+}
+
 }  // namespace
