@@ -63,7 +63,7 @@ check "-D defines reach #if" test $? -eq 0
 # Many effects at once: files and folders, a closing count, JSON, parallel jobs, the cache.
 "$fx9" check effects tests/fx/compat/bom.fx -j 2 >"$tmp/out" 2>"$tmp/err"
 check "check of a folder and a file exits 0" test $? -eq 0
-check "check closes with N of M effects clean" grep -qx "10 of 10 effects clean" "$tmp/out"
+check "check closes with N of M effects clean" grep -qx "11 of 11 effects clean" "$tmp/out"
 check "check of a folder finds the .fx files" grep -q "^effects/harris.fx: 2 of 2 techniques valid, 0 errors" "$tmp/out"
 check "the cache holds the compiled stages" test -n "$(ls -A "$tmp/cache/fx9")"
 "$fx9" check tests/fx/compat/bom.fx tests/fx/errors/unknown_render_state.fx --json >"$tmp/json" 2>"$tmp/err"
