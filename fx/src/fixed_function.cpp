@@ -262,6 +262,30 @@ std::string fog_factor(const PassStates& st, uint32_t mode, const std::string& d
 
 }  // namespace
 
+bool fog_enabled(const Effect& fx, const Pass& pass, const ValueLookup* values) {
+  return fog_on(PassStates(fx, pass, values));
+}
+
+bool fogs_by_pixel_depth(const Effect& fx, const Pass& pass, const ValueLookup* values, const FogInput& in) {
+  return uses_table_fog(fx, pass, values) && !(in.from_generated_vertex_stage && !in.varying.empty());
+}
+
+std::string fog_blend(const Effect& fx, const Pass& pass, const ValueLookup* values, const FogInput& in,
+                      const std::string& color) {
+  PassStates st(fx, pass, values);
+  uint32_t table = st.get("FogTableMode", -1, kFogNone);
+  std::string f;
+  if (table != kFogNone) {
+    // Table fog: the formula of the depth (EXP2 for modes beyond it, as D3D9 clamps them).
+    std::string depth = fogs_by_pixel_depth(fx, pass, values, in) ? in.pixel_depth : in.varying + ".x";
+    f = fog_factor(st, table == kFogLinear || table == kFogExp ? table : kFogExp2, depth);
+  } else {
+    f = in.varying.empty() ? "0.0" : in.varying + ".x";
+  }
+  return color + ".rgb = lerp(" + st.vec("FogColor", -1, 4, "float4(0.0, 0.0, 0.0, 0.0)") + ".rgb, " + color +
+         ".rgb, saturate(" + f + "));";
+}
+
 std::vector<std::string> fixed_function_pixel_inputs(const Effect& fx, const Pass& pass,
                                                      const ValueLookup* values, bool after_ff_vertex) {
   PassStates st(fx, pass, values);
@@ -415,14 +439,16 @@ std::vector<std::string> fixed_function_pixel_stage(const FixedFunctionRequest& 
   body.push_back("float4 fx9_result = fx9_current;");
   if (st.get("SpecularEnable", -1, 0)) body.push_back("fx9_result.rgb = saturate(fx9_result.rgb + fx9_specular.rgb);");
   if (fog_on(st)) {
-    input("FOG0", "fx9_fog", "float4(1.0, 0.0, 0.0, 0.0)");
-    uint32_t table = st.get("FogTableMode", -1, kFogNone);
-    std::string f = "fx9_fog.x";
-    // Pixel (table) fog from the eye depth the vertex stage sends in FOG.
-    if (table != kFogNone)
-      f = fog_factor(st, table == kFogLinear || table == kFogExp ? table : kFogExp2, "fx9_fog.x");
-    body.push_back("fx9_result.rgb = lerp(" + st.vec("FogColor", -1, 4, "float4(0.0, 0.0, 0.0, 0.0)") +
-                   ".rgb, fx9_result.rgb, saturate(" + f + "));");
+    FogInput fog;
+    fog.from_generated_vertex_stage = !rq.after_vertex_shader;
+    fog.pixel_depth = "fx9_fragcoord.z";
+    if (rq.varyings.count("FOG0")) {
+      input("FOG0", "fx9_fog", "");
+      fog.varying = "fx9_fog";
+    }
+    if (fogs_by_pixel_depth(*rq.effect, *rq.pass, rq.values, fog))
+      params.push_back("in float4 fx9_fragcoord : SV_Position");
+    body.push_back(fog_blend(*rq.effect, *rq.pass, rq.values, fog, "fx9_result"));
   }
   body.push_back("fx9_color0 = fx9_result;");
   if (rq.alpha_test) body.push_back("if (!fx9_alpha_pass(fx9_color0.a)) discard;");

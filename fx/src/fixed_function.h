@@ -35,6 +35,28 @@ bool uses_fixed_function_transform(const Effect& fx, const Pass& pass, const Val
 // fogged by their z, else by their specular alpha (D3D9's rule for XYZRHW vertices).
 bool uses_table_fog(const Effect& fx, const Pass& pass, const ValueLookup* values);
 
+// D3D9's fog blend after the pixel stage: the fixed-function texture stages, and vs/ps 1.x-2.x
+// shaders (D3D9 fogs their output the same way; 3.0 shaders fog themselves). What the FOG
+// varying holds depends on the vertex stage that wrote it:
+struct FogInput {
+  std::string varying;  // the FOG0 input's expression; empty when the vertex stage writes none
+  // fx9's generated vertex stage wrote it: the fog factor, or under table fog the depth to fog
+  // by (see fixed_function_vertex_stage). A vertex shader's oFog is always the factor, and
+  // table fog then fogs by the pixel's z.
+  bool from_generated_vertex_stage = false;
+  std::string pixel_depth;  // the pixel's z in 0..1 (D3D9's depth), for table fog
+};
+// Whether the pass turns fog on (FogEnable).
+bool fog_enabled(const Effect& fx, const Pass& pass, const ValueLookup* values);
+// Whether table fog (by the pixel's depth) rather than the FOG varying decides the fog.
+bool fogs_by_pixel_depth(const Effect& fx, const Pass& pass, const ValueLookup* values, const FogInput& in);
+// The statement that fogs `color` (a float4 lvalue) as the drivers do: lerp towards FogColor
+// by the saturated fog factor, alpha untouched. A vertex shader that writes no fog with vertex
+// fog on leaves the register 0, which fogs the pixel fully (Wine's fog_with_shader_test,
+// recorded on Windows).
+std::string fog_blend(const Effect& fx, const Pass& pass, const ValueLookup* values, const FogInput& in,
+                      const std::string& color);
+
 struct FixedFunctionRequest {
   const Effect* effect = nullptr;
   const Pass* pass = nullptr;
@@ -44,6 +66,7 @@ struct FixedFunctionRequest {
   // Pixel stage: whether fx9's fixed-function vertex stage feeds it (texture stage n then reads
   // TEXCOORDn, else TEXCOORD<TexCoordIndex[n]>), and what the vertex stage writes.
   bool transformed_by_fixed_function = false;
+  bool after_vertex_shader = false;  // a compiled vertex shader feeds it (its oFog is the factor)
   std::set<std::string> varyings;
   // Vertex stage: the semantics the pixel stage reads (TEXCOORDn, COLOR0, COLOR1, FOG0).
   std::vector<std::string> outputs;

@@ -1016,6 +1016,29 @@ class Emitter {
       post.push_back(
           "fx9_position.xy += float2(fx9_RenderTargetSize.z, -fx9_RenderTargetSize.w * (63.0 / "
           "64.0)) * fx9_position.w;");
+    if (!vertex() && has_color0 && req_.fog_after_shader && req_.pass) {
+      // D3D9 fogs a 1.x-2.x pixel shader's colour as it fogs the texture stages' (Wine's
+      // fog_with_shader_test): by the vertex stage's FOG, or by the pixel's depth under table fog.
+      FogInput fog;
+      fog.from_generated_vertex_stage = !req_.after_vertex_shader;
+      fog.pixel_depth = "fx9_fragcoord.z";
+      if (req_.available_varyings && req_.available_varyings->count("FOG0")) {
+        for (size_t k = 0; k < ins.size() && fog.varying.empty(); ++k)
+          if (ins[k].semantic == "FOG0") fog.varying = "fx9_in" + std::to_string(k);
+        if (fog.varying.empty()) {
+          params.push_back("in float4 fx9_fog : FOG0");
+          fog.varying = "fx9_fog";
+        }
+      } else if (!uses_table_fog(fx_, *req_.pass, req_.values)) {
+        diags_.warning(req_.pass_loc, "the pass turns fog on but its vertex shader writes no FOG: D3D9 "
+                                      "drivers fog every pixel fully (the fog register reads 0)");
+      }
+      if (fogs_by_pixel_depth(fx_, *req_.pass, req_.values, fog) && !fragcoord) {
+        fragcoord = true;
+        params.push_back("in float4 fx9_fragcoord : SV_Position");
+      }
+      post.push_back(fog_blend(fx_, *req_.pass, req_.values, fog, "fx9_color0"));
+    }
     if (!vertex() && has_color0 && opt_.alpha_test)
       post.push_back("if (!fx9_alpha_pass(fx9_color0.a)) discard;");
 
@@ -1047,6 +1070,7 @@ class Emitter {
     rq.pixel_offset = opt_.d3d9_pixel_offset;
     rq.alpha_test = opt_.alpha_test;
     rq.transformed_by_fixed_function = req_.fixed_function_transform;
+    rq.after_vertex_shader = req_.after_vertex_shader;
     if (req_.available_varyings) rq.varyings = *req_.available_varyings;
     rq.outputs = req_.fixed_function_outputs;
     std::vector<std::string> lines = vertex_stage ? fixed_function_vertex_stage(rq, diags_)

@@ -64,6 +64,11 @@ struct StageRequest {
   // (else pre-transformed vertices). Pixel stage: fed by that transform stage.
   bool fixed_function_transform = false;
   std::vector<std::string> fixed_function_outputs;
+  // Pixel stage: a compiled vertex shader feeds it (rather than a generated vertex stage).
+  bool after_vertex_shader = false;
+  // Compiled pixel shader: D3D9 fogs its colour after it (vs/ps 1.x-2.x with FogEnable; `pass`
+  // names the fog states).
+  bool fog_after_shader = false;
 };
 
 std::optional<StageSource> emit_stage_hlsl(const Effect& effect, const StageRequest& request,

@@ -499,6 +499,26 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
       vs_outputs.insert(l.semantic);
     }
   }
+  // D3D9 fogs vs/ps 1.x-2.x shaders after the pixel shader; a generated vertex stage then sends
+  // FOG (the factor, or the depth under table fog), a vertex shader its oFog.
+  bool ps_fogged = ps->compile && preq.profile.major < 3 && (!vs->compile || vreq.profile.major < 3) &&
+                   fog_enabled(fx, pass, values);
+  if (ps_fogged) {
+    preq.fog_after_shader = true;
+    preq.pass = &pass;
+    preq.values = values;
+    if (!vs->compile && !vs_outputs.count("FOG0")) {
+      vs_outputs.insert("FOG0");
+      if (ff_transform) {
+        vreq.fixed_function_outputs.push_back("FOG0");
+      } else {
+        vreq.pass = &pass;
+        vreq.values = values;
+        vreq.passthrough_semantics.push_back("FOG0");
+      }
+    }
+  }
+  preq.after_vertex_shader = vs->compile != nullptr;
   preq.available_varyings = vs_outputs;
 
   auto vprog = compile_stage(fx, vreq, opt, units, diags);

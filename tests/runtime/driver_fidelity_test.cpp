@@ -207,6 +207,93 @@ TEST_P(DriverFidelity, TableFogUsesTheProjectedDepth) {
   }
 }
 
+// fog_with_shader_test (d3d9 visual.c; NVIDIA GeForce 7600GS, recorded on Windows XP): D3D9
+// fogs the output of vs/ps 1.x-2.x shaders as it fogs the texture stages'. Red quads (FVF
+// XYZ | DIFFUSE) at z = 0.001 + j / 10.02, j = 0..10, fog colour green, FogStart 0.1, FogEnd 0.9;
+// visual.c's tolerance is 13 (5 %, "the red and green component are the result of blending").
+// Vertex stages: 0 fixed-function, 1 vs_1_1 without oFog, 2 vs_1_1 and 3 vs_2_0 writing the
+// reversed fog oFog = (0.9 - z) * 1.25. Pixel stages: 0 the texture stages, 1 ps_1_1, 2 ps_2_0.
+// Table fog fogs by the pixel's z, ignoring oFog; vertex fog with a vertex shader takes oFog as
+// the factor whatever FogVertexMode says; a vertex shader writing no oFog fogs fully.
+TEST_P(DriverFidelity, FogAfterShaders) {
+  static const char* kVertex[] = {
+      nullptr,
+      "vs_1_1\n dcl_position v0\n dcl_color0 v1\n mov oPos, v0\n mov oD0, v1",
+      "vs_1_1\n dcl_position v0\n dcl_color0 v1\n def c0, -1.25, 0.0, -0.9, 0.0\n mov oPos, v0\n mov oD0, v1\n"
+      " add r0, v0.z, c0.z\n mul oFog, r0.x, c0.x",
+      "vs_2_0\n dcl_position v0\n dcl_color0 v1\n def c0, -1.25, 0.0, -0.9, 0.0\n mov oPos, v0\n mov oD0, v1\n"
+      " add r0, v0.z, c0.z\n mul oFog, r0.x, c0.x"};
+  static const char* kPixel[] = {nullptr, "ps_1_1\n mov r0, v0", "ps_2_0\n dcl v0\n mov oC0, v0"};
+  using Row = std::array<uint32_t, 11>;
+  static const Row kLinearZ = {0x00ff0000, 0x00ff0000, 0x00df2000, 0x00bf4000, 0x009f6000, 0x007f8000,
+                               0x005fa000, 0x0040bf00, 0x0020df00, 0x0000ff00, 0x0000ff00};
+  static const Row kFull = {0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00,
+                            0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00};
+  static const Row kExpZ = {0x00ff0000, 0x00e71800, 0x00d12e00, 0x00bd4200, 0x00ab5400, 0x009b6400,
+                            0x008d7200, 0x007f8000, 0x00738c00, 0x00689700, 0x005ea100};
+  static const Row kExp2Z = {0x00fd0200, 0x00f50200, 0x00f50a00, 0x00e91600, 0x00d92600, 0x00c73800,
+                             0x00b24d00, 0x009c6300, 0x00867900, 0x00728d00, 0x005ea100};
+  static const Row kOFog = {0x00ff0000, 0x00fe0100, 0x00de2100, 0x00bf4000, 0x009f6000, 0x007f8000,
+                            0x005fa000, 0x003fc000, 0x001fe000, 0x0000ff00, 0x0000ff00};
+  struct Case {
+    int vs, ps;
+    const char *vfog, *tfog;
+    const Row* colors;
+  } cases[] = {
+      {0, 1, "NONE", "LINEAR", &kLinearZ}, {0, 1, "EXP", "LINEAR", &kLinearZ},  {0, 1, "EXP2", "LINEAR", &kLinearZ},
+      {0, 1, "LINEAR", "NONE", &kLinearZ}, {0, 1, "LINEAR", "LINEAR", &kLinearZ},
+      {1, 0, "NONE", "NONE", &kFull},      {1, 0, "NONE", "LINEAR", &kLinearZ}, {1, 0, "EXP", "LINEAR", &kLinearZ},
+      {1, 0, "EXP2", "LINEAR", &kLinearZ}, {1, 0, "LINEAR", "LINEAR", &kLinearZ},
+      {1, 1, "NONE", "NONE", &kFull},      {1, 1, "LINEAR", "NONE", &kFull},    {1, 1, "EXP", "NONE", &kFull},
+      {1, 1, "EXP2", "NONE", &kFull},      {1, 1, "NONE", "LINEAR", &kLinearZ}, {1, 1, "EXP", "LINEAR", &kLinearZ},
+      {1, 1, "EXP2", "LINEAR", &kLinearZ}, {1, 1, "LINEAR", "LINEAR", &kLinearZ},
+      {1, 1, "NONE", "EXP", &kExpZ},       {1, 1, "NONE", "EXP2", &kExp2Z},
+      {2, 0, "NONE", "NONE", &kOFog},      {2, 0, "EXP", "NONE", &kOFog},       {2, 0, "EXP2", "NONE", &kOFog},
+      {2, 0, "LINEAR", "NONE", &kOFog},    {3, 0, "NONE", "NONE", &kOFog},      {3, 0, "LINEAR", "NONE", &kOFog},
+      {2, 1, "NONE", "NONE", &kOFog},      {2, 1, "EXP", "NONE", &kOFog},       {2, 1, "LINEAR", "NONE", &kOFog},
+      {3, 1, "NONE", "NONE", &kOFog},      {3, 1, "EXP2", "NONE", &kOFog},      {2, 2, "NONE", "NONE", &kOFog},
+      {2, 2, "LINEAR", "NONE", &kOFog},    {3, 2, "NONE", "NONE", &kOFog},      {3, 2, "EXP", "NONE", &kOFog},
+      {2, 1, "NONE", "EXP", &kExpZ},       {2, 1, "NONE", "EXP2", &kExp2Z},     {2, 1, "NONE", "LINEAR", &kLinearZ},
+  };
+  for (const Case& c : cases) {
+    std::string pass = "Lighting = FALSE; ZEnable = FALSE; CullMode = NONE; FogEnable = TRUE; FogColor = 0xff00ff00; "
+                       "FogStart = 0.1; FogEnd = 0.9; FogVertexMode = " + std::string(c.vfog) +
+                       "; FogTableMode = " + c.tfog + ";";
+    pass += kVertex[c.vs] ? std::string("\nVertexShader = asm {\n") + kVertex[c.vs] + "\n};" : " FVF = XYZ | DIFFUSE;";
+    if (kPixel[c.ps]) pass += std::string("\nPixelShader = asm {\n") + kPixel[c.ps] + "\n};";
+    auto e = effect("technique T { pass P { " + pass + " } }");
+    std::string what = "vs" + std::to_string(c.vs) + " ps" + std::to_string(c.ps) + " vertex fog " + c.vfog +
+                       ", table fog " + c.tfog;
+    ASSERT_TRUE(e) << what;
+    for (int j = 0; j < 11; ++j) {
+      float z = 0.001f + float(j) / 10.02f;
+      auto data = quad([&](int x, int y, std::vector<float>& d) {
+        for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, z}) d.push_back(f);
+        for (float f : rgba(0xffff0000)) d.push_back(f);
+      });
+      EXPECT_EQ(match(draw(*e, {{"POSITION0", 3}, {"COLOR0", 4}}, data, 0xffff00ff), 1, 1, (*c.colors)[size_t(j)], 13),
+                "")
+          << what << ", j = " << j;
+    }
+  }
+}
+
+// ps_3_0 fogs itself: the fog states leave a 3.0 pass's colour alone (D3D9 applies no fixed fog
+// to vs/ps 3.0; visual.c's fog_srgbwrite_test and wined3d follow the same rule).
+TEST_P(DriverFidelity, Shader3PassesAreNotFogged) {
+  auto e = effect("float4 VS(float4 p : POSITION, inout float4 c : COLOR0) : POSITION { return p; }\n"
+                  "float4 PS(float4 c : COLOR0) : COLOR { return c; }\n"
+                  "technique T { pass P { FogEnable = TRUE; FogColor = 0xff00ff00; FogTableMode = LINEAR; "
+                  "FogStart = 0.1; FogEnd = 0.9; CullMode = NONE; ZEnable = FALSE;\n"
+                  "VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }");
+  ASSERT_TRUE(e);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.8f}) d.push_back(f);
+    for (float f : rgba(0xffff0000)) d.push_back(f);
+  });
+  EXPECT_EQ(match(draw(*e, {{"POSITION0", 3}, {"COLOR0", 4}}, data, 0xffff00ff), 1, 1, 0x00ff0000, 0), "");
+}
+
 // ---- pixel shaders 1.x ----
 
 // texkill_test: ps_1_1..1_3 texkill kills where any component of the coordinates, w included,
