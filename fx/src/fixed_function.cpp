@@ -552,6 +552,7 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
     body.push_back("float4 fx9_s = fx9_VertexColors.y > 0.0 ? fx9_vspecular : float4(0.0, 0.0, 0.0, 0.0);");
   }
   std::set<uint32_t> sets, device_textures;  // device_textures: fx9_DeviceTextureN read
+  std::set<uint32_t> sized_sets;              // coordinate sets extended by their vertex size
   size_t k = 0;
   for (const std::string& sem : rq.outputs) {
     std::string out = "fx9_out" + std::to_string(k++);
@@ -597,15 +598,31 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
         v = in;
         generated = false;
       }
-      uint32_t ttff = st.get("TextureTransformFlags", int(stage), 0);
-      if ((ttff & 0xff) != 0) {
-        // D3D9 extends two-component coordinates with 1 so the matrix's third row translates.
-        std::string base = generated ? v : "float4(" + in + ".xy, 1.0, 0.0)";
+      uint32_t ttff = st.get("TextureTransformFlags", int(stage), 0), count = ttff & 0xff;
+      bool projected = (ttff & kTtffProjected) != 0;
+      // COUNT1 without PROJECTED leaves the coordinates as the vertex gave them, as the drivers
+      // do (Wine's texture_transform_flags_test: a zero matrix with COUNT1 still samples (u, v)).
+      if (count != 0 && (count != 1 || projected)) {
+        // The vertex's coordinates extended with 1 after its last component, then zeros, so
+        // the matrix row after them translates: (u, 1, 0, 0), (u, v, 1, 0), (u, v, w, 1). The
+        // component count is the vertex layout's, known per draw (fx9_TexCoordSizes).
+        std::string base = v;
+        if (!generated && set < 8) {
+          sized_sets.insert(set);
+          base = "fx9_extend_texcoord(" + in + ", fx9_TexCoordSizes" + std::to_string(set / 4) + "." +
+                 "xyzw"[set % 4] + ")";
+        }
         // Without a TextureTransform[n] state: the device's SetTransform(D3DTS_TEXTUREn).
         std::string device = "fx9_DeviceTexture" + std::to_string(stage);
         std::string matrix = st.matrix("TextureTransform", int(stage));
         if (matrix.empty() && stage < 8) device_textures.insert(stage), matrix = device;
         v = "mul(" + base + ", " + (matrix.empty() ? m("TextureTransform", int(stage)) : matrix) + ")";
+        // COUNTn keeps n results; the rest read 0 (a volume texture under COUNT2 samples w = 0).
+        if (!projected && count < 4) {
+          std::string keep = "float4(" + v + ")";
+          v = "float4(" + keep + ".x, " + (count > 1 ? keep + ".y" : "0.0") + ", " + (count > 2 ? keep + ".z" : "0.0") +
+              ", 0.0)";
+        }
       }
       body.push_back(out + " = " + v + ";");
     }
@@ -645,6 +662,18 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
   for (uint32_t t : device_textures)
     out.insert(out.begin() + 4, "float4x4 fx9_DeviceTexture" + std::to_string(t) + ";  // SetTransform(D3DTS_TEXTURE" +
                                     std::to_string(t) + ")");
+  if (!sized_sets.empty()) {
+    std::vector<std::string> extend = {
+        "float4 fx9_TexCoordSizes0;  // components TEXCOORD0..3 of the vertex have, set per draw",
+        "float4 fx9_TexCoordSizes1;  // TEXCOORD4..7",
+        "float4 fx9_extend_texcoord(float4 t, float n) {",
+        "  if (n == 1.0) return float4(t.x, 1.0, 0.0, 0.0);",
+        "  if (n == 2.0) return float4(t.xy, 1.0, 0.0);",
+        "  if (n == 3.0) return float4(t.xyz, 1.0);",
+        "  return t;",
+        "}"};
+    out.insert(out.begin() + 4, extend.begin(), extend.end());
+  }
   for (size_t j = 0; j < params.size(); ++j) out.push_back("    " + params[j] + (j + 1 < params.size() ? "," : ""));
   out.push_back(") {");
   for (const std::string& l : body) out.push_back("  " + l);

@@ -88,6 +88,17 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
     return 0.0f;
   };
   patch(vs.stage->reflection, *vs.block, "fx9_VertexColors", {has("COLOR0"), has("COLOR1"), 0, 0});
+  // How many components each TEXCOORDn of the vertex has: the fixed-function texture transform
+  // extends them as D3D9 does. fx9's own quad gives TEXCOORD0 as (u, v).
+  std::array<float, 8> sizes{};
+  if (!layout) sizes[0] = 2;
+  for (const VertexElement& e : layout ? *layout : std::vector<VertexElement>{}) {
+    std::string sem = canonical_semantic(e.semantic);
+    if (sem.rfind("TEXCOORD", 0) == 0 && sem.size() == 9 && sem[8] >= '0' && sem[8] <= '7')
+      sizes[size_t(sem[8] - '0')] = float(e.components);
+  }
+  patch(vs.stage->reflection, *vs.block, "fx9_TexCoordSizes0", {sizes[0], sizes[1], sizes[2], sizes[3]});
+  patch(vs.stage->reflection, *vs.block, "fx9_TexCoordSizes1", {sizes[4], sizes[5], sizes[6], sizes[7]});
   // The device's SetTransform matrices, for fixed-function passes that set no transform state.
   for (const fx::UniformField& f : vs.stage->reflection.globals.fields) {
     static const std::pair<const char*, uint32_t> kTransforms[] = {

@@ -548,6 +548,53 @@ TEST_P(DriverFidelity, DeviceTextureTransformIsUsed) {
   EXPECT_EQ(match(draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, data, 0), 1, 1, 0x00bf4000, 1), "");
 }
 
+// texture_transform_flags_test: what the texture matrix receives and what the stage samples.
+// visual.c draws untransformed quads (FVF XYZ | TEX1 or declarations with 1 or 3 coordinates)
+// through SetTransform(D3DTS_TEXTURE0) on a gradient texture (red = v, green = u there); its
+// expectations, read back as the coordinates they sample, are the rows below. Here the 4x4 grid
+// (texel x = u, y = v, point sampled, clamped) shows the coordinates; exact, as visual.c compares.
+// - disabled flags ignore the (zero) matrix: (1, 1) samples the far corner (0x00ffff00);
+// - COUNT2 through a zero matrix gives (0, 0) (0x00000000);
+// - two coordinates reach the matrix as (u, v, 1, 0): _31 = 1 and _42 = 1 give (1, 0) (0x0000ff00);
+// - likewise _32 = 1 turns (0.8, 0.2) into (0, 1) (0x00ff0000);
+// - COUNT1 leaves the coordinates as given, whatever the matrix (0x0033cc00: (0.8, 0.2));
+// - three coordinates arrive as (u, v, w, 1): _42 = 1 alone gives (0, 1) (0x0000ff00, volume);
+// - one arrives as (u, 1, 0, 0): a matrix rotating the components gives (1, 0) (0x00ff0000).
+TEST_P(DriverFidelity, TextureTransformExtendsAndCountsCoordinates) {
+  rt::Texture& tex = grid();
+  struct Case {
+    const char* what;
+    const char* flags;
+    std::array<float, 16> matrix;
+    std::vector<float> coords;
+    uint32_t texel_x, texel_y;
+  } cases[] = {
+      {"disabled", "DISABLE", {}, {1, 1}, 3, 3},
+      {"COUNT2, zero matrix", "COUNT2", {}, {1, 1}, 0, 0},
+      {"COUNT4 of two coordinates", "COUNT4", {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0}, {0.5f, 0.5f}, 3, 0},
+      {"COUNT2, third row", "COUNT2", {0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0}, {0.8f, 0.2f}, 0, 3},
+      {"COUNT1", "COUNT1", {0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0}, {0.8f, 0.2f}, 3, 0},
+      {"COUNT4 of three coordinates", "COUNT4", {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0}, {1, 1, 1}, 0, 3},
+      {"COUNT4 of one coordinate", "COUNT4", {0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}, {1}, 3, 0},
+  };
+  for (const Case& c : cases) {
+    auto e = effect(std::string("texture Tex; technique T { pass P { FVF = XYZ | TEX1; ZEnable = FALSE; "
+                                "CullMode = NONE; Lighting = FALSE; Texture[0] = <Tex>; MinFilter[0] = POINT; "
+                                "MagFilter[0] = POINT; AddressU[0] = CLAMP; AddressV[0] = CLAMP; "
+                                "ColorOp[0] = SELECTARG1; ColorArg1[0] = TEXTURE; TextureTransformFlags[0] = ") +
+                    c.flags + "; } }");
+    ASSERT_TRUE(e) << c.what;
+    ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
+    ASSERT_EQ(renderer_->set_transform(16, c.matrix.data()), "");
+    auto data = quad([&](int x, int y, std::vector<float>& d) {
+      for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f}) d.push_back(f);
+      for (float f : c.coords) d.push_back(f);
+    });
+    rt::Image got = draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", uint32_t(c.coords.size())}}, data, 0xff0000ff);
+    EXPECT_EQ(match(got, 1, 1, grid_color(c.texel_x, c.texel_y), 0), "") << c.what;
+  }
+}
+
 // shademode_test: ShadeMode = FLAT colours each triangle with its first vertex's colours (D3D9's
 // provoking vertex); GOURAUD interpolates. One triangle over the target, red first, then green
 // and blue: flat gives red everywhere; pre-transformed and transformed vertices alike.

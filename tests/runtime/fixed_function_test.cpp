@@ -450,7 +450,8 @@ TEST_P(FixedFunctionLighting, TextureCoordinateGeneration) {
 }
 
 TEST_P(FixedFunctionLighting, TextureTransformMovesCoordinates) {
-  // COUNT2: (u, v, 1, 0) times the matrix; its third row translates by (0.25, -0.5).
+  // COUNT2: (u, v, 1, 0) times the matrix; its third row translates by (0.25, -0.5). COUNT2 keeps
+  // two results, z and w read 0 (as the drivers sample a volume texture, see driver_fidelity_test).
   auto e = effect(R"(float4x4 M = {2,0,0,0, 0,1,0,0, 0.25,-0.5,1,0, 0,0,0,1};
 technique T { pass P { Lighting = false; TextureTransform[0] = <M>; TextureTransformFlags[0] = COUNT2;
   PixelShader = asm { ps_2_0
@@ -462,7 +463,7 @@ technique T { pass P { Lighting = false; TextureTransform[0] = <M>; TextureTrans
   const float uv[3][2] = {{0, 0}, {1, 0}, {0, 1}};
   for (int k = 0; k < 3; ++k) {
     for (float f : {kCorners[k][0], kCorners[k][1], 0.5f, 1.0f, uv[k][0], uv[k][1]}) data.push_back(f);
-    want[k] = {2 * uv[k][0] + 0.25f, uv[k][1] - 0.5f, 1, 0};
+    want[k] = {2 * uv[k][0] + 0.25f, uv[k][1] - 0.5f, 0, 0};
   }
   expect_interpolated(draw(*e, {{"POSITION0", 4}, {"TEXCOORD0", 2}}, data), want, "texture transform");
 }
