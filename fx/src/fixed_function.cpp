@@ -262,6 +262,10 @@ std::string fog_factor(const PassStates& st, uint32_t mode, const std::string& d
 
 }  // namespace
 
+bool flat_shading(const Effect& fx, const Pass& pass, const ValueLookup* values) {
+  return PassStates(fx, pass, values).get("ShadeMode", -1, 2) == 1;
+}
+
 bool fog_enabled(const Effect& fx, const Pass& pass, const ValueLookup* values) {
   return fog_on(PassStates(fx, pass, values));
 }

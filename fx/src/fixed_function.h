@@ -46,6 +46,9 @@ struct FogInput {
   bool from_generated_vertex_stage = false;
   std::string pixel_depth;  // the pixel's z in 0..1 (D3D9's depth), for table fog
 };
+// Whether the pass sets ShadeMode = FLAT: colour inputs of every pixel stage, shaders' too, then
+// take the triangle's first vertex's values.
+bool flat_shading(const Effect& fx, const Pass& pass, const ValueLookup* values);
 // Whether the pass turns fog on (FogEnable).
 bool fog_enabled(const Effect& fx, const Pass& pass, const ValueLookup* values);
 // Whether table fog (by the pixel's depth) rather than the FOG varying decides the fog.

@@ -951,9 +951,11 @@ class Emitter {
           if (m == "nointerpolation" || m == "centroid" || m == "linear" || m == "noperspective" ||
               m == "sample")
             interp += m + " ";
-        // D3D9 interpolates pixel-shader COLOR inputs with centroid sampling.
-        if (leaf.semantic.rfind("COLOR", 0) == 0 && interp.find("centroid") == std::string::npos)
-          interp += "centroid ";
+        // D3D9 interpolates pixel-shader COLOR inputs with centroid sampling, or not at all
+        // under ShadeMode = FLAT.
+        bool color = leaf.semantic.rfind("COLOR", 0) == 0;
+        if (color && req_.flat_colors) interp = "nointerpolation ";
+        else if (color && interp.find("centroid") == std::string::npos) interp += "centroid ";
         params.push_back(interp + "in float4 " + in + " : " + leaf.semantic);
         // The vertex stage sits 1/128 pixel short of D3D9's half-pixel shift vertically (the
         // fill rule, see below): its screen-space slope moves each varying back to the value

@@ -69,6 +69,8 @@ struct StageRequest {
   // Compiled pixel shader: D3D9 fogs its colour after it (vs/ps 1.x-2.x with FogEnable; `pass`
   // names the fog states).
   bool fog_after_shader = false;
+  // Compiled pixel shader of a ShadeMode = FLAT pass: COLOR inputs are not interpolated.
+  bool flat_colors = false;
 };
 
 std::optional<StageSource> emit_stage_hlsl(const Effect& effect, const StageRequest& request,

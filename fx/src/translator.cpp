@@ -519,6 +519,7 @@ std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_ind
     }
   }
   preq.after_vertex_shader = vs->compile != nullptr;
+  preq.flat_colors = ps->compile && flat_shading(fx, pass, values);
   preq.available_varyings = vs_outputs;
 
   auto vprog = compile_stage(fx, vreq, opt, units, diags);

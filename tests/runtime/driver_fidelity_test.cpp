@@ -597,12 +597,23 @@ TEST_P(DriverFidelity, TextureTransformExtendsAndCountsCoordinates) {
 
 // shademode_test: ShadeMode = FLAT colours each triangle with its first vertex's colours (D3D9's
 // provoking vertex); GOURAUD interpolates. One triangle over the target, red first, then green
-// and blue: flat gives red everywhere; pre-transformed and transformed vertices alike.
+// and blue: flat gives red everywhere; pre-transformed and transformed vertices alike. The shader
+// rows follow D3DRS_SHADEMODE's documentation (COLOR inputs of pixel shaders are flat too); they
+// are not a visual.c measurement.
 TEST_P(DriverFidelity, FlatShadingTakesTheFirstVertexColour) {
-  for (bool pretransformed : {true, false}) {
-    auto e = effect(std::string("technique T { pass P { ShadeMode = FLAT; CullMode = NONE; ZEnable = FALSE; ") +
-                    (pretransformed ? "" : "FVF = XYZ | DIFFUSE; Lighting = FALSE; ") + "} }");
-    ASSERT_TRUE(e);
+  const std::pair<const char*, std::string> variants[] = {
+      {"XYZRHW", ""},
+      {"XYZ", "FVF = XYZ | DIFFUSE; Lighting = FALSE;"},
+      {"vs_1_1 + ps_1_1", "VertexShader = asm { vs_1_1\n dcl_position v0\n dcl_color v1\n mov oPos, v0\n mov oD0, v1 };\n"
+                          "PixelShader = asm { ps_1_1\n mov r0, v0 };"},
+      {"vs_3_0 + ps_3_0", "VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS();"},
+  };
+  for (const auto& [what, states] : variants) {
+    bool pretransformed = std::string(what) == "XYZRHW";
+    auto e = effect("float4 VS(float4 p : POSITION, inout float4 c : COLOR0) : POSITION { return p; }\n"
+                    "float4 PS(float4 c : COLOR0) : COLOR { return c; }\n"
+                    "technique T { pass P { ShadeMode = FLAT; CullMode = NONE; ZEnable = FALSE; " + states + " } }");
+    ASSERT_TRUE(e) << what;
     std::vector<float> data;
     const float corners[3][2] = {{-1, -1}, {-1, 3}, {3, -1}};  // clip space; (x + 1) * 2 - 0.5 pixels
     const uint32_t colors[3] = {0xffff0000, 0xff00ff00, 0xff0000ff};
@@ -615,8 +626,7 @@ TEST_P(DriverFidelity, FlatShadingTakesTheFirstVertexColour) {
     }
     rt::Image got = draw(*e, {{"POSITION0", 4}, {"COLOR0", 4}}, data, 0);
     for (uint32_t y = 0; y < 4; ++y)
-      for (uint32_t x = 0; x < 4; ++x)
-        EXPECT_EQ(match(got, x, y, 0x00ff0000, 0), "") << (pretransformed ? "XYZRHW" : "XYZ");
+      for (uint32_t x = 0; x < 4; ++x) EXPECT_EQ(match(got, x, y, 0x00ff0000, 0), "") << what;
   }
 }
 
