@@ -294,6 +294,34 @@ TEST_P(DriverFidelity, Shader3PassesAreNotFogged) {
   EXPECT_EQ(match(draw(*e, {{"POSITION0", 3}, {"COLOR0", 4}}, data, 0xffff00ff), 1, 1, 0x00ff0000, 0), "");
 }
 
+// ---- lighting ----
+
+// lighting_test, first frame: with no light enabled, identity transforms and D3D9's default
+// (zero) material and ambient, lit quads are black with or without normals; unlit ones keep their
+// vertex colour (0x00ff0000, 0x00000000, 0x000000ff, and black for the lit quad with normals;
+// visual.c compares exactly).
+TEST_P(DriverFidelity, LightingWithoutLightsIsBlack) {
+  for (bool normals : {false, true}) {
+    for (bool lit : {false, true}) {
+      auto e = effect(std::string("technique T { pass P { ZEnable = FALSE; CullMode = NONE; Lighting = ") +
+                      (lit ? "TRUE" : "FALSE") + "; FVF = XYZ | DIFFUSE" + (normals ? " | NORMAL" : "") + "; } }");
+      ASSERT_TRUE(e);
+      uint32_t color = normals ? 0xff0000ff : 0xffff0000;
+      auto data = quad([&](int x, int y, std::vector<float>& d) {
+        for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f}) d.push_back(f);
+        if (normals)
+          for (float f : {1.0f, 1.0f, 1.0f}) d.push_back(f);
+        for (float f : rgba(color)) d.push_back(f);
+      });
+      std::vector<rt::VertexElement> layout = {{"POSITION0", 3}};
+      if (normals) layout.push_back({"NORMAL0", 3});
+      layout.push_back({"COLOR0", 4});
+      EXPECT_EQ(match(draw(*e, layout, data, 0xffffffff), 1, 1, lit ? 0 : color & 0xffffff, 0), "")
+          << (lit ? "lit" : "unlit") << (normals ? " with normals" : " without normals");
+    }
+  }
+}
+
 // ---- pixel shaders 1.x ----
 
 // texkill_test: ps_1_1..1_3 texkill kills where any component of the coordinates, w included,
