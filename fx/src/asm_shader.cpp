@@ -1451,13 +1451,26 @@ class AsmLowering {
       if ((v.type.base != BaseType::VertexShader && v.type.base != BaseType::PixelShader) ||
           !v.initializer)
         continue;
-      const Pass* pass = first_pass_using(v.name);
+      std::vector<std::pair<Pass*, StateAssignment*>> users = passes_using(v.name);
+      const Pass* pass = users.empty() ? nullptr : users[0].first;
       std::vector<Expr*> blocks;
-      if (v.initializer->kind == Expr::Kind::Asm) blocks.push_back(v.initializer.get());
+      if (v.initializer->kind == Expr::Kind::Asm) {
+        // Another pass whose texture-stage states change the generated code (projected
+        // coordinates, bump matrices, texture types) gets a function of its own, as D3D9 applies
+        // each pass's own states to the one shader object.
+        for (size_t k = 1; k < users.size(); ++k)
+          if (reads_stages_differently(*v.initializer, *pass, *users[k].first))
+            per_pass_.push_back({users[k].second, asm_copy(*v.initializer), users[k].first});
+        blocks.push_back(v.initializer.get());
+      }
       if (v.initializer->kind == Expr::Kind::InitList)
         for (auto& c : v.initializer->children)
           if (c->kind == Expr::Kind::Asm) blocks.push_back(c.get());
       for (Expr* e : blocks) lower(*e, pass);
+    }
+    for (PerPass& p : per_pass_) {
+      lower(*p.block, p.pass);
+      p.state->value = std::move(p.block);
     }
     // The samplers texture stages read (fixed-function passes and assembly): one per stage a
     // pass binds with Texture[n] or Sampler[n].
@@ -1490,15 +1503,43 @@ class AsmLowering {
   }
 
  private:
-  const Pass* first_pass_using(const std::string& name) const {
-    for (const Technique& t : fx_.techniques)
-      for (const Pass& p : t.passes)
-        for (const StateAssignment& s : p.states) {
+  // The passes whose VertexShader/PixelShader state names the shader variable `name` (directly,
+  // or an element of it), in order, with that state.
+  std::vector<std::pair<Pass*, StateAssignment*>> passes_using(const std::string& name) {
+    std::vector<std::pair<Pass*, StateAssignment*>> out;
+    for (Technique& t : fx_.techniques)
+      for (Pass& p : t.passes)
+        for (StateAssignment& s : p.states) {
           const Expr* e = s.value.get();
           if (e && e->kind == Expr::Kind::Index) e = e->children[0].get();
-          if (e && e->kind == Expr::Kind::Name && e->text == name) return &p;
+          if (e && e->kind == Expr::Kind::Name && e->text == name) {
+            out.push_back({&p, &s});
+            break;
+          }
         }
-    return nullptr;
+    return out;
+  }
+
+  // Whether `block` translates differently under pass b's texture-stage states than under a's.
+  bool reads_stages_differently(const Expr& block, const Pass& a, const Pass& b) const {
+    AsmStageStates sa = stage_states(a), sb = stage_states(b);
+    Diagnostics scratch;  // the real lowering reports the block's errors once
+    auto ga = translate_asm(fx_.tokens, block.tokens, "fx9asm_probe", &sa, block.loc, scratch);
+    auto gb = translate_asm(fx_.tokens, block.tokens, "fx9asm_probe", &sb, block.loc, scratch);
+    if (!ga || !gb) return ga.has_value() != gb.has_value();
+    if (ga->lines.size() != gb->lines.size()) return true;
+    for (size_t i = 0; i < ga->lines.size(); ++i)
+      if (ga->lines[i].first != gb->lines[i].first) return true;
+    return false;
+  }
+
+  static std::unique_ptr<Expr> asm_copy(const Expr& block) {
+    auto e = std::make_unique<Expr>();
+    e->kind = Expr::Kind::Asm;
+    e->text = block.text;
+    e->loc = block.loc;
+    e->tokens = block.tokens;
+    return e;
   }
 
   // The texture-stage states of a pass an assembly shader reads.
@@ -1613,6 +1654,13 @@ class AsmLowering {
   Diagnostics& diags_;
   int counter_ = 0;
   bool helpers_added_ = false;
+  // Shader-variable uses that get their own function: the pass state to point at it.
+  struct PerPass {
+    StateAssignment* state;
+    std::unique_ptr<Expr> block;
+    const Pass* pass;
+  };
+  std::vector<PerPass> per_pass_;
 };
 
 }  // namespace

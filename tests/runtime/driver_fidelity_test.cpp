@@ -658,6 +658,41 @@ TEST_P(DriverFidelity, FlatShadingTakesTheFirstVertexColour) {
   }
 }
 
+// One shader variable in two passes follows each pass's own texture-stage states, as D3D9 applies
+// the device's current states to the shader object: ps_1_1 `tex t0` divides by z in the pass
+// with TextureTransformFlags[0] = COUNT3 | PROJECTED and not in the other (fx9 used the first
+// pass's states for both). (2.5u, 2.5v, 2.5, 1) with (u, v) = (0.625, 0.125) samples texel (2, 0)
+// projected and the clamped (3, 1) unprojected; the rule, not a visual.c row.
+TEST_P(DriverFidelity, SharedShaderVariableFollowsEachPassesStages) {
+  rt::Texture& tex = grid();
+  const std::string stage = "Texture[0] = <Tex>; MinFilter[0] = POINT; MagFilter[0] = POINT; AddressU[0] = CLAMP; "
+                            "AddressV[0] = CLAMP; CullMode = NONE; ZEnable = FALSE; PixelShader = <ps>;";
+  auto e = effect("texture Tex; PixelShader ps = asm { ps_1_1\n tex t0\n mov r0, t0 };\n"
+                  "technique T { pass Projected { " + stage + " TextureTransformFlags[0] = COUNT3 | PROJECTED; }\n"
+                  "pass Plain { " + stage + " } }");
+  ASSERT_TRUE(e);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x * 4.0f - 0.5f, y * 4.0f - 0.5f, 0.5f, 1.0f, 2.5f * 0.625f, 2.5f * 0.125f, 2.5f, 1.0f})
+      d.push_back(f);
+  });
+  const std::vector<rt::VertexElement> layout = {{"POSITION0", 4}, {"TEXCOORD0", 4}};
+  for (uint32_t pass : {0u, 1u}) {
+    textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, 4, 4));
+    ASSERT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
+    renderer_->clear(rt::kClearTarget, 0, 1.0f, 0);
+    uint32_t passes = 0;
+    ASSERT_TRUE(e->begin(&passes).ok);
+    ASSERT_TRUE(e->begin_pass(pass).ok);
+    rt::Status s = e->draw_primitive(layout, data.data(), 6, false);
+    EXPECT_TRUE(s.ok) << s.message;
+    ASSERT_TRUE(e->end_pass().ok);
+    ASSERT_TRUE(e->end().ok);
+    EXPECT_EQ(match(renderer_->read_target(0), 1, 1, pass == 0 ? grid_color(2, 0) : grid_color(3, 1), 1), "")
+        << (pass == 0 ? "projected pass" : "plain pass");
+  }
+}
+
 // ---- pipeline plumbing ----
 
 // A pass without a vertex shader (pre-transformed vertices) passes every varying the pixel shader
