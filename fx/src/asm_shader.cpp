@@ -1419,18 +1419,23 @@ namespace {
 // Lexes generated HLSL lines into tokens that point at the assembly they came from.
 void lex_generated(const std::vector<std::pair<std::string, SourceLoc>>& lines,
                    std::vector<Token>& out) {
-  for (const auto& [text, origin] : lines) {
-    SourceFile file("<fx9 asm>", text);
-    Diagnostics scratch;
-    std::vector<Token> t = lex(file, 0, scratch);
-    bool first = true;
-    for (Token& tok : t) {
-      if (tok.kind == TokenKind::End) break;
-      tok.loc = origin;
-      tok.line_start = first;
-      first = false;
-      out.push_back(std::move(tok));
-    }
+  // One lexer run over all lines (a run per line cost more than the lexing itself), then each
+  // token takes its line's origin.
+  std::string text;
+  for (const auto& line : lines) text += line.first + "\n";
+  SourceFile file("<fx9 asm>", std::move(text));
+  Diagnostics scratch;
+  std::vector<Token> tokens = lex(file, 0, scratch);
+  out.reserve(out.size() + tokens.size());
+  uint32_t last_line = 0;
+  for (Token& tok : tokens) {
+    if (tok.kind == TokenKind::End) break;
+    uint32_t line = tok.loc.line;  // 1-based line of the joined text
+    if (line == 0 || line > lines.size()) continue;
+    tok.line_start = line != last_line;
+    last_line = line;
+    tok.loc = lines[line - 1].second;
+    out.push_back(std::move(tok));
   }
 }
 

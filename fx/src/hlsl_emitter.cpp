@@ -568,12 +568,17 @@ class Emitter {
     w_.line("#define BOOL bool");
     // glslang writes integer and bool matrices (int4x4 pattern = {...}) as SPIR-V matrices of
     // integers, which SPIR-V forbids; D3D9's shader models compute them as floats anyway.
-    static const std::regex kIntegerMatrix("^(int|uint|dword|bool)[1-4]x[1-4]$");
+    // (int|uint|dword|bool)[1-4]x[1-4], tested by hand: this scans every token of the effect.
+    auto integer_matrix = [](const std::string& t) {
+      size_t n = t.size();
+      if (n < 6 || n > 8 || t[n - 2] != 'x' || t[n - 1] < '1' || t[n - 1] > '4' || t[n - 3] < '1' || t[n - 3] > '4')
+        return false;
+      std::string_view base(t.data(), n - 3);
+      return base == "int" || base == "uint" || base == "dword" || base == "bool";
+    };
     std::set<std::string> matrix_types;
     for (const Token& t : fx_.tokens)
-      if (t.is_ident() && t.text.size() <= 8 && t.text.find('x') != std::string::npos &&
-          std::regex_match(t.text, kIntegerMatrix))
-        matrix_types.insert(t.text);
+      if (t.is_ident() && integer_matrix(t.text)) matrix_types.insert(t.text);
     for (const std::string& m : matrix_types)
       w_.line("#define " + m + " float" + m.substr(m.size() - 3));
     // D3D9's shader models have no double precision: fxc compiles double as float there.

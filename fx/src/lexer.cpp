@@ -148,7 +148,7 @@ class Lexer {
         std::string_view rest(s.data() + pos_, s.size() - pos_);
         std::string_view match;
         for (std::string_view p : kPuncts)
-          if (rest.substr(0, p.size()) == p) {
+          if (p[0] == c && rest.substr(0, p.size()) == p) {  // first char first: the scan is hot
             match = p;
             break;
           }
