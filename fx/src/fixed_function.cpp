@@ -262,6 +262,34 @@ std::string fog_factor(const PassStates& st, uint32_t mode, const std::string& d
 
 }  // namespace
 
+bool flat_shading(const Effect& fx, const Pass& pass, const ValueLookup* values) {
+  return PassStates(fx, pass, values).get("ShadeMode", -1, 2) == 1;
+}
+
+bool fog_enabled(const Effect& fx, const Pass& pass, const ValueLookup* values) {
+  return fog_on(PassStates(fx, pass, values));
+}
+
+bool fogs_by_pixel_depth(const Effect& fx, const Pass& pass, const ValueLookup* values, const FogInput& in) {
+  return uses_table_fog(fx, pass, values) && !(in.from_generated_vertex_stage && !in.varying.empty());
+}
+
+std::string fog_blend(const Effect& fx, const Pass& pass, const ValueLookup* values, const FogInput& in,
+                      const std::string& color) {
+  PassStates st(fx, pass, values);
+  uint32_t table = st.get("FogTableMode", -1, kFogNone);
+  std::string f;
+  if (table != kFogNone) {
+    // Table fog: the formula of the depth (EXP2 for modes beyond it, as D3D9 clamps them).
+    std::string depth = fogs_by_pixel_depth(fx, pass, values, in) ? in.pixel_depth : in.varying + ".x";
+    f = fog_factor(st, table == kFogLinear || table == kFogExp ? table : kFogExp2, depth);
+  } else {
+    f = in.varying.empty() ? "0.0" : in.varying + ".x";
+  }
+  return color + ".rgb = lerp(" + st.vec("FogColor", -1, 4, "float4(0.0, 0.0, 0.0, 0.0)") + ".rgb, " + color +
+         ".rgb, saturate(" + f + "));";
+}
+
 std::vector<std::string> fixed_function_pixel_inputs(const Effect& fx, const Pass& pass,
                                                      const ValueLookup* values, bool after_ff_vertex) {
   PassStates st(fx, pass, values);
@@ -415,14 +443,16 @@ std::vector<std::string> fixed_function_pixel_stage(const FixedFunctionRequest& 
   body.push_back("float4 fx9_result = fx9_current;");
   if (st.get("SpecularEnable", -1, 0)) body.push_back("fx9_result.rgb = saturate(fx9_result.rgb + fx9_specular.rgb);");
   if (fog_on(st)) {
-    input("FOG0", "fx9_fog", "float4(1.0, 0.0, 0.0, 0.0)");
-    uint32_t table = st.get("FogTableMode", -1, kFogNone);
-    std::string f = "fx9_fog.x";
-    // Pixel (table) fog from the eye depth the vertex stage sends in FOG.
-    if (table != kFogNone)
-      f = fog_factor(st, table == kFogLinear || table == kFogExp ? table : kFogExp2, "fx9_fog.x");
-    body.push_back("fx9_result.rgb = lerp(" + st.vec("FogColor", -1, 4, "float4(0.0, 0.0, 0.0, 0.0)") +
-                   ".rgb, fx9_result.rgb, saturate(" + f + "));");
+    FogInput fog;
+    fog.from_generated_vertex_stage = !rq.after_vertex_shader;
+    fog.pixel_depth = "fx9_fragcoord.z";
+    if (rq.varyings.count("FOG0")) {
+      input("FOG0", "fx9_fog", "");
+      fog.varying = "fx9_fog";
+    }
+    if (fogs_by_pixel_depth(*rq.effect, *rq.pass, rq.values, fog))
+      params.push_back("in float4 fx9_fragcoord : SV_Position");
+    body.push_back(fog_blend(*rq.effect, *rq.pass, rq.values, fog, "fx9_result"));
   }
   body.push_back("fx9_color0 = fx9_result;");
   if (rq.alpha_test) body.push_back("if (!fx9_alpha_pass(fx9_color0.a)) discard;");
@@ -526,6 +556,7 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
     body.push_back("float4 fx9_s = fx9_VertexColors.y > 0.0 ? fx9_vspecular : float4(0.0, 0.0, 0.0, 0.0);");
   }
   std::set<uint32_t> sets, device_textures;  // device_textures: fx9_DeviceTextureN read
+  std::set<uint32_t> sized_sets;              // coordinate sets extended by their vertex size
   size_t k = 0;
   for (const std::string& sem : rq.outputs) {
     std::string out = "fx9_out" + std::to_string(k++);
@@ -571,15 +602,31 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
         v = in;
         generated = false;
       }
-      uint32_t ttff = st.get("TextureTransformFlags", int(stage), 0);
-      if ((ttff & 0xff) != 0) {
-        // D3D9 extends two-component coordinates with 1 so the matrix's third row translates.
-        std::string base = generated ? v : "float4(" + in + ".xy, 1.0, 0.0)";
+      uint32_t ttff = st.get("TextureTransformFlags", int(stage), 0), count = ttff & 0xff;
+      bool projected = (ttff & kTtffProjected) != 0;
+      // COUNT1 without PROJECTED leaves the coordinates as the vertex gave them, as the drivers
+      // do (Wine's texture_transform_flags_test: a zero matrix with COUNT1 still samples (u, v)).
+      if (count != 0 && (count != 1 || projected)) {
+        // The vertex's coordinates extended with 1 after its last component, then zeros, so
+        // the matrix row after them translates: (u, 1, 0, 0), (u, v, 1, 0), (u, v, w, 1). The
+        // component count is the vertex layout's, known per draw (fx9_TexCoordSizes).
+        std::string base = v;
+        if (!generated && set < 8) {
+          sized_sets.insert(set);
+          base = "fx9_extend_texcoord(" + in + ", fx9_TexCoordSizes" + std::to_string(set / 4) + "." +
+                 "xyzw"[set % 4] + ")";
+        }
         // Without a TextureTransform[n] state: the device's SetTransform(D3DTS_TEXTUREn).
         std::string device = "fx9_DeviceTexture" + std::to_string(stage);
         std::string matrix = st.matrix("TextureTransform", int(stage));
         if (matrix.empty() && stage < 8) device_textures.insert(stage), matrix = device;
         v = "mul(" + base + ", " + (matrix.empty() ? m("TextureTransform", int(stage)) : matrix) + ")";
+        // COUNTn keeps n results; the rest read 0 (a volume texture under COUNT2 samples w = 0).
+        if (!projected && count < 4) {
+          std::string keep = "float4(" + v + ")";
+          v = "float4(" + keep + ".x, " + (count > 1 ? keep + ".y" : "0.0") + ", " + (count > 2 ? keep + ".z" : "0.0") +
+              ", 0.0)";
+        }
       }
       body.push_back(out + " = " + v + ";");
     }
@@ -619,6 +666,18 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
   for (uint32_t t : device_textures)
     out.insert(out.begin() + 4, "float4x4 fx9_DeviceTexture" + std::to_string(t) + ";  // SetTransform(D3DTS_TEXTURE" +
                                     std::to_string(t) + ")");
+  if (!sized_sets.empty()) {
+    std::vector<std::string> extend = {
+        "float4 fx9_TexCoordSizes0;  // components TEXCOORD0..3 of the vertex have, set per draw",
+        "float4 fx9_TexCoordSizes1;  // TEXCOORD4..7",
+        "float4 fx9_extend_texcoord(float4 t, float n) {",
+        "  if (n == 1.0) return float4(t.x, 1.0, 0.0, 0.0);",
+        "  if (n == 2.0) return float4(t.xy, 1.0, 0.0);",
+        "  if (n == 3.0) return float4(t.xyz, 1.0);",
+        "  return t;",
+        "}"};
+    out.insert(out.begin() + 4, extend.begin(), extend.end());
+  }
   for (size_t j = 0; j < params.size(); ++j) out.push_back("    " + params[j] + (j + 1 < params.size() ? "," : ""));
   out.push_back(") {");
   for (const std::string& l : body) out.push_back("  " + l);

@@ -568,12 +568,17 @@ class Emitter {
     w_.line("#define BOOL bool");
     // glslang writes integer and bool matrices (int4x4 pattern = {...}) as SPIR-V matrices of
     // integers, which SPIR-V forbids; D3D9's shader models compute them as floats anyway.
-    static const std::regex kIntegerMatrix("^(int|uint|dword|bool)[1-4]x[1-4]$");
+    // (int|uint|dword|bool)[1-4]x[1-4], tested by hand: this scans every token of the effect.
+    auto integer_matrix = [](const std::string& t) {
+      size_t n = t.size();
+      if (n < 6 || n > 8 || t[n - 2] != 'x' || t[n - 1] < '1' || t[n - 1] > '4' || t[n - 3] < '1' || t[n - 3] > '4')
+        return false;
+      std::string_view base(t.data(), n - 3);
+      return base == "int" || base == "uint" || base == "dword" || base == "bool";
+    };
     std::set<std::string> matrix_types;
     for (const Token& t : fx_.tokens)
-      if (t.is_ident() && t.text.size() <= 8 && t.text.find('x') != std::string::npos &&
-          std::regex_match(t.text, kIntegerMatrix))
-        matrix_types.insert(t.text);
+      if (t.is_ident() && integer_matrix(t.text)) matrix_types.insert(t.text);
     for (const std::string& m : matrix_types)
       w_.line("#define " + m + " float" + m.substr(m.size() - 3));
     // D3D9's shader models have no double precision: fxc compiles double as float there.
@@ -951,9 +956,11 @@ class Emitter {
           if (m == "nointerpolation" || m == "centroid" || m == "linear" || m == "noperspective" ||
               m == "sample")
             interp += m + " ";
-        // D3D9 interpolates pixel-shader COLOR inputs with centroid sampling.
-        if (leaf.semantic.rfind("COLOR", 0) == 0 && interp.find("centroid") == std::string::npos)
-          interp += "centroid ";
+        // D3D9 interpolates pixel-shader COLOR inputs with centroid sampling, or not at all
+        // under ShadeMode = FLAT.
+        bool color = leaf.semantic.rfind("COLOR", 0) == 0;
+        if (color && req_.flat_colors) interp = "nointerpolation ";
+        else if (color && interp.find("centroid") == std::string::npos) interp += "centroid ";
         params.push_back(interp + "in float4 " + in + " : " + leaf.semantic);
         // The vertex stage sits 1/128 pixel short of D3D9's half-pixel shift vertically (the
         // fill rule, see below): its screen-space slope moves each varying back to the value
@@ -1016,6 +1023,29 @@ class Emitter {
       post.push_back(
           "fx9_position.xy += float2(fx9_RenderTargetSize.z, -fx9_RenderTargetSize.w * (63.0 / "
           "64.0)) * fx9_position.w;");
+    if (!vertex() && has_color0 && req_.fog_after_shader && req_.pass) {
+      // D3D9 fogs a 1.x-2.x pixel shader's colour as it fogs the texture stages' (Wine's
+      // fog_with_shader_test): by the vertex stage's FOG, or by the pixel's depth under table fog.
+      FogInput fog;
+      fog.from_generated_vertex_stage = !req_.after_vertex_shader;
+      fog.pixel_depth = "fx9_fragcoord.z";
+      if (req_.available_varyings && req_.available_varyings->count("FOG0")) {
+        for (size_t k = 0; k < ins.size() && fog.varying.empty(); ++k)
+          if (ins[k].semantic == "FOG0") fog.varying = "fx9_in" + std::to_string(k);
+        if (fog.varying.empty()) {
+          params.push_back("in float4 fx9_fog : FOG0");
+          fog.varying = "fx9_fog";
+        }
+      } else if (!uses_table_fog(fx_, *req_.pass, req_.values)) {
+        diags_.warning(req_.pass_loc, "the pass turns fog on but its vertex shader writes no FOG: D3D9 "
+                                      "drivers fog every pixel fully (the fog register reads 0)");
+      }
+      if (fogs_by_pixel_depth(fx_, *req_.pass, req_.values, fog) && !fragcoord) {
+        fragcoord = true;
+        params.push_back("in float4 fx9_fragcoord : SV_Position");
+      }
+      post.push_back(fog_blend(fx_, *req_.pass, req_.values, fog, "fx9_color0"));
+    }
     if (!vertex() && has_color0 && opt_.alpha_test)
       post.push_back("if (!fx9_alpha_pass(fx9_color0.a)) discard;");
 
@@ -1047,6 +1077,7 @@ class Emitter {
     rq.pixel_offset = opt_.d3d9_pixel_offset;
     rq.alpha_test = opt_.alpha_test;
     rq.transformed_by_fixed_function = req_.fixed_function_transform;
+    rq.after_vertex_shader = req_.after_vertex_shader;
     if (req_.available_varyings) rq.varyings = *req_.available_varyings;
     rq.outputs = req_.fixed_function_outputs;
     std::vector<std::string> lines = vertex_stage ? fixed_function_vertex_stage(rq, diags_)

@@ -207,6 +207,121 @@ TEST_P(DriverFidelity, TableFogUsesTheProjectedDepth) {
   }
 }
 
+// fog_with_shader_test (d3d9 visual.c; NVIDIA GeForce 7600GS, recorded on Windows XP): D3D9
+// fogs the output of vs/ps 1.x-2.x shaders as it fogs the texture stages'. Red quads (FVF
+// XYZ | DIFFUSE) at z = 0.001 + j / 10.02, j = 0..10, fog colour green, FogStart 0.1, FogEnd 0.9;
+// visual.c's tolerance is 13 (5 %, "the red and green component are the result of blending").
+// Vertex stages: 0 fixed-function, 1 vs_1_1 without oFog, 2 vs_1_1 and 3 vs_2_0 writing the
+// reversed fog oFog = (0.9 - z) * 1.25. Pixel stages: 0 the texture stages, 1 ps_1_1, 2 ps_2_0.
+// Table fog fogs by the pixel's z, ignoring oFog; vertex fog with a vertex shader takes oFog as
+// the factor whatever FogVertexMode says; a vertex shader writing no oFog fogs fully.
+TEST_P(DriverFidelity, FogAfterShaders) {
+  static const char* kVertex[] = {
+      nullptr,
+      "vs_1_1\n dcl_position v0\n dcl_color0 v1\n mov oPos, v0\n mov oD0, v1",
+      "vs_1_1\n dcl_position v0\n dcl_color0 v1\n def c0, -1.25, 0.0, -0.9, 0.0\n mov oPos, v0\n mov oD0, v1\n"
+      " add r0, v0.z, c0.z\n mul oFog, r0.x, c0.x",
+      "vs_2_0\n dcl_position v0\n dcl_color0 v1\n def c0, -1.25, 0.0, -0.9, 0.0\n mov oPos, v0\n mov oD0, v1\n"
+      " add r0, v0.z, c0.z\n mul oFog, r0.x, c0.x"};
+  static const char* kPixel[] = {nullptr, "ps_1_1\n mov r0, v0", "ps_2_0\n dcl v0\n mov oC0, v0"};
+  using Row = std::array<uint32_t, 11>;
+  static const Row kLinearZ = {0x00ff0000, 0x00ff0000, 0x00df2000, 0x00bf4000, 0x009f6000, 0x007f8000,
+                               0x005fa000, 0x0040bf00, 0x0020df00, 0x0000ff00, 0x0000ff00};
+  static const Row kFull = {0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00,
+                            0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00, 0x0000ff00};
+  static const Row kExpZ = {0x00ff0000, 0x00e71800, 0x00d12e00, 0x00bd4200, 0x00ab5400, 0x009b6400,
+                            0x008d7200, 0x007f8000, 0x00738c00, 0x00689700, 0x005ea100};
+  static const Row kExp2Z = {0x00fd0200, 0x00f50200, 0x00f50a00, 0x00e91600, 0x00d92600, 0x00c73800,
+                             0x00b24d00, 0x009c6300, 0x00867900, 0x00728d00, 0x005ea100};
+  static const Row kOFog = {0x00ff0000, 0x00fe0100, 0x00de2100, 0x00bf4000, 0x009f6000, 0x007f8000,
+                            0x005fa000, 0x003fc000, 0x001fe000, 0x0000ff00, 0x0000ff00};
+  struct Case {
+    int vs, ps;
+    const char *vfog, *tfog;
+    const Row* colors;
+  } cases[] = {
+      {0, 1, "NONE", "LINEAR", &kLinearZ}, {0, 1, "EXP", "LINEAR", &kLinearZ},  {0, 1, "EXP2", "LINEAR", &kLinearZ},
+      {0, 1, "LINEAR", "NONE", &kLinearZ}, {0, 1, "LINEAR", "LINEAR", &kLinearZ},
+      {1, 0, "NONE", "NONE", &kFull},      {1, 0, "NONE", "LINEAR", &kLinearZ}, {1, 0, "EXP", "LINEAR", &kLinearZ},
+      {1, 0, "EXP2", "LINEAR", &kLinearZ}, {1, 0, "LINEAR", "LINEAR", &kLinearZ},
+      {1, 1, "NONE", "NONE", &kFull},      {1, 1, "LINEAR", "NONE", &kFull},    {1, 1, "EXP", "NONE", &kFull},
+      {1, 1, "EXP2", "NONE", &kFull},      {1, 1, "NONE", "LINEAR", &kLinearZ}, {1, 1, "EXP", "LINEAR", &kLinearZ},
+      {1, 1, "EXP2", "LINEAR", &kLinearZ}, {1, 1, "LINEAR", "LINEAR", &kLinearZ},
+      {1, 1, "NONE", "EXP", &kExpZ},       {1, 1, "NONE", "EXP2", &kExp2Z},
+      {2, 0, "NONE", "NONE", &kOFog},      {2, 0, "EXP", "NONE", &kOFog},       {2, 0, "EXP2", "NONE", &kOFog},
+      {2, 0, "LINEAR", "NONE", &kOFog},    {3, 0, "NONE", "NONE", &kOFog},      {3, 0, "LINEAR", "NONE", &kOFog},
+      {2, 1, "NONE", "NONE", &kOFog},      {2, 1, "EXP", "NONE", &kOFog},       {2, 1, "LINEAR", "NONE", &kOFog},
+      {3, 1, "NONE", "NONE", &kOFog},      {3, 1, "EXP2", "NONE", &kOFog},      {2, 2, "NONE", "NONE", &kOFog},
+      {2, 2, "LINEAR", "NONE", &kOFog},    {3, 2, "NONE", "NONE", &kOFog},      {3, 2, "EXP", "NONE", &kOFog},
+      {2, 1, "NONE", "EXP", &kExpZ},       {2, 1, "NONE", "EXP2", &kExp2Z},     {2, 1, "NONE", "LINEAR", &kLinearZ},
+  };
+  for (const Case& c : cases) {
+    std::string pass = "Lighting = FALSE; ZEnable = FALSE; CullMode = NONE; FogEnable = TRUE; FogColor = 0xff00ff00; "
+                       "FogStart = 0.1; FogEnd = 0.9; FogVertexMode = " + std::string(c.vfog) +
+                       "; FogTableMode = " + c.tfog + ";";
+    pass += kVertex[c.vs] ? std::string("\nVertexShader = asm {\n") + kVertex[c.vs] + "\n};" : " FVF = XYZ | DIFFUSE;";
+    if (kPixel[c.ps]) pass += std::string("\nPixelShader = asm {\n") + kPixel[c.ps] + "\n};";
+    auto e = effect("technique T { pass P { " + pass + " } }");
+    std::string what = "vs" + std::to_string(c.vs) + " ps" + std::to_string(c.ps) + " vertex fog " + c.vfog +
+                       ", table fog " + c.tfog;
+    ASSERT_TRUE(e) << what;
+    for (int j = 0; j < 11; ++j) {
+      float z = 0.001f + float(j) / 10.02f;
+      auto data = quad([&](int x, int y, std::vector<float>& d) {
+        for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, z}) d.push_back(f);
+        for (float f : rgba(0xffff0000)) d.push_back(f);
+      });
+      EXPECT_EQ(match(draw(*e, {{"POSITION0", 3}, {"COLOR0", 4}}, data, 0xffff00ff), 1, 1, (*c.colors)[size_t(j)], 13),
+                "")
+          << what << ", j = " << j;
+    }
+  }
+}
+
+// ps_3_0 fogs itself: the fog states leave a 3.0 pass's colour alone (D3D9 applies no fixed fog
+// to vs/ps 3.0; visual.c's fog_srgbwrite_test and wined3d follow the same rule).
+TEST_P(DriverFidelity, Shader3PassesAreNotFogged) {
+  auto e = effect("float4 VS(float4 p : POSITION, inout float4 c : COLOR0) : POSITION { return p; }\n"
+                  "float4 PS(float4 c : COLOR0) : COLOR { return c; }\n"
+                  "technique T { pass P { FogEnable = TRUE; FogColor = 0xff00ff00; FogTableMode = LINEAR; "
+                  "FogStart = 0.1; FogEnd = 0.9; CullMode = NONE; ZEnable = FALSE;\n"
+                  "VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }");
+  ASSERT_TRUE(e);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.8f}) d.push_back(f);
+    for (float f : rgba(0xffff0000)) d.push_back(f);
+  });
+  EXPECT_EQ(match(draw(*e, {{"POSITION0", 3}, {"COLOR0", 4}}, data, 0xffff00ff), 1, 1, 0x00ff0000, 0), "");
+}
+
+// ---- lighting ----
+
+// lighting_test, first frame: with no light enabled, identity transforms and D3D9's default
+// (zero) material and ambient, lit quads are black with or without normals; unlit ones keep their
+// vertex colour (0x00ff0000, 0x00000000, 0x000000ff, and black for the lit quad with normals;
+// visual.c compares exactly).
+TEST_P(DriverFidelity, LightingWithoutLightsIsBlack) {
+  for (bool normals : {false, true}) {
+    for (bool lit : {false, true}) {
+      auto e = effect(std::string("technique T { pass P { ZEnable = FALSE; CullMode = NONE; Lighting = ") +
+                      (lit ? "TRUE" : "FALSE") + "; FVF = XYZ | DIFFUSE" + (normals ? " | NORMAL" : "") + "; } }");
+      ASSERT_TRUE(e);
+      uint32_t color = normals ? 0xff0000ff : 0xffff0000;
+      auto data = quad([&](int x, int y, std::vector<float>& d) {
+        for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f}) d.push_back(f);
+        if (normals)
+          for (float f : {1.0f, 1.0f, 1.0f}) d.push_back(f);
+        for (float f : rgba(color)) d.push_back(f);
+      });
+      std::vector<rt::VertexElement> layout = {{"POSITION0", 3}};
+      if (normals) layout.push_back({"NORMAL0", 3});
+      layout.push_back({"COLOR0", 4});
+      EXPECT_EQ(match(draw(*e, layout, data, 0xffffffff), 1, 1, lit ? 0 : color & 0xffffff, 0), "")
+          << (lit ? "lit" : "unlit") << (normals ? " with normals" : " without normals");
+    }
+  }
+}
+
 // ---- pixel shaders 1.x ----
 
 // texkill_test: ps_1_1..1_3 texkill kills where any component of the coordinates, w included,
@@ -461,14 +576,72 @@ TEST_P(DriverFidelity, DeviceTextureTransformIsUsed) {
   EXPECT_EQ(match(draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, data, 0), 1, 1, 0x00bf4000, 1), "");
 }
 
+// texture_transform_flags_test: what the texture matrix receives and what the stage samples.
+// visual.c draws untransformed quads (FVF XYZ | TEX1 or declarations with 1 or 3 coordinates)
+// through SetTransform(D3DTS_TEXTURE0) on a gradient texture (red = v, green = u there); its
+// expectations, read back as the coordinates they sample, are the rows below. Here the 4x4 grid
+// (texel x = u, y = v, point sampled, clamped) shows the coordinates; exact, as visual.c compares.
+// - disabled flags ignore the (zero) matrix: (1, 1) samples the far corner (0x00ffff00);
+// - COUNT2 through a zero matrix gives (0, 0) (0x00000000);
+// - two coordinates reach the matrix as (u, v, 1, 0): _31 = 1 and _42 = 1 give (1, 0) (0x0000ff00);
+// - likewise _32 = 1 turns (0.8, 0.2) into (0, 1) (0x00ff0000);
+// - COUNT1 leaves the coordinates as given, whatever the matrix (0x0033cc00: (0.8, 0.2));
+// - three coordinates arrive as (u, v, w, 1): _42 = 1 alone gives (0, 1) (0x0000ff00, volume);
+// - one arrives as (u, 1, 0, 0): a matrix rotating the components gives (1, 0) (0x00ff0000).
+TEST_P(DriverFidelity, TextureTransformExtendsAndCountsCoordinates) {
+  rt::Texture& tex = grid();
+  struct Case {
+    const char* what;
+    const char* flags;
+    std::array<float, 16> matrix;
+    std::vector<float> coords;
+    uint32_t texel_x, texel_y;
+  } cases[] = {
+      {"disabled", "DISABLE", {}, {1, 1}, 3, 3},
+      {"COUNT2, zero matrix", "COUNT2", {}, {1, 1}, 0, 0},
+      {"COUNT4 of two coordinates", "COUNT4", {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0}, {0.5f, 0.5f}, 3, 0},
+      {"COUNT2, third row", "COUNT2", {0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0}, {0.8f, 0.2f}, 0, 3},
+      {"COUNT1", "COUNT1", {0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0}, {0.8f, 0.2f}, 3, 0},
+      {"COUNT4 of three coordinates", "COUNT4", {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0}, {1, 1, 1}, 0, 3},
+      {"COUNT4 of one coordinate", "COUNT4", {0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}, {1}, 3, 0},
+  };
+  for (const Case& c : cases) {
+    auto e = effect(std::string("texture Tex; technique T { pass P { FVF = XYZ | TEX1; ZEnable = FALSE; "
+                                "CullMode = NONE; Lighting = FALSE; Texture[0] = <Tex>; MinFilter[0] = POINT; "
+                                "MagFilter[0] = POINT; AddressU[0] = CLAMP; AddressV[0] = CLAMP; "
+                                "ColorOp[0] = SELECTARG1; ColorArg1[0] = TEXTURE; TextureTransformFlags[0] = ") +
+                    c.flags + "; } }");
+    ASSERT_TRUE(e) << c.what;
+    ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
+    ASSERT_EQ(renderer_->set_transform(16, c.matrix.data()), "");
+    auto data = quad([&](int x, int y, std::vector<float>& d) {
+      for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f}) d.push_back(f);
+      for (float f : c.coords) d.push_back(f);
+    });
+    rt::Image got = draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", uint32_t(c.coords.size())}}, data, 0xff0000ff);
+    EXPECT_EQ(match(got, 1, 1, grid_color(c.texel_x, c.texel_y), 0), "") << c.what;
+  }
+}
+
 // shademode_test: ShadeMode = FLAT colours each triangle with its first vertex's colours (D3D9's
 // provoking vertex); GOURAUD interpolates. One triangle over the target, red first, then green
-// and blue: flat gives red everywhere; pre-transformed and transformed vertices alike.
+// and blue: flat gives red everywhere; pre-transformed and transformed vertices alike. The shader
+// rows follow D3DRS_SHADEMODE's documentation (COLOR inputs of pixel shaders are flat too); they
+// are not a visual.c measurement.
 TEST_P(DriverFidelity, FlatShadingTakesTheFirstVertexColour) {
-  for (bool pretransformed : {true, false}) {
-    auto e = effect(std::string("technique T { pass P { ShadeMode = FLAT; CullMode = NONE; ZEnable = FALSE; ") +
-                    (pretransformed ? "" : "FVF = XYZ | DIFFUSE; Lighting = FALSE; ") + "} }");
-    ASSERT_TRUE(e);
+  const std::pair<const char*, std::string> variants[] = {
+      {"XYZRHW", ""},
+      {"XYZ", "FVF = XYZ | DIFFUSE; Lighting = FALSE;"},
+      {"vs_1_1 + ps_1_1", "VertexShader = asm { vs_1_1\n dcl_position v0\n dcl_color v1\n mov oPos, v0\n mov oD0, v1 };\n"
+                          "PixelShader = asm { ps_1_1\n mov r0, v0 };"},
+      {"vs_3_0 + ps_3_0", "VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS();"},
+  };
+  for (const auto& [what, states] : variants) {
+    bool pretransformed = std::string(what) == "XYZRHW";
+    auto e = effect("float4 VS(float4 p : POSITION, inout float4 c : COLOR0) : POSITION { return p; }\n"
+                    "float4 PS(float4 c : COLOR0) : COLOR { return c; }\n"
+                    "technique T { pass P { ShadeMode = FLAT; CullMode = NONE; ZEnable = FALSE; " + states + " } }");
+    ASSERT_TRUE(e) << what;
     std::vector<float> data;
     const float corners[3][2] = {{-1, -1}, {-1, 3}, {3, -1}};  // clip space; (x + 1) * 2 - 0.5 pixels
     const uint32_t colors[3] = {0xffff0000, 0xff00ff00, 0xff0000ff};
@@ -481,8 +654,42 @@ TEST_P(DriverFidelity, FlatShadingTakesTheFirstVertexColour) {
     }
     rt::Image got = draw(*e, {{"POSITION0", 4}, {"COLOR0", 4}}, data, 0);
     for (uint32_t y = 0; y < 4; ++y)
-      for (uint32_t x = 0; x < 4; ++x)
-        EXPECT_EQ(match(got, x, y, 0x00ff0000, 0), "") << (pretransformed ? "XYZRHW" : "XYZ");
+      for (uint32_t x = 0; x < 4; ++x) EXPECT_EQ(match(got, x, y, 0x00ff0000, 0), "") << what;
+  }
+}
+
+// One shader variable in two passes follows each pass's own texture-stage states, as D3D9 applies
+// the device's current states to the shader object: ps_1_1 `tex t0` divides by z in the pass
+// with TextureTransformFlags[0] = COUNT3 | PROJECTED and not in the other (fx9 used the first
+// pass's states for both). (2.5u, 2.5v, 2.5, 1) with (u, v) = (0.625, 0.125) samples texel (2, 0)
+// projected and the clamped (3, 1) unprojected; the rule, not a visual.c row.
+TEST_P(DriverFidelity, SharedShaderVariableFollowsEachPassesStages) {
+  rt::Texture& tex = grid();
+  const std::string stage = "Texture[0] = <Tex>; MinFilter[0] = POINT; MagFilter[0] = POINT; AddressU[0] = CLAMP; "
+                            "AddressV[0] = CLAMP; CullMode = NONE; ZEnable = FALSE; PixelShader = <ps>;";
+  auto e = effect("texture Tex; PixelShader ps = asm { ps_1_1\n tex t0\n mov r0, t0 };\n"
+                  "technique T { pass Projected { " + stage + " TextureTransformFlags[0] = COUNT3 | PROJECTED; }\n"
+                  "pass Plain { " + stage + " } }");
+  ASSERT_TRUE(e);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x * 4.0f - 0.5f, y * 4.0f - 0.5f, 0.5f, 1.0f, 2.5f * 0.625f, 2.5f * 0.125f, 2.5f, 1.0f})
+      d.push_back(f);
+  });
+  const std::vector<rt::VertexElement> layout = {{"POSITION0", 4}, {"TEXCOORD0", 4}};
+  for (uint32_t pass : {0u, 1u}) {
+    textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, 4, 4));
+    ASSERT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
+    renderer_->clear(rt::kClearTarget, 0, 1.0f, 0);
+    uint32_t passes = 0;
+    ASSERT_TRUE(e->begin(&passes).ok);
+    ASSERT_TRUE(e->begin_pass(pass).ok);
+    rt::Status s = e->draw_primitive(layout, data.data(), 6, false);
+    EXPECT_TRUE(s.ok) << s.message;
+    ASSERT_TRUE(e->end_pass().ok);
+    ASSERT_TRUE(e->end().ok);
+    EXPECT_EQ(match(renderer_->read_target(0), 1, 1, pass == 0 ? grid_color(2, 0) : grid_color(3, 1), 1), "")
+        << (pass == 0 ? "projected pass" : "plain pass");
   }
 }
 
