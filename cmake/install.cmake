@@ -1,7 +1,7 @@
 # cmake --install: headers, the static (or -DBUILD_SHARED_LIBS=ON shared) libraries, the fx9
 # tool, the thesis effects, a CMake package (find_package(fx9 CONFIG) -> fx9::fx, fx9::runtime,
-# fx9::hostmath, fx9::scene, fx9::vision) and a pkg-config file. tests/install/ builds consumers
-# against the result.
+# fx9::hostmath, fx9::scene, fx9::vision, fx9::capture) and a pkg-config file. tests/install/
+# builds consumers against the result.
 include(CMakePackageConfigHelpers)
 
 set_target_properties(fx PROPERTIES EXPORT_NAME fx)
@@ -9,6 +9,7 @@ set_target_properties(runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(hostmath PROPERTIES EXPORT_NAME hostmath)
 set_target_properties(scene PROPERTIES EXPORT_NAME scene)
 set_target_properties(vision PROPERTIES EXPORT_NAME vision)
+set_target_properties(capture PROPERTIES EXPORT_NAME capture)
 set_target_properties(fx9_base PROPERTIES EXPORT_NAME base)
 set_target_properties(fx9_image PROPERTIES EXPORT_NAME image)
 set_target_properties(fx9_warnings PROPERTIES EXPORT_NAME warnings)
@@ -16,7 +17,7 @@ set_target_properties(fx9_warnings PROPERTIES EXPORT_NAME warnings)
 # Shared (-DBUILD_SHARED_LIBS=ON): versioned sonames (libfx9_fx.so.0 -> .so.0.1.0) and only the
 # API namespaces exported (cmake/fx9.map).
 if(BUILD_SHARED_LIBS)
-  foreach(lib fx runtime hostmath scene vision fx9_base fx9_image)
+  foreach(lib fx runtime hostmath scene vision capture fx9_base fx9_image)
     set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION}
       SOVERSION ${PROJECT_VERSION_MAJOR})
     target_link_options(${lib} PRIVATE
@@ -33,7 +34,7 @@ set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME dev)
 install(TARGETS fx fx9_base EXPORT fx9Targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT compiler NAMELINK_COMPONENT dev)
-install(TARGETS runtime hostmath scene vision fx9_image fx9_warnings EXPORT fx9Targets
+install(TARGETS runtime hostmath scene vision capture fx9_image fx9_warnings EXPORT fx9Targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT gl NAMELINK_COMPONENT dev
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -45,7 +46,8 @@ if(TARGET fx9_man)
   install(FILES ${CMAKE_BINARY_DIR}/fx9.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1
     COMPONENT compiler)
 endif()
-foreach(dir base/include/ fx/include/ hostmath/include/ runtime/include/ scene/include/)
+foreach(dir base/include/ fx/include/ hostmath/include/ runtime/include/ scene/include/
+    capture/include/)
   install(DIRECTORY ${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fx9)
 endforeach()
 # vision's OpenCV yardstick is a build-tree library only (vision/CMakeLists.txt): its header stays.
@@ -92,8 +94,11 @@ set(CPACK_COMPONENT_GL_DESCRIPTION "fx9's commands that draw: run, view, the ste
 set(CPACK_COMPONENT_DEV_DESCRIPTION "fx9's headers, libraries, CMake and pkg-config files")
 set(CPACK_DEBIAN_COMPILER_PACKAGE_RECOMMENDS "fx9-gl")
 set(CPACK_DEBIAN_GL_PACKAGE_DEPENDS "fx9 (= ${PROJECT_VERSION}), libosmesa6, libegl1")
-set(CPACK_DEBIAN_GL_PACKAGE_RECOMMENDS "gnuplot-nox")
+# fx9 capture opens video files and cameras through GStreamer's plugins (decodebin, videoconvert,
+# v4l2src), which no library of fx9-gl links.
+set(CPACK_DEBIAN_GL_PACKAGE_RECOMMENDS
+  "gnuplot-nox, gstreamer1.0-plugins-base, gstreamer1.0-plugins-good")
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-  "fx9 (= ${PROJECT_VERSION}), libosmesa6, libegl1, libgl-dev, glslang-dev, spirv-tools, libspirv-cross-c-shared-dev, libeigen3-dev, nlohmann-json3-dev, libtinyxml2-dev, libyaml-dev, libpng-dev, libjpeg-dev, libopenimageio-dev, libassimp-dev, libcairo2-dev, pkg-config")
+  "fx9 (= ${PROJECT_VERSION}), libosmesa6, libegl1, libgl-dev, glslang-dev, spirv-tools, libspirv-cross-c-shared-dev, libeigen3-dev, nlohmann-json3-dev, libtinyxml2-dev, libyaml-dev, libpng-dev, libjpeg-dev, libopenimageio-dev, libassimp-dev, libcairo2-dev, libgstreamer1.0-dev, libgstreamer-plugins-base1.0-dev${FX9_CAPTURE_DEB_ARAVIS}, pkg-config")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)
