@@ -44,6 +44,9 @@ void lex_generated(const std::vector<std::pair<std::string, SourceLoc>>& lines,
     uint32_t line = tok.loc.line;  // 1-based line of the joined text
     if (line == 0 || line > lines.size()) continue;
     tok.line_start = line != last_line;
+    // As when each line was lexed alone: a line's first token follows a space only when the
+    // line is indented (the newline before it is not one), so the HLSL keeps its spacing.
+    if (tok.line_start) tok.space_before = tok.loc.col > 1;
     last_line = line;
     tok.loc = lines[line - 1].second;
     out.push_back(std::move(tok));
