@@ -8,6 +8,7 @@
 // report printed, exit code 0. A source that fails ends it with exit code 1.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -156,6 +157,7 @@ int run_capture(const CaptureArgs& a) {
   StatusLine status;
   std::string failure;
   uint64_t written = 0;
+  double latency_sum_ms = 0, latency_max_ms = 0;
 
   run.start();
   capture::FramePair pair;
@@ -191,6 +193,13 @@ int run_capture(const CaptureArgs& a) {
       out[k] = rectifier->read_back(k).with_channels(image.channels == 1 ? 1 : 3);
     }
     if (!failure.empty()) break;
+    int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      Clock::now().time_since_epoch())
+                      .count();
+    double latency_ms =
+        double(now - std::max(pair.left.arrival_ns, pair.right.arrival_ns)) / 1e6;
+    latency_sum_ms += latency_ms;
+    latency_max_ms = std::max(latency_max_ms, latency_ms);
     if (!a.output.empty()) {
       if (writing.valid() && !(failure = writing.get()).empty()) break;
       uint64_t index = pair.index;
@@ -213,6 +222,9 @@ int run_capture(const CaptureArgs& a) {
     if (failure.empty()) failure = e;
   }
   capture::SyncReport report = run.report();
+  // Rectified on the host, handed to the writer (not yet on disk).
+  report.latency_mean_ms = written ? latency_sum_ms / double(written) : 0;
+  report.latency_max_ms = latency_max_ms;
   status.update(report, true);
   status.end();
   if (!a.output.empty()) {

@@ -47,6 +47,9 @@ void PairedCapture::read_loop(bool left_side) {
     Frame frame;
     std::string error;
     ReadStatus status = source.read(frame, error);
+    frame.arrival_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                           std::chrono::steady_clock::now().time_since_epoch())
+                           .count();
     std::unique_lock lock(mutex_);
     if (finished_) return;
     if (status == ReadStatus::Error) {

@@ -138,6 +138,7 @@ std::string to_json(const SyncReport& r) {
     << ", \"clock_left\": \"" << timestamp_clock_name(r.clock_left) << "\""
     << ", \"clock_right\": \"" << timestamp_clock_name(r.clock_right) << "\""
     << ", \"seconds\": " << r.seconds << ", \"fps\": " << r.fps
+    << ", \"latency_mean_ms\": " << r.latency_mean_ms << ", \"latency_max_ms\": " << r.latency_max_ms
     << ", \"end\": " << json_string(r.end) << "}";
   return o.str();
 }
@@ -152,7 +153,8 @@ std::string to_text(const SyncReport& r) {
       "the consumer was busy)\n"
       "  frames without a partner: left %llu, right %llu; dropped waiting: left %llu, right %llu\n"
       "  skew of kept pairs: mean %.1f us, max %.1f us\n"
-      "  %.2f s, %.1f pairs/s; end: %s\n",
+      "  %.2f s, %.1f pairs/s; latency (arrival to pair processed) mean %.1f ms, max %.1f ms; "
+      "end: %s\n",
       double(r.tolerance_ns) / 1000.0, timestamp_clock_name(r.clock_left),
       timestamp_clock_name(r.clock_right), (unsigned long long)r.frames_left,
       (unsigned long long)r.frames_right, (unsigned long long)r.delivered_pairs(),
@@ -160,7 +162,8 @@ std::string to_text(const SyncReport& r) {
       (unsigned long long)r.overflow_pairs, (unsigned long long)r.unmatched_left,
       (unsigned long long)r.unmatched_right, (unsigned long long)r.overflow_left,
       (unsigned long long)r.overflow_right, r.mean_abs_skew_ns / 1000.0,
-      double(r.max_abs_skew_ns) / 1000.0, r.seconds, r.fps, r.end.c_str());
+      double(r.max_abs_skew_ns) / 1000.0, r.seconds, r.fps, r.latency_mean_ms, r.latency_max_ms,
+      r.end.c_str());
   return buf;
 }
 

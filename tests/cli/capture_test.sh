@@ -61,6 +61,7 @@ check "capture's rectified pairs equal fx9 preprocess's on the same frames" test
   --frames 2 --json >"$tmp/json" 2>"$tmp/err"
 check "capture --frames 2 --json exits 0" test $? -eq 0
 check "capture --json: two pairs, the reason" grep -q '"pairs_kept": 2.*"end": "2 pairs"' "$tmp/json"
+check "capture --json: the latency of the pairs" grep -q '"latency_mean_ms": [0-9.]*[1-9]' "$tmp/json"
 
 # The right camera 200 us late (videotestsrc's timestamp-offset shifts its PTS): every pair
 # dropped and counted, none written; a wider --sync-us keeps them.

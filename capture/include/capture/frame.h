@@ -35,6 +35,7 @@ struct Frame {
   int64_t timestamp_ns = 0;
   TimestampClock clock = TimestampClock::Camera;
   uint64_t sequence = 0;      // the source's frame counter, from 0
+  int64_t arrival_ns = 0;     // steady clock when PairedCapture received it (for latency)
   std::vector<uint8_t> data;  // rows packed, 16-bit samples native-endian
 };
 

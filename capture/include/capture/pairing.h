@@ -37,6 +37,8 @@ struct SyncReport {
   int64_t max_abs_skew_ns = 0;
   TimestampClock clock_left = TimestampClock::Camera, clock_right = TimestampClock::Camera;
   double seconds = 0, fps = 0;  // wall time of the run, pairs delivered a second
+  // Filled by the consumer (fx9 capture): the later frame's arrival to its pair processed.
+  double latency_mean_ms = 0, latency_max_ms = 0;
   std::string end;              // why the run ended: "left ended", "stopped by signal", ...
   uint64_t dropped_pairs() const { return dropped_beyond_tolerance + overflow_pairs; }
   uint64_t delivered_pairs() const { return kept - overflow_pairs; }  // to the consumer
