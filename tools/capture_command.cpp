@@ -75,9 +75,9 @@ class StatusLine {
     auto now = Clock::now();
     if (!force && now - last_ < std::chrono::milliseconds(250)) return;
     last_ = now;
-    std::fprintf(stderr, "\r  %.1f pairs/s  kept %llu  dropped %llu  skew mean %.1f us max %.1f us ",
-                 r.fps, (unsigned long long)r.delivered_pairs(),
-                 (unsigned long long)r.dropped_pairs(),
+    std::fprintf(stderr,
+                 "\r  %.1f pairs/s  kept %llu  dropped %llu  skew mean %.1f us max %.1f us ", r.fps,
+                 (unsigned long long)r.delivered_pairs(), (unsigned long long)r.dropped_pairs(),
                  r.mean_abs_skew_ns / 1000.0, double(r.max_abs_skew_ns) / 1000.0);
   }
   void end() {
@@ -125,11 +125,11 @@ int run_capture(const CaptureArgs& a) {
   if (!rectifier) return fail(error);
   std::unique_ptr<capture::Demosaicer> demosaicer;
   if (capture::is_bayer(so.format)) {
-    demosaicer = capture::Demosaicer::create(
-        renderer, a.effects_dir,
-        a.demosaic == "bilinear" ? capture::DemosaicMethod::Bilinear
-                                 : capture::DemosaicMethod::Malvar,
-        a.grey, error);
+    demosaicer =
+        capture::Demosaicer::create(renderer, a.effects_dir,
+                                    a.demosaic == "bilinear" ? capture::DemosaicMethod::Bilinear
+                                                             : capture::DemosaicMethod::Malvar,
+                                    a.grey, error);
     if (!demosaicer) return fail(error);
   }
 
@@ -193,11 +193,10 @@ int run_capture(const CaptureArgs& a) {
       out[k] = rectifier->read_back(k).with_channels(image.channels == 1 ? 1 : 3);
     }
     if (!failure.empty()) break;
-    int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      Clock::now().time_since_epoch())
-                      .count();
-    double latency_ms =
-        double(now - std::max(pair.left.arrival_ns, pair.right.arrival_ns)) / 1e6;
+    int64_t now =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+            .count();
+    double latency_ms = double(now - std::max(pair.left.arrival_ns, pair.right.arrival_ns)) / 1e6;
     latency_sum_ms += latency_ms;
     latency_max_ms = std::max(latency_max_ms, latency_ms);
     if (!a.output.empty()) {
@@ -233,7 +232,8 @@ int run_capture(const CaptureArgs& a) {
       csv += std::to_string(t.index) + "," + std::to_string(t.left_ns) + "," +
              std::to_string(t.right_ns) + "," + std::to_string(t.left_ns - t.right_ns) + "\n";
     std::string e = write_text_file(fs::path(a.output) / "pairs.csv", csv);
-    if (e.empty()) e = write_text_file(fs::path(a.output) / "sync.json", capture::to_json(report) + "\n");
+    if (e.empty())
+      e = write_text_file(fs::path(a.output) / "sync.json", capture::to_json(report) + "\n");
     if (failure.empty()) failure = e;
   }
   if (a.json)

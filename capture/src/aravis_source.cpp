@@ -13,17 +13,28 @@ namespace {
 
 ArvPixelFormat arv_format(PixelFormat f) {
   switch (f) {
-    case PixelFormat::Mono8: return ARV_PIXEL_FORMAT_MONO_8;
-    case PixelFormat::Mono16: return ARV_PIXEL_FORMAT_MONO_16;
-    case PixelFormat::BayerRGGB8: return ARV_PIXEL_FORMAT_BAYER_RG_8;
-    case PixelFormat::BayerBGGR8: return ARV_PIXEL_FORMAT_BAYER_BG_8;
-    case PixelFormat::BayerGRBG8: return ARV_PIXEL_FORMAT_BAYER_GR_8;
-    case PixelFormat::BayerGBRG8: return ARV_PIXEL_FORMAT_BAYER_GB_8;
-    case PixelFormat::BayerRGGB16: return ARV_PIXEL_FORMAT_BAYER_RG_16;
-    case PixelFormat::BayerBGGR16: return ARV_PIXEL_FORMAT_BAYER_BG_16;
-    case PixelFormat::BayerGRBG16: return ARV_PIXEL_FORMAT_BAYER_GR_16;
-    case PixelFormat::BayerGBRG16: return ARV_PIXEL_FORMAT_BAYER_GB_16;
-    case PixelFormat::RGB8: return ARV_PIXEL_FORMAT_RGB_8_PACKED;
+    case PixelFormat::Mono8:
+      return ARV_PIXEL_FORMAT_MONO_8;
+    case PixelFormat::Mono16:
+      return ARV_PIXEL_FORMAT_MONO_16;
+    case PixelFormat::BayerRGGB8:
+      return ARV_PIXEL_FORMAT_BAYER_RG_8;
+    case PixelFormat::BayerBGGR8:
+      return ARV_PIXEL_FORMAT_BAYER_BG_8;
+    case PixelFormat::BayerGRBG8:
+      return ARV_PIXEL_FORMAT_BAYER_GR_8;
+    case PixelFormat::BayerGBRG8:
+      return ARV_PIXEL_FORMAT_BAYER_GB_8;
+    case PixelFormat::BayerRGGB16:
+      return ARV_PIXEL_FORMAT_BAYER_RG_16;
+    case PixelFormat::BayerBGGR16:
+      return ARV_PIXEL_FORMAT_BAYER_BG_16;
+    case PixelFormat::BayerGRBG16:
+      return ARV_PIXEL_FORMAT_BAYER_GR_16;
+    case PixelFormat::BayerGBRG16:
+      return ARV_PIXEL_FORMAT_BAYER_GB_16;
+    case PixelFormat::RGB8:
+      return ARV_PIXEL_FORMAT_RGB_8_PACKED;
   }
   return ARV_PIXEL_FORMAT_MONO_8;
 }
@@ -63,8 +74,11 @@ class AravisSource : public FrameSource {
              "; arv-tool-0.8 lists the cameras present";
     }
     // Emitted from Aravis's own thread when the camera is unplugged or stops answering.
-    g_signal_connect(arv_camera_get_device(camera_), "control-lost", G_CALLBACK(+[](ArvDevice*,
-                     gpointer self) { static_cast<AravisSource*>(self)->lost_ = true; }), this);
+    g_signal_connect(arv_camera_get_device(camera_), "control-lost",
+                     G_CALLBACK(+[](ArvDevice*, gpointer self) {
+                       static_cast<AravisSource*>(self)->lost_ = true;
+                     }),
+                     this);
     arv_camera_set_pixel_format(camera_, arv_format(format_), &err);
     if (err) return "pixel format " + std::string(pixel_format_name(format_)) + ": " + take(err);
     if (o.exposure_us >= 0) arv_camera_set_exposure_time(camera_, o.exposure_us, &err);

@@ -97,9 +97,9 @@ bool PairedCapture::next(FramePair& pair) {
   std::unique_lock lock(mutex_);
   for (;;) {
     if (StopOnSignals::requested())
-      finish_locked(StopOnSignals::signal_number() == SIGTERM ? "stopped by SIGTERM"
-                                                              : "stopped by SIGINT",
-                    "");
+      finish_locked(
+          StopOnSignals::signal_number() == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT",
+          "");
     if (!queue_.empty() || finished_) break;
     ready_.wait_for(lock, std::chrono::milliseconds(50));
   }
@@ -138,7 +138,9 @@ volatile std::sig_atomic_t g_signal = 0;
 struct sigaction g_previous_int, g_previous_term;
 int g_installed = 0;
 
-extern "C" void on_stop_signal(int sig) { g_signal = sig; }
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
+}
 }  // namespace
 
 StopOnSignals::StopOnSignals() {
@@ -156,8 +158,14 @@ StopOnSignals::~StopOnSignals() {
   sigaction(SIGTERM, &g_previous_term, nullptr);
 }
 
-bool StopOnSignals::requested() { return g_signal != 0; }
-int StopOnSignals::signal_number() { return int(g_signal); }
-void StopOnSignals::reset() { g_signal = 0; }
+bool StopOnSignals::requested() {
+  return g_signal != 0;
+}
+int StopOnSignals::signal_number() {
+  return int(g_signal);
+}
+void StopOnSignals::reset() {
+  g_signal = 0;
+}
 
 }  // namespace capture

@@ -17,7 +17,9 @@ bool same_letters(const std::string& a, const char* b) {
 }
 }  // namespace
 
-const char* pixel_format_name(PixelFormat f) { return kNames[size_t(f)]; }
+const char* pixel_format_name(PixelFormat f) {
+  return kNames[size_t(f)];
+}
 
 bool parse_pixel_format(const std::string& name, PixelFormat& f) {
   for (size_t i = 0; i < std::size(kNames); ++i)
@@ -33,7 +35,9 @@ uint32_t bytes_per_pixel(PixelFormat f) {
   return f == PixelFormat::Mono16 || f >= PixelFormat::BayerRGGB16 ? 2 : 1;
 }
 
-bool is_bayer(PixelFormat f) { return bayer_pattern(f) >= 0; }
+bool is_bayer(PixelFormat f) {
+  return bayer_pattern(f) >= 0;
+}
 
 int bayer_pattern(PixelFormat f) {
   if (f >= PixelFormat::BayerRGGB8 && f <= PixelFormat::BayerGBRG8)

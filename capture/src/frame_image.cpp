@@ -46,8 +46,7 @@ std::string Demosaicer::run(const Frame& f) {
   if (f.width < 3 || f.height < 3) return "a Bayer frame under 3x3";
   rt::Format format = bytes_per_pixel(f.format) == 2 ? rt::Format::L16 : rt::Format::L8;
   const rt::Device& device = renderer_->device();
-  if (!raw_ || raw_->width() != f.width || raw_->height() != f.height ||
-      raw_->format() != format) {
+  if (!raw_ || raw_->width() != f.width || raw_->height() != f.height || raw_->format() != format) {
     raw_ = std::make_unique<rt::Texture>(device, rt::TextureType::Tex2D, format, f.width, f.height);
     target_ = std::make_unique<rt::Texture>(device, rt::TextureType::Tex2D,
                                             rt::Format::A32B32G32R32F, f.width, f.height);

@@ -131,15 +131,16 @@ std::string to_json(const SyncReport& r) {
     << ", \"pairs_dropped\": " << r.dropped_pairs()
     << ", \"pairs_beyond_tolerance\": " << r.dropped_beyond_tolerance
     << ", \"pairs_dropped_consumer_slow\": " << r.overflow_pairs
-    << ", \"unmatched_left\": " << r.unmatched_left << ", \"unmatched_right\": " << r.unmatched_right
-    << ", \"overflow_left\": " << r.overflow_left << ", \"overflow_right\": " << r.overflow_right
+    << ", \"unmatched_left\": " << r.unmatched_left
+    << ", \"unmatched_right\": " << r.unmatched_right << ", \"overflow_left\": " << r.overflow_left
+    << ", \"overflow_right\": " << r.overflow_right
     << ", \"mean_skew_us\": " << r.mean_abs_skew_ns / 1000.0
-    << ", \"max_skew_us\": " << double(r.max_abs_skew_ns) / 1000.0
-    << ", \"clock_left\": \"" << timestamp_clock_name(r.clock_left) << "\""
+    << ", \"max_skew_us\": " << double(r.max_abs_skew_ns) / 1000.0 << ", \"clock_left\": \""
+    << timestamp_clock_name(r.clock_left) << "\""
     << ", \"clock_right\": \"" << timestamp_clock_name(r.clock_right) << "\""
     << ", \"seconds\": " << r.seconds << ", \"fps\": " << r.fps
-    << ", \"latency_mean_ms\": " << r.latency_mean_ms << ", \"latency_max_ms\": " << r.latency_max_ms
-    << ", \"end\": " << json_string(r.end) << "}";
+    << ", \"latency_mean_ms\": " << r.latency_mean_ms
+    << ", \"latency_max_ms\": " << r.latency_max_ms << ", \"end\": " << json_string(r.end) << "}";
   return o.str();
 }
 

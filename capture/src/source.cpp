@@ -21,7 +21,9 @@ std::unique_ptr<FrameSource> open_source(const std::string& spec, const SourceOp
   if (kind == "file" || kind == "gst" || kind == "v4l2") {
     if (rest.empty()) {
       error = spec + ": " + kind + ": needs " +
-              (kind == "file" ? "a path" : kind == "gst" ? "a pipeline" : "a device");
+              (kind == "file"  ? "a path"
+               : kind == "gst" ? "a pipeline"
+                               : "a device");
       return nullptr;
     }
     return open_gst_source(spec, kind, rest, options, error);

@@ -12,8 +12,9 @@
 namespace {
 
 float ramp(uint32_t x, uint32_t y, uint32_t c) {
-  return c == 0 ? 0.1f + 0.004f * float(x) : c == 1 ? 0.3f + 0.002f * float(x + y)
-                                                    : 0.9f - 0.005f * float(y);
+  return c == 0   ? 0.1f + 0.004f * float(x)
+         : c == 1 ? 0.3f + 0.002f * float(x + y)
+                  : 0.9f - 0.005f * float(y);
 }
 
 // A 16-bit Bayer frame of the ramps in `format`'s tile.
@@ -61,8 +62,8 @@ TEST(FrameImage, DemosaicerRebuildsLinearRampsForEveryPatternAndMethod) {
   const uint32_t w = 24, h = 18;
   for (auto method : {capture::DemosaicMethod::Bilinear, capture::DemosaicMethod::Malvar})
     for (bool grey : {false, true}) {
-      auto d = capture::Demosaicer::create(renderer, FX9_SOURCE_DIR "/effects", method, grey,
-                                           error);
+      auto d =
+          capture::Demosaicer::create(renderer, FX9_SOURCE_DIR "/effects", method, grey, error);
       ASSERT_TRUE(d) << error;
       for (auto format : {capture::PixelFormat::BayerRGGB16, capture::PixelFormat::BayerBGGR16,
                           capture::PixelFormat::BayerGRBG16, capture::PixelFormat::BayerGBRG16}) {
@@ -75,7 +76,8 @@ TEST(FrameImage, DemosaicerRebuildsLinearRampsForEveryPatternAndMethod) {
           for (uint32_t x = 2; x + 2 < w; ++x) {
             float r = ramp(x, y, 0), g = ramp(x, y, 1), b = ramp(x, y, 2);
             if (grey) {
-              worst = std::max(worst, std::abs(got.at(x, y, 0) - (0.299f * r + 0.587f * g + 0.114f * b)));
+              worst = std::max(worst,
+                               std::abs(got.at(x, y, 0) - (0.299f * r + 0.587f * g + 0.114f * b)));
             } else {
               worst = std::max({worst, std::abs(got.at(x, y, 0) - r), std::abs(got.at(x, y, 1) - g),
                                 std::abs(got.at(x, y, 2) - b)});
@@ -94,8 +96,8 @@ TEST(FrameImage, DemosaicerRebuildsLinearRampsForEveryPatternAndMethod) {
   EXPECT_EQ(d->run(mono), "mono8 frames need no demosaicing");
   capture::Frame tiny = bayer_frame(capture::PixelFormat::BayerRGGB16, 2, 2);
   EXPECT_EQ(d->run(tiny), "a Bayer frame under 3x3");
-  EXPECT_FALSE(capture::Demosaicer::create(renderer, "/nonexistent", capture::DemosaicMethod::Malvar,
-                                           false, error));
+  EXPECT_FALSE(capture::Demosaicer::create(renderer, "/nonexistent",
+                                           capture::DemosaicMethod::Malvar, false, error));
   EXPECT_NE(error.find("/nonexistent/bayer.fx"), std::string::npos) << error;
 }
 

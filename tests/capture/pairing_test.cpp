@@ -170,7 +170,10 @@ class ListSource : public capture::FrameSource {
  public:
   ListSource(std::string name, std::vector<int64_t> times, bool live, bool fail = false,
              int delay_ms = 0)
-      : name_(std::move(name)), times_(std::move(times)), live_(live), fail_(fail),
+      : name_(std::move(name)),
+        times_(std::move(times)),
+        live_(live),
+        fail_(fail),
         delay_ms_(delay_ms) {}
   const std::string& name() const override { return name_; }
   bool live() const override { return live_; }

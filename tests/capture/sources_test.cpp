@@ -36,8 +36,8 @@ std::vector<capture::Frame> read_all(capture::FrameSource& s) {
 
 TEST(Sources, GstPipelineGivesFramesWithPtsTimestamps) {
   std::string error;
-  auto s = open("gst:videotestsrc num-buffers=5 ! video/x-raw,width=66,height=40,framerate=30/1",
-                error);
+  auto s =
+      open("gst:videotestsrc num-buffers=5 ! video/x-raw,width=66,height=40,framerate=30/1", error);
   ASSERT_TRUE(s) << error;
   EXPECT_FALSE(s->live());
   auto frames = read_all(*s);
@@ -55,7 +55,8 @@ TEST(Sources, GstPipelineGivesFramesWithPtsTimestamps) {
 
 TEST(Sources, ALivePipelineSaysItIsLive) {
   std::string error;
-  auto s = open("gst:videotestsrc is-live=true num-buffers=2 ! video/x-raw,width=8,height=8", error);
+  auto s =
+      open("gst:videotestsrc is-live=true num-buffers=2 ! video/x-raw,width=8,height=8", error);
   ASSERT_TRUE(s) << error;
   EXPECT_TRUE(s->live());
   EXPECT_EQ(read_all(*s).size(), 2u);
@@ -87,8 +88,10 @@ TEST(Sources, FileSourceReadsAVideoMadeFromTheBundledFramesFrameForFrame) {
   std::string video = (dir / "left.mkv").string();
   std::string cmd = "gst-launch-1.0 -q multifilesrc location=" FX9_SOURCE_DIR
                     "/data/left0%d.jpg start-index=1 stop-index=3 caps=image/jpeg,framerate=10/1"
-                    " ! jpegdec idct-method=islow ! videoconvert ! video/x-raw,format=GRAY8 ! matroskamux ! filesink"
-                    " location=" + video;
+                    " ! jpegdec idct-method=islow ! videoconvert ! video/x-raw,format=GRAY8 ! "
+                    "matroskamux ! filesink"
+                    " location=" +
+                    video;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::string error;
   auto s = open("file:" + video, error);
@@ -98,8 +101,9 @@ TEST(Sources, FileSourceReadsAVideoMadeFromTheBundledFramesFrameForFrame) {
   for (size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(frames[k].timestamp_ns, int64_t(k) * 100'000'000);
     rt::Image expected;
-    ASSERT_EQ(rt::read_image(FX9_SOURCE_DIR "/data/left0" + std::to_string(k + 1) + ".jpg",
-                             expected), "");
+    ASSERT_EQ(
+        rt::read_image(FX9_SOURCE_DIR "/data/left0" + std::to_string(k + 1) + ".jpg", expected),
+        "");
     ASSERT_EQ(frames[k].width, expected.width);
     ASSERT_EQ(frames[k].height, expected.height);
     // The same JPEG decoded by jpegdec (islow, libjpeg's default IDCT) and by fx9: equal.

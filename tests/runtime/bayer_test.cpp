@@ -93,8 +93,7 @@ rt::Image demosaic(const rt::Image& raw, Pattern pattern, bool malvar, bool grey
       if (malvar)
         for (float& v : rgb) v = std::clamp(v, 0.0f, 1.0f);
       float l = 0.299f * rgb[0] + 0.587f * rgb[1] + 0.114f * rgb[2];
-      for (uint32_t k = 0; k < 3; ++k)
-        out.at(uint32_t(x), uint32_t(y), k) = grey ? l : rgb[k];
+      for (uint32_t k = 0; k < 3; ++k) out.at(uint32_t(x), uint32_t(y), k) = grey ? l : rgb[k];
       out.at(uint32_t(x), uint32_t(y), 3) = 1;
     }
   return out;
@@ -173,13 +172,11 @@ void expect_matches_reference(Bayer& t, const rt::Image& picture, const char* de
     rt::Image samples = as_floats(raw, picture.width, picture.height);
     for (bool malvar : {false, true})
       for (bool grey : {false, true}) {
-        std::string technique = std::string("aLive_Bayer") + (malvar ? "Malvar" : "Bilinear") +
-                                (grey ? "Grey" : "");
+        std::string technique =
+            std::string("aLive_Bayer") + (malvar ? "Malvar" : "Bilinear") + (grey ? "Grey" : "");
         rt::Image got = t.run(raw, picture.width, picture.height, p, technique);
-        std::string name = std::string("bayer_") + kPatternNames[p] + "_" + depth + "_" +
-                           technique;
-        EXPECT_EQ(fx9_test::compare_images(got, demosaic(samples, p, malvar, grey), 2e-6f, 0,
-                                           name),
+        std::string name = std::string("bayer_") + kPatternNames[p] + "_" + depth + "_" + technique;
+        EXPECT_EQ(fx9_test::compare_images(got, demosaic(samples, p, malvar, grey), 2e-6f, 0, name),
                   "")
             << name;
       }
@@ -221,7 +218,8 @@ TEST_P(Bayer, MosaicedPictureRoundTripsWithinEachMethodsKnownError) {
   rt::Image picture = aloe_small();
   for (Pattern p : {RGGB, BGGR, GRBG, GBRG}) {
     std::vector<uint16_t> raw = mosaic<uint16_t>(picture, p);
-    double bilinear = psnr(run(raw, picture.width, picture.height, p, "aLive_BayerBilinear"), picture);
+    double bilinear =
+        psnr(run(raw, picture.width, picture.height, p, "aLive_BayerBilinear"), picture);
     double malvar = psnr(run(raw, picture.width, picture.height, p, "aLive_BayerMalvar"), picture);
     std::printf("%s: bilinear %.2f dB, Malvar-He-Cutler %.2f dB\n", kPatternNames[p], bilinear,
                 malvar);

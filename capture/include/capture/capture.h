@@ -20,7 +20,7 @@ namespace capture {
 
 struct CaptureOptions {
   int64_t tolerance_ns = 125000;  // 125 us, the thesis's rig
-  size_t queue_pairs = 2;  // pairs waiting for the consumer before new ones drop (latency)
+  size_t queue_pairs = 2;         // pairs waiting for the consumer before new ones drop (latency)
   uint64_t max_pairs = 0;         // stop after this many kept pairs (0: no limit)
 };
 

@@ -9,9 +9,16 @@
 namespace capture {
 
 enum class PixelFormat {
-  Mono8, Mono16,
-  BayerRGGB8, BayerBGGR8, BayerGRBG8, BayerGBRG8,
-  BayerRGGB16, BayerBGGR16, BayerGRBG16, BayerGBRG16,
+  Mono8,
+  Mono16,
+  BayerRGGB8,
+  BayerBGGR8,
+  BayerGRBG8,
+  BayerGBRG8,
+  BayerRGGB16,
+  BayerBGGR16,
+  BayerGRBG16,
+  BayerGBRG16,
   RGB8  // decoded colour video, 3 bytes a pixel
 };
 

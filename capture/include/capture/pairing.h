@@ -29,7 +29,7 @@ struct SyncReport {
   int64_t tolerance_ns = 0;
   uint64_t frames_left = 0, frames_right = 0;  // received from each source
   uint64_t kept = 0;  // pairs within the tolerance (delivered, or dropped as overflow_pairs)
-  uint64_t dropped_beyond_tolerance = 0;       // pairs whose skew exceeded it (both frames)
+  uint64_t dropped_beyond_tolerance = 0;             // pairs whose skew exceeded it (both frames)
   uint64_t unmatched_left = 0, unmatched_right = 0;  // frames with no partner at all
   // Dropped at the source because the consumer was slower: frames (per side) and kept pairs.
   uint64_t overflow_left = 0, overflow_right = 0, overflow_pairs = 0;
@@ -39,7 +39,7 @@ struct SyncReport {
   double seconds = 0, fps = 0;  // wall time of the run, pairs delivered a second
   // Filled by the consumer (fx9 capture): the later frame's arrival to its pair processed.
   double latency_mean_ms = 0, latency_max_ms = 0;
-  std::string end;              // why the run ended: "left ended", "stopped by signal", ...
+  std::string end;  // why the run ended: "left ended", "stopped by signal", ...
   uint64_t dropped_pairs() const { return dropped_beyond_tolerance + overflow_pairs; }
   uint64_t delivered_pairs() const { return kept - overflow_pairs; }  // to the consumer
 };
