@@ -111,6 +111,7 @@ add_executable(runtime_tests
   runtime/fixed_function_test.cpp
   runtime/binary_test.cpp
   runtime/driver_fidelity_test.cpp
+  runtime/driver_fidelity_stages_test.cpp
   runtime/indexed_draw_test.cpp
   runtime/bayer_test.cpp)
 target_link_libraries(runtime_tests PRIVATE runtime fx9_render_support fx9_test_support fx9_warnings GTest::gtest_main)

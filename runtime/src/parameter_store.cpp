@@ -287,20 +287,24 @@ void ParameterStore::overlay_device_constants(const fx::StageReflection& r,
     auto reg = parse_register(p.var->register_binding, stage);
     if (!reg || reg->first == 's' || reg->first == 't') continue;
     bool is_int = f.scalar != fx::ScalarKind::Float;
+    // The register arrays of asm shaders (fx9asmN_c/_i/_b) hold no values of the effect's own:
+    // an asm shader has no constant table, so D3DX's BeginPass sets none of its registers and
+    // device constants set before it stay (Wine's cnd_test sets c1, c2 before drawing).
+    uint64_t after = p.var->name.rfind("fx9asm", 0) == 0 ? 0 : since;
     // A register's value as the field's scalar type.
     auto word = [&](uint32_t index, uint32_t component) -> std::optional<uint32_t> {
       if (reg->first == 'c') {
-        if (index >= dc.f.size() || dc.f_stamp[index] <= since) return std::nullopt;
+        if (index >= dc.f.size() || dc.f_stamp[index] <= after) return std::nullopt;
         float v = dc.f[index][component];
         return is_int ? uint32_t(int32_t(v)) : float_bits(v);
       }
       if (reg->first == 'i') {
-        if (index >= dc.i.size() || dc.i_stamp[index] <= since) return std::nullopt;
+        if (index >= dc.i.size() || dc.i_stamp[index] <= after) return std::nullopt;
         int32_t v = dc.i[index][component];
         return is_int ? uint32_t(v) : float_bits(float(v));
       }
       if (reg->first == 'b') {
-        if (index >= dc.b.size() || dc.b_stamp[index] <= since) return std::nullopt;
+        if (index >= dc.b.size() || dc.b_stamp[index] <= after) return std::nullopt;
         return is_int ? uint32_t(dc.b[index]) : float_bits(dc.b[index] ? 1.0f : 0.0f);
       }
       return std::nullopt;
