@@ -608,6 +608,102 @@ TEST_P(DriverFidelityStages, CndIncludingCoissue) {
   }
 }
 
+// texkill_test on a 16x16 target: four texture coordinates running from -0.1 to 0.9 across the
+// quad, each in another direction (u rightwards, v leftwards, w downwards, q upwards, all
+// counted in D3D9's pixel centres: -0.1 + x / 16 and so on), so each kills the pixels of one
+// edge. ps_1_1 texkill kills on any negative component, q included: the clear colour (green)
+// stays at the edges, the shader's red inside; ps_2_0 likewise with blue over yellow. visual.c
+// compares exactly; its probes straddle each edge's kill line, here pixels 1 | 2 and 14 | 15.
+TEST_P(DriverFidelityStages, TexkillOnEachComponent) {
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    float r = float(x), t = float(y);  // 0 left / top, 1 right / bottom of the target
+    for (float f :
+         {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f, -0.1f + r, 0.9f - r, -0.1f + t, 0.9f - t})
+      d.push_back(f);
+  });
+  const std::tuple<const char*, uint32_t, uint32_t> rows[] = {
+      {"ps_1_1\n def c0, 1.0, 0.0, 0.0, 1.0\n texkill t0\n mov r0, c0", 0xff00ff00, 0x00ff0000},
+      {"ps_2_0\n dcl t0\n def c0, 0.0, 0.0, 1.0, 1.0\n texkill t0\n mov oC0, c0", 0xffffff00,
+       0x000000ff},
+  };
+  for (auto [ps, clear, drawn] : rows) {
+    auto e = effect(std::string("technique T { pass P { FVF = XYZ | TEX1; ") + kUnlit +
+                    "PixelShader = asm {\n" + ps + "\n}; } }");
+    ASSERT_TRUE(e) << ps;
+    rt::Image got = draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", 4}}, data, clear, 16, 16);
+    uint32_t kept = clear & 0xffffff;
+    for (uint32_t y : {1u, 2u, 14u, 15u})
+      for (uint32_t x : {1u, 2u, 14u, 15u}) {
+        bool inside = (x == 2 || x == 14) && (y == 2 || y == 14);
+        EXPECT_EQ(match(got, x, y, inside ? drawn : kept, 0), "") << ps;
+      }
+  }
+}
+
+// texdepth_test on a 16x4 target: a depth buffer cleared to 0 gets a gradient (z = x / 16 at the
+// pixel centres) from a white quad drawn with ZFunc ALWAYS; then the same quad with ZFunc GREATER,
+// no depth writes and a ps_1_4 texdepth of c0 (depth = c0.r / c0.g, constants clamped to [-1, 1],
+// the result to [0, 1], a zero g giving 1) draws blue where that depth passes. visual.c's rows
+// (exact), c0 set through SetPixelShaderConstantF, the target cleared before each:
+// (0.25, 2) -> 0.25 ("25 % - 2 pixel" blue, "+ 2" white); (0.25, 0.5) -> 0.5; (-1, 0.1) -> 0;
+// (-0.25, -0.5) -> 0.5; (1, -0.1) -> 0; (1, 0.5) -> 1; (0.5, 0) -> 1.
+TEST_P(DriverFidelityStages, TexdepthReplacesTheDepth) {
+  auto fill = effect(
+      "technique T { pass P { FVF = XYZ; Lighting = FALSE; CullMode = NONE; ZEnable = TRUE; "
+      "ZWriteEnable = TRUE; ZFunc = ALWAYS; } }");
+  auto test = effect(
+      "technique T { pass P { FVF = XYZ; Lighting = FALSE; CullMode = NONE; ZEnable = TRUE; "
+      "ZWriteEnable = FALSE; ZFunc = GREATER;\n PixelShader = asm { ps_1_4\n def c1, 0, 0, 1, 1\n "
+      "mov r5, c0\n"
+      " phase\n texdepth r5\n mov r0, c1 }; } }");
+  ASSERT_TRUE(fill && test);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, float(x)}) d.push_back(f);
+  });
+  struct Row {
+    float c0[4];
+    uint32_t clear;
+    std::vector<std::pair<uint32_t, uint32_t>> probes;  // pixel x, colour
+  } rows[] = {
+      {{0.25f, 2.0f, 0, 0}, 0xffffffff, {{3, 0x000000ff}, {5, 0x00ffffff}}},
+      {{0.25f, 0.5f, 0, 0}, 0xffffff00, {{7, 0x000000ff}, {9, 0x00ffff00}}},
+      {{-1.0f, 0.1f, 0, 0}, 0xffff0000, {{1, 0x00ff0000}}},
+      {{-0.25f, -0.5f, 0, 0}, 0xff00ff00, {{7, 0x000000ff}, {9, 0x0000ff00}}},
+      {{1.0f, -0.1f, 0, 0}, 0xffffff00, {{1, 0x00ffff00}}},
+      {{1.0f, 0.5f, 0, 0}, 0xff00ff00, {{15, 0x000000ff}}},
+      {{0.5f, 0.0f, 0, 0}, 0xffff0000, {{15, 0x000000ff}}},
+  };
+  target(0xffffff00, 16, 4);
+  ASSERT_EQ(renderer_->set_depth_stencil(16, 4), "");
+  renderer_->clear(rt::kClearTarget | rt::kClearZBuffer, 0xffffff00, 0.0f, 0);
+  draw_on(*fill, kPlain, data);
+  for (const Row& r : rows) {
+    renderer_->clear(rt::kClearTarget, r.clear, 0.0f, 0);
+    ASSERT_EQ(renderer_->set_shader_constant_f(rt::ShaderStage::Pixel, 0, r.c0, 1), "");
+    draw_on(*test, kPlain, data);
+    rt::Image got = renderer_->read_target(0);
+    for (auto [x, want] : r.probes)
+      EXPECT_EQ(match(got, x, 2, want, 0), "") << "c0 = " << r.c0[0] << ", " << r.c0[1];
+  }
+}
+
+// float_texture_test: a 1x1 R32F texture of 0.0 through the default stage 0 reads (0, 1, 1):
+// 0x0000ffff, exact (D3D9 fills the missing channels with 1).
+TEST_P(DriverFidelityStages, R32fTextureMissingChannelsReadOne) {
+  rt::Image img(1, 1, 1);
+  rt::Texture& tex = texture(rt::Format::R32F, img);
+  auto e = effect(std::string("texture Tex; technique T { pass P { FVF = XYZ | TEX1; ") + kUnlit +
+                  "Texture[0] = <Tex>; } }");
+  ASSERT_TRUE(e);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f, float(x), float(y)}) d.push_back(f);
+  });
+  EXPECT_EQ(
+      match(draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, data, 0xff0000ff), 2, 2, 0x0000ffff, 0),
+      "");
+}
+
 INSTANTIATE_TEST_SUITE_P(Devices, DriverFidelityStages,
                          ::testing::Values(rt::DeviceKind::OSMesa, rt::DeviceKind::EGL),
                          fx9_test::device_name);
