@@ -396,6 +396,57 @@ TEST_P(DriverFidelityStages, ColorClampingAcrossShaderModels) {
   }
 }
 
+// test_texcoordindex on an 8x8 target: three coordinate sets (FVF XYZ | TEX3) and two 2x2
+// textures (black, green, blue, cyan and black, blue, red, magenta); stage 0 selects its texture
+// through set 1, stage 1 adds its own through set 0. Then stage 1 takes TextureTransformFlags =
+// COUNT2 with D3DTS_TEXTURE1 (the stage's matrix, not the set's) keeping only u, then set 2
+// untransformed. visual.c's quadrant colours, tolerance 2 (the probes sit on texel centres).
+TEST_P(DriverFidelityStages, TexCoordIndexSelectsTheSet) {
+  rt::Image a(2, 2, 4), b(2, 2, 4);
+  const uint32_t ta[4] = {0xff000000, 0xff00ff00, 0xff0000ff, 0xff00ffff};
+  const uint32_t tb[4] = {0xff000000, 0xff0000ff, 0xffff0000, 0xffff00ff};
+  for (uint32_t i = 0; i < 4; ++i)
+    for (uint32_t c = 0; c < 4; ++c)
+      a.data[i * 4 + c] = rgba(ta[i])[c], b.data[i * 4 + c] = rgba(tb[i])[c];
+  rt::Texture& tex_a = texture(rt::Format::A8R8G8B8, a);
+  rt::Texture& tex_b = texture(rt::Format::A8R8G8B8, b);
+  // visual.c's corners (x, y: -1 or 1) and their three coordinate sets.
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    float px = x ? 1.0f : -1.0f, py = y ? -1.0f : 1.0f;
+    float u = x ? 1.0f : 0.0f, down = y ? 1.0f : 0.0f;  // right, bottom
+    for (float f : {px, py, 0.0f, u, down, u, 1.0f - down, 1.0f - u, down}) d.push_back(f);
+  });
+  const float keep_u[16] = {1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  struct Row {
+    const char* states;
+    std::array<uint32_t, 4> colors;  // top left, top right, bottom left, bottom right
+  } rows[] = {
+      {"TexCoordIndex[1] = 0;", {0x000000ff, 0x0000ffff, 0x00ff0000, 0x00ffffff}},
+      {"TexCoordIndex[1] = 0; TextureTransformFlags[1] = COUNT2;",
+       {0x000000ff, 0x0000ffff, 0x00000000, 0x0000ffff}},
+      {"TexCoordIndex[1] = 2;", {0x000000ff, 0x0000ffff, 0x00ff00ff, 0x00ffff00}},
+  };
+  ASSERT_EQ(renderer_->set_transform(17, keep_u), "");
+  for (const Row& r : rows) {
+    auto e = effect(
+        std::string("texture A; texture B; technique T { pass P { FVF = XYZ | TEX3; ") + kUnlit +
+        "Texture[0] = <A>; Texture[1] = <B>; ColorOp[0] = SELECTARG1; ColorArg1[0] = TEXTURE; "
+        "ColorOp[1] = ADD; ColorArg1[1] = TEXTURE; ColorArg2[1] = CURRENT; ColorOp[2] = DISABLE; "
+        "TexCoordIndex[0] = 1; " +
+        r.states + " } }");
+    ASSERT_TRUE(e) << r.states;
+    ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "A"), &tex_a).ok);
+    ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "B"), &tex_b).ok);
+    rt::Image got =
+        draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", 2}, {"TEXCOORD1", 2}, {"TEXCOORD2", 2}}, data,
+             0xffffff00, 8, 8);
+    EXPECT_EQ(match(got, 2, 2, r.colors[0], 2), "") << r.states;
+    EXPECT_EQ(match(got, 6, 2, r.colors[1], 2), "") << r.states;
+    EXPECT_EQ(match(got, 2, 6, r.colors[2], 2), "") << r.states;
+    EXPECT_EQ(match(got, 6, 6, r.colors[3], 2), "") << r.states;
+  }
+}
+
 // ---- alpha test, blending and sRGB ----
 
 // alphatest_test: diffuse 0x8000ff00 (alpha 0x80) against AlphaRef 0x90 (alpha < ref), 0x80
@@ -488,6 +539,50 @@ TEST_P(DriverFidelityStages, NoDepthWritesWithoutTheDepthTest) {
   draw_on(*off, kDiffuse, diffuse_quad(0x00ff0000, 0.1f));
   draw_on(*on, kDiffuse, diffuse_quad(0x0000ff00, 0.9f));
   EXPECT_EQ(match(renderer_->read_target(0), 2, 2, 0x0000ff00, 1), "");
+}
+
+// srgbwrite_format_test: TextureFactor 0x80808080 selected by stage 0 and written with
+// SRGBWriteEnable = TRUE into an 8x8 texture target (cleared to 0x000000ff), then read back by
+// the texture stages: 0x00bcbcbc where the format takes sRGB writes, tolerance 5. Here the 8-bit
+// formats, A8R8G8B8 and X8R8G8B8, that the drivers report D3DUSAGE_QUERY_SRGBWRITE for (visual.c
+// expects 0x00808080 from formats reported without it).
+TEST_P(DriverFidelityStages, SrgbWriteEncodes) {
+  auto write =
+      effect(std::string("technique T { pass P { FVF = XYZ | TEX1; ") + kUnlit +
+             "SRGBWriteEnable = TRUE; TextureFactor = 0x80808080; ColorOp[0] = SELECTARG1; "
+             "ColorArg1[0] = TFACTOR; } }");
+  auto show =
+      effect(std::string("texture Tex; technique T { pass P { FVF = XYZ | TEX1; ") + kUnlit +
+             "Texture[0] = <Tex>; ColorOp[0] = SELECTARG1; ColorArg1[0] = TEXTURE; } }");
+  ASSERT_TRUE(write && show);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f, float(1 - y), float(x)})
+      d.push_back(f);
+  });
+  for (rt::Format format : {rt::Format::A8R8G8B8, rt::Format::X8R8G8B8}) {
+    rt::Texture& rt_tex = target(0x000000ff, 8, 8, format);
+    draw_on(*write, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, data);
+    ASSERT_TRUE(show->set_texture(show->parameter_by_name(rt::kNoHandle, "Tex"), &rt_tex).ok);
+    rt::Image got = draw(*show, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, data, 0xffff0000, 8, 8);
+    EXPECT_EQ(match(got, 4, 4, 0x00bcbcbc, 5), "") << rt::decode_format(format).name;
+  }
+}
+
+// unbound_sampler_test: ps_2_0 texld from a 2D, cube or volume sampler with no texture bound
+// reads opaque black, 0xff000000 with its alpha (visual.c reads the target unmasked), exact.
+TEST_P(DriverFidelityStages, UnboundSamplerReadsOpaqueBlack) {
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f, float(1 - y), float(x)})
+      d.push_back(f);
+  });
+  for (const char* dcl : {"dcl_2d s0", "dcl_cube s0", "dcl_volume s0"}) {
+    auto e = effect(std::string("technique T { pass P { FVF = XYZ | TEX1; ") + kUnlit +
+                    "PixelShader = asm { ps_2_0\n " + dcl +
+                    "\n dcl t0\n texld r0, t0, s0\n mov oC0, r0 }; } }");
+    ASSERT_TRUE(e) << dcl;
+    rt::Image got = draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, data, 0x56ffffff);
+    EXPECT_EQ(match4(got, 2, 2, 0xff000000, 0), "") << dcl;
+  }
 }
 
 // ---- pixel shaders ----
