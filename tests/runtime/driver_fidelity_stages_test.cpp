@@ -602,6 +602,103 @@ TEST_P(DriverFidelityStages, Dp2add) {
   }
 }
 
+// texbem_test, first part: visual.c's 128x128 textures (generate_bumpmap_textures): a V8U8 map
+// pointing away from the centre along the nearest axis (du or dv = +-64/127) and a colour ramp
+// (red = 2x, green = 2y), point sampled and clamped; ps_1_1 tex t0 / texbem t1, t0 with stage 1's
+// BumpEnvMat (0, 0.5, -0.5, 0) brings the four probes at a quarter from each edge to the centre:
+// 0x007e8000 (tolerance 4).
+// Here the target is 8x8 and the probes are pixels (2, 4), (6, 4), (4, 2), (4, 6).
+TEST_P(DriverFidelityStages, TexbemThroughTheBumpMap) {
+  rt::Image bump_img(128, 128, 2), ramp(128, 128, 4);
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      float du = 0, dv = 0;
+      if (std::abs(x - 64) > std::abs(y - 64))
+        dv = x < 64 ? -64.0f / 127.0f : 64.0f / 127.0f;
+      else
+        du = y < 64 ? 64.0f / 127.0f : -64.0f / 127.0f;
+      size_t i = size_t(y) * 128 + size_t(x);
+      bump_img.data[i * 2] = du, bump_img.data[i * 2 + 1] = dv;
+      ramp.data[i * 4] = float(x * 2) / 255.0f, ramp.data[i * 4 + 1] = float(y * 2) / 255.0f;
+      ramp.data[i * 4 + 2] = 0.0f, ramp.data[i * 4 + 3] = 1.0f;
+    }
+  rt::Texture& bump_tex = texture(rt::Format::V8U8, bump_img);
+  rt::Texture& ramp_tex = texture(rt::Format::A8R8G8B8, ramp);
+  for (bool projected : {false}) {
+    auto e = effect(
+        std::string("texture Bump; texture Ramp; technique T { pass P { FVF = XYZ | TEX2; ") +
+        kUnlit +
+        "Texture[0] = <Bump>; Texture[1] = <Ramp>; AddressU[0] = CLAMP; AddressV[0] = CLAMP; "
+        "AddressU[1] = CLAMP; AddressV[1] = CLAMP; BumpEnvMat00[1] = 0.0; BumpEnvMat01[1] = 0.5; "
+        "BumpEnvMat10[1] = -0.5; BumpEnvMat11[1] = 0.0; " +
+        (projected ? "TextureTransformFlags[1] = COUNT4 | PROJECTED; " : "") +
+        "PixelShader = asm { ps_1_1\n tex t0\n texbem t1, t0\n mov r0, t1 }; } }");
+    ASSERT_TRUE(e);
+    ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Bump"), &bump_tex).ok);
+    ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Ramp"), &ramp_tex).ok);
+    auto data = quad([&](int x, int y, std::vector<float>& d) {
+      float u = float(x), v = float(1 - y);
+      for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f, u, v}) d.push_back(f);
+      if (projected)
+        for (float f : {u * 128.0f, v * 128.0f, 0.0f, 128.0f}) d.push_back(f);
+      else
+        for (float f : {u, v}) d.push_back(f);
+    });
+    rt::Image got =
+        draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", 2}, {"TEXCOORD1", projected ? 4u : 2u}}, data,
+             0xff0000ff, 8, 8);
+    for (auto [x, y] : {std::pair{2u, 4u}, {6u, 4u}, {4u, 2u}, {4u, 6u}})
+      EXPECT_EQ(match(got, x, y, 0x007e8000, 4), "") << (projected ? "projected" : "plain");
+  }
+}
+
+// texbem_test, "double texbem": ps_1_3 tex t0 / texbem t1, t0 / tex t2 / texbem t3, t2 /
+// add r0, t1, t3, each texbem with its own stage's BumpEnvMat (stage 1: -1, 0, 2, 0; stage 3:
+// 1.5, 0, 0, 0.5) and 1x1 V8U8 offsets (-15, 15) and (-31, -63) / 127 into an 8x8 texture that is
+// blue but for a red texel at (6, 4) and a green one at (1, 2), from (0.5, 0.5): red + green =
+// 0x00ffff00, tolerance 1.
+TEST_P(DriverFidelityStages, TexbemTwiceWithEachStagesMatrix) {
+  rt::Image b0(1, 1, 2), b2(1, 1, 2), pattern(8, 8, 4);
+  b0.data = {-15.0f / 127.0f, 15.0f / 127.0f};
+  b2.data = {-31.0f / 127.0f, -63.0f / 127.0f};
+  for (uint32_t y = 0; y < 8; ++y)
+    for (uint32_t x = 0; x < 8; ++x) {
+      uint32_t c = x == 6 && y == 4 ? 0x00ff0000 : x == 1 && y == 2 ? 0x0000ff00 : 0x000000ff;
+      for (uint32_t k = 0; k < 4; ++k) pattern.at(x, y, k) = rgba(c)[k];
+    }
+  rt::Texture& tex0 = texture(rt::Format::V8U8, b0);
+  rt::Texture& tex2 = texture(rt::Format::V8U8, b2);
+  rt::Texture& pat = texture(rt::Format::A8R8G8B8, pattern);
+  std::string clamp;
+  for (int s = 0; s < 4; ++s)
+    clamp += "AddressU[" + std::to_string(s) + "] = CLAMP; AddressV[" + std::to_string(s) +
+             "] = CLAMP; ";
+  auto e = effect(
+      std::string(
+          "texture B0; texture B2; texture Pat; technique T { pass P { FVF = XYZ | TEX4; ") +
+      kUnlit + clamp +
+      "Texture[0] = <B0>; Texture[1] = <Pat>; Texture[2] = <B2>; Texture[3] = <Pat>; "
+      "BumpEnvMat00[1] = -1.0; BumpEnvMat01[1] = 0.0; BumpEnvMat10[1] = 2.0; BumpEnvMat11[1] = "
+      "0.0; "
+      "BumpEnvMat00[3] = 1.5; BumpEnvMat01[3] = 0.0; BumpEnvMat10[3] = 0.0; BumpEnvMat11[3] = 0.5; "
+      "PixelShader = asm { ps_1_3\n tex t0\n texbem t1, t0\n tex t2\n texbem t3, t2\n add r0, t1, "
+      "t3 }; } }");
+  ASSERT_TRUE(e);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "B0"), &tex0).ok);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "B2"), &tex2).ok);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Pat"), &pat).ok);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f :
+         {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.5f, 0.0f, 0.0f, 0.5f, 0.5f})
+      d.push_back(f);
+  });
+  rt::Image got = draw(
+      *e,
+      {{"POSITION0", 3}, {"TEXCOORD0", 2}, {"TEXCOORD1", 2}, {"TEXCOORD2", 2}, {"TEXCOORD3", 2}},
+      data, 0xff0000ff);
+  EXPECT_EQ(match(got, 2, 2, 0x00ffff00, 1), "");
+}
+
 // cnd_test on an 8x8 target: FVF XYZ | TEX1 gives two texture coordinates, u left to right and v
 // bottom to top (a missing third reads 0); pixels (2|6, 2|6) sit at u, v = 0.25 or 0.75, off
 // visual.c's probe boundaries. c1 = 0, c2 = 1 through SetPixelShaderConstantF, set before the
