@@ -606,8 +606,9 @@ TEST_P(DriverFidelityStages, Dp2add) {
 // pointing away from the centre along the nearest axis (du or dv = +-64/127) and a colour ramp
 // (red = 2x, green = 2y), point sampled and clamped; ps_1_1 tex t0 / texbem t1, t0 with stage 1's
 // BumpEnvMat (0, 0.5, -0.5, 0) brings the four probes at a quarter from each edge to the centre:
-// 0x007e8000 (tolerance 4).
-// Here the target is 8x8 and the probes are pixels (2, 4), (6, 4), (4, 2), (4, 6).
+// 0x007e8000 (tolerance 4), plain and with COUNT4 | PROJECTED coordinates (0..128, w = 128): the
+// coordinates divide by w before the offset is added. Here the target is 8x8 and the probes are
+// pixels (2, 4), (6, 4), (4, 2), (4, 6).
 TEST_P(DriverFidelityStages, TexbemThroughTheBumpMap) {
   rt::Image bump_img(128, 128, 2), ramp(128, 128, 4);
   for (int y = 0; y < 128; ++y)
@@ -624,7 +625,7 @@ TEST_P(DriverFidelityStages, TexbemThroughTheBumpMap) {
     }
   rt::Texture& bump_tex = texture(rt::Format::V8U8, bump_img);
   rt::Texture& ramp_tex = texture(rt::Format::A8R8G8B8, ramp);
-  for (bool projected : {false}) {
+  for (bool projected : {false, true}) {
     auto e = effect(
         std::string("texture Bump; texture Ramp; technique T { pass P { FVF = XYZ | TEX2; ") +
         kUnlit +

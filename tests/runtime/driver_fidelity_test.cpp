@@ -282,10 +282,11 @@ TEST_P(DriverFidelity, Ps1IntermediatesAreNotClampedConstantsAre) {
   }
 }
 
-// texbem with TextureTransformFlags = COUNT4 | PROJECTED: (t.xy + BumpEnvMat * (du, dv)) / t.w,
-// as the drivers divide (issue 20; visual.c's texbem_test has projected rows). Coordinates
-// (2u, 2v, 0, 2) and an offset of 0.5 along u land one texel right of the plain lookup; unprojected
-// they would read texel 2x + 2 (wrapped).
+// texbem with TextureTransformFlags = COUNT4 | PROJECTED: t.xy / t.w + BumpEnvMat * (du, dv), as
+// the drivers divide (issue 20; visual.c's texbem_test: its projected rows, w = 128, draw what its
+// plain rows draw, see driver_fidelity_stages_test.cpp). Coordinates (2u, 2v, 0, 2) and an offset
+// of 0.5 along u land two texels right of the plain lookup (wrapped); dividing the offset as well
+// would land one texel right.
 TEST_P(DriverFidelity, TexbemDividesProjectedCoordinatesByW) {
   rt::Image bump_img(4, 4, 4);
   for (uint32_t i = 0; i < 16; ++i) bump_img.data[i * 4] = 0.5f;
@@ -308,7 +309,7 @@ TEST_P(DriverFidelity, TexbemDividesProjectedCoordinatesByW) {
   });
   rt::Image got = draw(*e, {{"POSITION0", 4}, {"TEXCOORD0", 2}, {"TEXCOORD1", 4}}, data, 0);
   for (uint32_t y = 0; y < 4; ++y)
-    for (uint32_t x = 0; x < 3; ++x) EXPECT_EQ(match(got, x, y, grid_color(x + 1, y), 1), "");
+    for (uint32_t x = 0; x < 4; ++x) EXPECT_EQ(match(got, x, y, grid_color((x + 2) % 4, y), 1), "");
 }
 
 // ---- fixed function ----

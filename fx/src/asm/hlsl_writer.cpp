@@ -663,12 +663,12 @@ class AsmWriter {
     } else if (op == "texcoord") {
       line(tm + " = saturate(float4(" + texcoord(m) + ".xyz, 1.0));", at);
     } else if (op == "texbem" || op == "texbeml") {
-      std::string n = tn(), tc = texcoord(m);
-      std::string uv = "float2(" + tc + ".x + " + bump(m, 0) + " * (" + n + ").x + " + bump(m, 2) + " * (" + n +
-                       ").y, " + tc + ".y + " + bump(m, 1) + " * (" + n + ").x + " + bump(m, 3) + " * (" + n + ").y)";
-      // COUNTn | PROJECTED: the offset coordinates divide by the projection component (the
-      // drivers add the offset first: Wine's texbem_test, projected rows).
-      std::string v = sample(m, projected(m, "float4(" + uv + ", " + tc + ".zw)"));
+      // COUNTn | PROJECTED: the coordinates divide by the projection component before the offset
+      // is added (Wine's texbem_test: projected rows draw what the unprojected ones draw).
+      std::string n = tn(), tc = texcoord(m), base = "(" + projected(m, tc) + ")";
+      std::string uv = "float2(" + base + ".x + " + bump(m, 0) + " * (" + n + ").x + " + bump(m, 2) + " * (" + n +
+                       ").y, " + base + ".y + " + bump(m, 1) + " * (" + n + ").x + " + bump(m, 3) + " * (" + n + ").y)";
+      std::string v = sample(m, "float4(" + uv + ", " + tc + ".zw)");
       if (op == "texbeml") {
         std::string ls = stages_ && m < 8 && !stages_->bump_env_lscale[m].empty() ? "(" + stages_->bump_env_lscale[m] + ")" : "0.0";
         std::string lo = stages_ && m < 8 && !stages_->bump_env_loffset[m].empty() ? "(" + stages_->bump_env_loffset[m] + ")" : "0.0";
