@@ -70,6 +70,16 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
   const Viewport& vp = renderer.viewport();
   float W = float(std::max(1u, vp.width)), H = float(std::max(1u, vp.height));
   renderer.apply_states();
+  // Render targets 1..3 the pixel shader writes no colour to keep their contents, as in D3D9
+  // (Wine's multiple_rendertargets_test); GL leaves unwritten fragment outputs undefined.
+  bool masked = false;
+  for (uint32_t i = 1; i < 4; ++i) {
+    const std::vector<uint32_t>& written = ps.stage->reflection.color_outputs;
+    if (!renderer.render_target(i) || std::find(written.begin(), written.end(), i) != written.end())
+      continue;
+    g.ColorMaski(i, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    masked = true;
+  }
   g.UseProgram(program);
   // fx9's own uniforms: the render-target size and the alpha test.
   auto patch = [&](const fx::StageReflection& r, std::vector<uint8_t>& block, const char* name,
@@ -212,6 +222,7 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
   for (const fx::StageInput& in : vs.stage->reflection.inputs)
     g.DisableVertexAttribArray(in.location);
   g.BindVertexArray(0);
+  if (masked) renderer.invalidate_gl_state();  // the next draw sets the render states' masks again
   return take_gl_errors(g);
 }
 

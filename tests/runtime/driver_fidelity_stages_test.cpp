@@ -585,6 +585,36 @@ TEST_P(DriverFidelityStages, UnboundSamplerReadsOpaqueBlack) {
   }
 }
 
+// multiple_rendertargets_test: with two A8R8G8B8 targets cleared to 0xff0000ff, a ps_3_0 shader
+// writing only oC0 = (0, 1, 0, 0) leaves target 1 as it was (0xff0000ff, alpha included); one
+// writing oC0 and oC1 = (0, 0, 1, 0) fills both. visual.c reads both targets unmasked, exact.
+TEST_P(DriverFidelityStages, UnwrittenRenderTargetsKeepTheirContents) {
+  static const char* kVs = "vs_3_0\n dcl_position v0\n dcl_position o0\n mov o0, v0";
+  const std::tuple<const char*, uint32_t, uint32_t> rows[] = {
+      {"ps_3_0\n def c0, 0.0, 1.0, 0.0, 0.0\n mov oC0, c0", 0x0000ff00, 0xff0000ff},
+      {"ps_3_0\n def c0, 0.0, 1.0, 0.0, 0.0\n def c1, 0.0, 0.0, 1.0, 0.0\n mov oC0, c0\n mov oC1, "
+       "c1",
+       0x0000ff00, 0x000000ff},
+  };
+  for (auto [ps, want0, want1] : rows) {
+    auto e =
+        effect(std::string("technique T { pass P { FVF = XYZ; ") + kUnlit +
+               "VertexShader = asm {\n" + kVs + "\n}; PixelShader = asm {\n" + ps + "\n}; } }");
+    ASSERT_TRUE(e) << ps;
+    textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
+                                                      rt::Format::A8R8G8B8, 4, 4));
+    rt::Texture& second = *textures_.back();
+    target(0xff0000ff);
+    ASSERT_EQ(renderer_->set_render_target(1, &second), "");
+    renderer_->clear(rt::kClearTarget, 0xff0000ff, 1.0f, 0);
+    draw_on(*e, kPlain, plain_quad());
+    rt::Image first = renderer_->read_target(0), other = renderer_->read_target(1);
+    ASSERT_EQ(renderer_->set_render_target(1, nullptr), "");
+    EXPECT_EQ(match4(first, 2, 2, want0, 0), "") << ps;
+    EXPECT_EQ(match4(other, 2, 2, want1, 0), "") << ps;
+  }
+}
+
 // ---- pixel shaders ----
 
 // dp2add_ps_test: dp2add of (0.5, 0.5) with itself plus 0 is 0.5; with _sat, (-0.5, -0.5) . itself
