@@ -730,6 +730,49 @@ TEST_P(DriverFidelityStages, TexbemTwiceWithEachStagesMatrix) {
   EXPECT_EQ(match(got, 2, 2, 0x00ffff00, 1), "");
 }
 
+// pretransformed_varying_test: pre-transformed vertices (no vertex shader) carry every element
+// of visual.c's "monster" declaration to a ps_3_0 shader reading it by semantic: BLENDWEIGHT
+// 0.1, BLENDINDICES 0.2, NORMAL 0.3, FOG 0.4, TEXCOORD0 (0.5, 0.55, 0.55, 0.55), TANGENT 0.6,
+// BINORMAL 0.7, DEPTH 0.8, COLOR0 0xe6e6e6e6, COLOR1 0x224488ff; a TEXCOORD1 the vertices lack
+// reads 0 in x, y, z (its w is 0 on most drivers, 1 on r500 and WARP, which visual.c accepts as
+// broken; fx9 reads D3D9's (0, 0, 0, 1), so the w row is left out). Tolerance 1.
+TEST_P(DriverFidelityStages, PretransformedVerticesCarryEverySemantic) {
+  const std::vector<rt::VertexElement> layout = {
+      {"POSITION0", 4}, {"BLENDWEIGHT0", 4}, {"BLENDINDICES0", 4}, {"NORMAL0", 4},
+      {"FOG0", 4},      {"TEXCOORD0", 4},    {"TANGENT0", 4},      {"BINORMAL0", 4},
+      {"DEPTH0", 4},    {"COLOR0", 4},       {"COLOR1", 4}};
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x * 4.0f - 0.5f, y * 4.0f - 0.5f, 0.1f, 1.0f}) d.push_back(f);
+    for (float v : {0.1f, 0.2f, 0.3f, 0.4f})
+      for (int k = 0; k < 4; ++k) d.push_back(v);
+    for (float f : {0.5f, 0.55f, 0.55f, 0.55f, 0.6f, 0.6f, 0.6f, 0.7f, 0.7f, 0.7f, 0.7f, 0.6f, 0.8f,
+                    0.8f, 0.8f, 0.8f})
+      d.push_back(f);
+    for (float f : rgba(0xe6e6e6e6)) d.push_back(f);
+    for (float f : rgba(0x224488ff)) d.push_back(f);
+  });
+  const std::pair<const char*, uint32_t> rows[] = {
+      {"dcl_blendweight v0\n mov oC0, v0", 0x00191919},
+      {"dcl_blendindices v0\n mov oC0, v0", 0x00333333},
+      {"dcl_normal v0\n mov oC0, v0", 0x004c4c4c},
+      {"dcl_texcoord0 v0\n mov oC0, v0", 0x00808c8c},
+      {"dcl_tangent v0\n mov oC0, v0", 0x00999999},
+      {"dcl_binormal v0\n mov oC0, v0", 0x00b2b2b2},
+      {"dcl_color0 v0\n mov oC0, v0", 0x00e6e6e6},
+      {"dcl_fog v0\n mov oC0, v0", 0x00666666},
+      {"dcl_depth v0\n mov oC0, v0", 0x00cccccc},
+      {"dcl_color1 v0\n mov oC0, v0", 0x004488ff},
+      {"dcl_texcoord1 v0\n mov oC0, v0", 0x00000000},
+  };
+  for (auto [ps, want] : rows) {
+    auto e = effect(std::string("technique T { pass P { ZEnable = FALSE; CullMode = NONE;\n "
+                                "PixelShader = asm { ps_3_0\n ") +
+                    ps + " }; } }");
+    ASSERT_TRUE(e) << ps;
+    EXPECT_EQ(match(draw(*e, layout, data, 0xffffffff), 2, 2, want, 1), "") << ps;
+  }
+}
+
 // cnd_test on an 8x8 target: FVF XYZ | TEX1 gives two texture coordinates, u left to right and v
 // bottom to top (a missing third reads 0); pixels (2|6, 2|6) sit at u, v = 0.25 or 0.75, off
 // visual.c's probe boundaries. c1 = 0, c2 = 1 through SetPixelShaderConstantF, set before the
