@@ -617,6 +617,43 @@ TEST_P(DriverFidelityStages, UnwrittenRenderTargetsKeepTheirContents) {
 
 // ---- pixel shaders ----
 
+// test_constant_clamp_vs and constant_clamp_ps_test: c1 = (1.25, -0.5, -1.5, 1) and
+// c2 = (-0.5, 1.25, 2, 1), through Set{Vertex,Pixel}ShaderConstantF (or def, as visual.c's second
+// vs_1_1 / vs_2_0 shaders and its ps_1_4 one define c2), added by the shader. Vertex shaders keep
+// them as they are: c1 + c2 = (0.75, 0.75, 0.5) = 0x00bfbf80; ps_1_1, ps_1_2 and ps_1_4 read them
+// clamped to [-1, 1] (defined or not): 0x00808000; ps_2_0 does not clamp: 0x00bfbf80. Tolerance 1.
+TEST_P(DriverFidelityStages, ShaderConstantsClampOnlyInPs1) {
+  const float c[2][4] = {{1.25f, -0.5f, -1.5f, 1.0f}, {-0.5f, 1.25f, 2.0f, 1.0f}};
+  static const char* kDefs = "\n def c1, 1.25, -0.5, -1.5, 1.0\n def c2, -0.5, 1.25, 2.0, 1.0";
+  struct Row {
+    std::string vs, ps;
+    uint32_t expected;
+  } rows[] = {
+      {"vs_1_1\n dcl_position v0\n mov r1, c1\n add oD0, r1, c2\n mov oPos, v0", "", 0x00bfbf80},
+      {std::string("vs_1_1") + kDefs +
+           "\n dcl_position v0\n mov r1, c1\n add oD0, r1, c2\n mov oPos, v0",
+       "", 0x00bfbf80},
+      {"vs_2_0\n dcl_position v0\n mov r1, c1\n add oD0, r1, c2\n mov oPos, v0", "", 0x00bfbf80},
+      {std::string("vs_2_0") + kDefs +
+           "\n dcl_position v0\n mov r1, c1\n add oD0, r1, c2\n mov oPos, v0",
+       "", 0x00bfbf80},
+      {"", "ps_1_1\n mov r1, c1\n add r0, r1, c2", 0x00808000},
+      {"", "ps_1_2\n mov r1, c1\n add r0, r1, c2", 0x00808000},
+      {"", "ps_1_4\n def c2, -0.5, 1.25, 2, 1\n mov r1, c1\n add r0, r1, c2", 0x00808000},
+      {"", "ps_2_0\n mov r1, c1\n add r0, r1, c2\n mov oC0, r0", 0x00bfbf80},
+  };
+  ASSERT_EQ(renderer_->set_shader_constant_f(rt::ShaderStage::Vertex, 1, &c[0][0], 2), "");
+  ASSERT_EQ(renderer_->set_shader_constant_f(rt::ShaderStage::Pixel, 1, &c[0][0], 2), "");
+  for (const Row& r : rows) {
+    std::string pass = std::string("FVF = XYZ; ") + kUnlit;
+    if (!r.vs.empty()) pass += "\nVertexShader = asm {\n" + r.vs + "\n};";
+    if (!r.ps.empty()) pass += "\nPixelShader = asm {\n" + r.ps + "\n};";
+    auto e = effect("technique T { pass P { " + pass + " } }");
+    ASSERT_TRUE(e) << pass;
+    EXPECT_EQ(match(draw(*e, kPlain, plain_quad(), 0xff00ffff), 2, 2, r.expected, 1), "") << pass;
+  }
+}
+
 // dp2add_ps_test: dp2add of (0.5, 0.5) with itself plus 0 is 0.5; with _sat, (-0.5, -0.5) . itself
 // + 2 saturates to 1, then - 0.5: both 0x007f7f7f, tolerance 1.
 TEST_P(DriverFidelityStages, Dp2add) {
