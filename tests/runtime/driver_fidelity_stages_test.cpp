@@ -654,6 +654,42 @@ TEST_P(DriverFidelityStages, ShaderConstantsClampOnlyInPs1) {
   }
 }
 
+// vface_register_test: ps_3_0 cmp r0, vFace, green, red with culling off over two quads: the
+// bottom one wound counter-clockwise on screen (back-facing, red), the top one clockwise (green),
+// into the 8x8 target and into an 8x8 X8R8G8B8 texture then drawn over the target by the texture
+// stages with v = 0 at the bottom (so the texture's top row, green, shows at the bottom). Exact.
+TEST_P(DriverFidelityStages, VFaceSignFollowsTheWinding) {
+  auto e =
+      effect(std::string("technique T { pass P { FVF = XYZ; ") + kUnlit +
+             "VertexShader = asm { vs_3_0\n dcl_position v0\n dcl_position o0\n mov o0, v0 };\n"
+             "PixelShader = asm { ps_3_0\n def c0, 0.0, 1.0, 0.0, 0.0\n def c1, 1.0, 0.0, 0.0, "
+             "0.0\n dcl vFace\n"
+             " mov r1, c1\n cmp r0, vFace, c0, r1\n mov oC0, r0 }; } }");
+  auto blit =
+      effect(std::string("texture Tex; technique T { pass P { FVF = XYZ | TEX1; ") + kUnlit +
+             "Texture[0] = <Tex>; ColorOp[0] = SELECTARG1; ColorArg1[0] = TEXTURE; } }");
+  ASSERT_TRUE(e && blit);
+  // visual.c's four triangles, as (x, y) in clip space.
+  const float tris[12][2] = {{-1, -1}, {1, -1}, {-1, 0}, {1, -1}, {1, 0},  {-1, 0},
+                             {-1, 0},  {-1, 1}, {1, 0},  {1, 0},  {-1, 1}, {1, 1}};
+  std::vector<float> data;
+  for (auto& v : tris)
+    for (float f : {v[0], v[1], 0.1f}) data.push_back(f);
+  rt::Texture& offscreen = target(0xff0000ff, 8, 8, rt::Format::X8R8G8B8);
+  draw_on(*e, kPlain, data);
+  rt::Image onscreen = draw(*e, kPlain, data, 0xff0000ff, 8, 8);
+  EXPECT_EQ(match(onscreen, 2, 6, 0x00ff0000, 0), "") << "on screen, bottom";
+  EXPECT_EQ(match(onscreen, 2, 2, 0x0000ff00, 0), "") << "on screen, top";
+  ASSERT_TRUE(blit->set_texture(blit->parameter_by_name(rt::kNoHandle, "Tex"), &offscreen).ok);
+  auto quad_uv = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.1f, float(x), float(y ? 0 : 1)})
+      d.push_back(f);
+  });
+  rt::Image shown = draw(*blit, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, quad_uv, 0xff0000ff, 8, 8);
+  EXPECT_EQ(match(shown, 2, 6, 0x0000ff00, 0), "") << "offscreen, bottom";
+  EXPECT_EQ(match(shown, 2, 2, 0x00ff0000, 0), "") << "offscreen, top";
+}
+
 // dp2add_ps_test: dp2add of (0.5, 0.5) with itself plus 0 is 0.5; with _sat, (-0.5, -0.5) . itself
 // + 2 saturates to 1, then - 0.5: both 0x007f7f7f, tolerance 1.
 TEST_P(DriverFidelityStages, Dp2add) {
