@@ -479,11 +479,31 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
   body.push_back("float4x4 fx9_world = " + m("WorldTransform", 0, "fx9_DeviceWorld") + ";");
   body.push_back("float4x4 fx9_view = " + m("ViewTransform", -1, "fx9_DeviceView") + ";");
   body.push_back("float4x4 fx9_proj = " + m("ProjectionTransform", -1, "fx9_DeviceProjection") + ";");
-  body.push_back("float4 fx9_cp = mul(mul(fx9_pos, fx9_world), fx9_view);");
-  body.push_back("fx9_position = mul(fx9_cp, fx9_proj);");
   // Normals go through the inverse transpose of world * view, the whole 4x4 (a non-affine
   // world matrix turns them as the drivers do: Wine's lighting_test).
-  body.push_back("float3 fx9_n = mul(fx9_normal_matrix(mul(fx9_world, fx9_view)), float4(fx9_normal_in.xyz, 0.0)).xyz;");
+  // VertexBlend = 1..3WEIGHTS: position and normal blend over world matrices 0..n with the
+  // vertex's n BLENDWEIGHTs, the last matrix taking 1 - their sum (Wine's test_vertex_blending).
+  uint32_t blend = st.get("VertexBlend", -1, 0);
+  if (blend >= 1 && blend <= 3) {
+    params.push_back("in float4 fx9_blendweight : BLENDWEIGHT0");
+    body.push_back("float4 fx9_wp = float4(0.0, 0.0, 0.0, 0.0);");
+    body.push_back("float3 fx9_n = float3(0.0, 0.0, 0.0);");
+    body.push_back("float fx9_wlast = 1.0;");
+    for (uint32_t k = 0; k <= blend; ++k) {
+      std::string dev = k ? "fx9_DeviceWorld" + std::to_string(k) : std::string("fx9_DeviceWorld");
+      std::string w = k < blend ? "fx9_blendweight." + std::string(1, "xyz"[k]) : "fx9_wlast";
+      body.push_back("{ float4x4 fx9_wk = " + m("WorldTransform", int(k), dev.c_str()) + ";");
+      if (k < blend) body.push_back("  fx9_wlast -= " + w + ";");
+      body.push_back("  fx9_wp += " + w + " * mul(fx9_pos, fx9_wk);");
+      body.push_back("  fx9_n += " + w + " * mul(fx9_normal_matrix(mul(fx9_wk, fx9_view)), " +
+                     "float4(fx9_normal_in.xyz, 0.0)).xyz; }");
+    }
+    body.push_back("float4 fx9_cp = mul(fx9_wp, fx9_view);");
+  } else {
+    body.push_back("float4 fx9_cp = mul(mul(fx9_pos, fx9_world), fx9_view);");
+    body.push_back("float3 fx9_n = mul(fx9_normal_matrix(mul(fx9_world, fx9_view)), float4(fx9_normal_in.xyz, 0.0)).xyz;");
+  }
+  body.push_back("fx9_position = mul(fx9_cp, fx9_proj);");
   if (st.get("NormalizeNormals", -1, 0))
     body.push_back("fx9_n = dot(fx9_n, fx9_n) > 0.0 ? normalize(fx9_n) : fx9_n;");
   // Material colours: the vertex's when ColorVertex and the source say so and the vertex has
@@ -636,7 +656,10 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
   params.push_back("out float4 fx9_position : SV_Position");
   std::vector<std::string> out = {
       "float4 fx9_VertexColors;  // (vertex has COLOR0, has COLOR1, 0, 0), set per draw",
-      "float4x4 fx9_DeviceWorld;  // the device's SetTransform matrices",
+      "float4x4 fx9_DeviceWorld;  // the device's SetTransform matrices (1..3: VertexBlend's)",
+      "float4x4 fx9_DeviceWorld1;",
+      "float4x4 fx9_DeviceWorld2;",
+      "float4x4 fx9_DeviceWorld3;",
       "float4x4 fx9_DeviceView;",
       "float4x4 fx9_DeviceProjection;",
       "float4x4 fx9_normal_matrix(float4x4 m) {  // inverse(m), or its adjugate when m is singular",

@@ -115,7 +115,8 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
         {"fx9_DeviceWorld", 256},    {"fx9_DeviceView", 2},       {"fx9_DeviceProjection", 3},
         {"fx9_DeviceTexture0", 16},  {"fx9_DeviceTexture1", 17},  {"fx9_DeviceTexture2", 18},
         {"fx9_DeviceTexture3", 19},  {"fx9_DeviceTexture4", 20},  {"fx9_DeviceTexture5", 21},
-        {"fx9_DeviceTexture6", 22},  {"fx9_DeviceTexture7", 23}};
+        {"fx9_DeviceTexture6", 22},  {"fx9_DeviceTexture7", 23},  {"fx9_DeviceWorld1", 257},
+        {"fx9_DeviceWorld2", 258},   {"fx9_DeviceWorld3", 259}};
     for (auto [name, state] : kTransforms) {
       if (!f.internal || f.name != name || !f.is_matrix) continue;
       const std::array<float, 16>& m = renderer.transform(state);

@@ -411,9 +411,9 @@ Image Renderer::read_target(uint32_t index) {
 }
 
 std::string Renderer::set_transform(uint32_t state, const float matrix[16]) {
-  if (!(state == 2 || state == 3 || (state >= 16 && state <= 23) || state == 256))
+  if (!(state == 2 || state == 3 || (state >= 16 && state <= 23) || (state >= 256 && state <= 259)))
     return "SetTransform: state " + std::to_string(state) +
-           " is not D3DTS_VIEW, D3DTS_PROJECTION, D3DTS_TEXTURE0..7 or D3DTS_WORLD";
+           " is not D3DTS_VIEW, D3DTS_PROJECTION, D3DTS_TEXTURE0..7 or D3DTS_WORLDMATRIX(0..3)";
   std::copy(matrix, matrix + 16, transforms_[state].begin());
   return "";
 }

@@ -80,6 +80,61 @@ class DriverFidelityStages : public fx9_test::DriverFidelity {
   static constexpr const char* kUnlit = "Lighting = FALSE; ZEnable = FALSE; CullMode = NONE; ";
 };
 
+// ---- vertex processing ----
+
+// test_vertex_blending on a 10x10 target: VertexBlend = 3WEIGHTS over world matrices 0..3
+// translating by (-4, 4), (-4, -4), (4, -4), (4, 4), the view scaling by 0.2, and three blend
+// weights per vertex (the fourth matrix takes 1 - their sum): weights 0 put the white quad in the
+// upper right corner, 0.25 each in the centre, (0.5, 0, 0) at the top centre, and one weight per
+// corner vertex stretch it over the target. visual.c's probes at (64 | 320 | 576, 48 | 240 | 432)
+// of 640x480 are pixels (1 | 5 | 9, 1 | 5 | 9) here; white where the quad is, the black clear
+// elsewhere, tolerance 1.
+TEST_P(DriverFidelityStages, VertexBlendOverFourWorldMatrices) {
+  const float view[16] = {0.2f, 0, 0, 0, 0, 0.2f, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const float worlds[4][16] = {{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -4, 4, 0, 1},
+                               {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -4, -4, 0, 1},
+                               {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 4, -4, 0, 1},
+                               {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 4, 4, 0, 1}};
+  ASSERT_EQ(renderer_->set_transform(2, view), "");
+  for (uint32_t k = 0; k < 4; ++k) ASSERT_EQ(renderer_->set_transform(256 + k, worlds[k]), "");
+  using Weights =
+      std::array<std::array<float, 3>, 4>;  // per corner: (-1, 1), (1, 1), (-1, -1), (1, -1)
+  struct Row {
+    const char* what;
+    Weights weights;
+    std::vector<std::pair<uint32_t, uint32_t>> quad, empty;
+  } rows[] = {
+      {"upper right", {}, {{9, 1}}, {{1, 1}, {1, 9}, {9, 9}, {5, 5}}},
+      {"center",
+       {{{0.25f, 0.25f, 0.25f},
+         {0.25f, 0.25f, 0.25f},
+         {0.25f, 0.25f, 0.25f},
+         {0.25f, 0.25f, 0.25f}}},
+       {{5, 5}},
+       {{1, 1}, {9, 1}, {1, 9}, {9, 9}}},
+      {"upper center",
+       {{{0.5f, 0, 0}, {0.5f, 0, 0}, {0.5f, 0, 0}, {0.5f, 0, 0}}},
+       {{5, 1}},
+       {{5, 5}, {1, 1}, {9, 1}}},
+      {"full screen",
+       {{{1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
+       {{5, 1}, {5, 5}, {1, 1}, {9, 1}, {1, 9}, {9, 9}},
+       {}},
+  };
+  auto e = effect(std::string("technique T { pass P { FVF = XYZB3; ") + kUnlit +
+                  "VertexBlend = 3WEIGHTS; } }");
+  ASSERT_TRUE(e);
+  for (const Row& r : rows) {
+    auto data = quad([&](int x, int y, std::vector<float>& d) {
+      for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.0f}) d.push_back(f);
+      for (float f : r.weights[size_t(y * 2 + x)]) d.push_back(f);
+    });
+    rt::Image got = draw(*e, {{"POSITION0", 3}, {"BLENDWEIGHT0", 3}}, data, 0xff000000, 10, 10);
+    for (auto [x, y] : r.quad) EXPECT_EQ(match(got, x, y, 0x00ffffff, 1), "") << r.what;
+    for (auto [x, y] : r.empty) EXPECT_EQ(match(got, x, y, 0x00000000, 1), "") << r.what;
+  }
+}
+
 // ---- texture stage operations ----
 
 // texop_test: a 1x1 texture 0x9900ff00, diffuse 0x55ff0000, ColorArg0/1/2 = DIFFUSE / TEXTURE /

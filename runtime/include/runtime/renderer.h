@@ -99,7 +99,8 @@ class Renderer {
   // SetTexture(stage, t): what samplers bound by register (sampler s : register(s0)) and
   // without a texture of their own read. Stages 0..15.
   // SetTransform: D3DTS_VIEW (2), D3DTS_PROJECTION (3), D3DTS_TEXTURE0..7 (16..23),
-  // D3DTS_WORLD (256); 16 floats as D3DX lays a matrix out (row-major, row vectors). What
+  // D3DTS_WORLD (256), D3DTS_WORLDMATRIX(1..3) (257..259, VertexBlend's); 16 floats as D3DX lays
+  // a matrix out (row-major, row vectors). What
   // fixed-function transform passes use where they set no transform state. Identity by default.
   std::string set_transform(uint32_t state, const float matrix[16]);
   const std::array<float, 16>& transform(uint32_t state) const;
