@@ -4,6 +4,7 @@
 // color_match(..., expected, tolerance) there passed on Windows drivers); each test names the
 // visual.c test and rows it follows, and takes visual.c's tolerance. visual.c draws 640x480 quads
 // and probes their centres; here the same quads cover a 4x4 or 8x8 target.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
@@ -559,6 +560,42 @@ TEST_P(DriverFidelityStages, BlendingIntoFloatTargets) {
     ASSERT_TRUE(show->set_texture(show->parameter_by_name(rt::kNoHandle, "Tex"), &offscreen).ok);
     rt::Image got = draw(*show, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, textured, 0);
     EXPECT_EQ(match(got, 2, 2, want, 1), "") << rt::decode_format(format).name;
+  }
+}
+
+// maxmip_test: a texture of three levels, red, green and blue, magnified over the target (here 4x4
+// texels over 8x8 pixels, visual.c's 128x128 over 320x240), MaxMipLevel 0..3: with MipFilter NONE
+// only level 0 is read (red whatever MaxMipLevel says); with POINT MaxMipLevel picks the level,
+// 3 (past the last) reading level 2 (blue). Exact.
+TEST_P(DriverFidelityStages, MaxMipLevelPicksTheLevel) {
+  textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
+                                                    rt::Format::A8R8G8B8, 4, 4, 1, 3));
+  rt::Texture& tex = *textures_.back();
+  const uint32_t levels[3] = {0xffff0000, 0xff00ff00, 0xff0000ff};
+  for (uint32_t l = 0; l < 3; ++l) {
+    uint32_t size = 4u >> l;
+    rt::Image img(size, size, 4);
+    for (uint32_t i = 0; i < size * size; ++i)
+      for (uint32_t c = 0; c < 4; ++c) img.data[i * 4 + c] = rgba(levels[l])[c];
+    ASSERT_EQ(tex.upload(img, l), "");
+  }
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x ? 1.0f : -1.0f, y ? -1.0f : 1.0f, 0.0f, float(x), float(1 - y)})
+      d.push_back(f);
+  });
+  for (const char* filter : {"NONE", "POINT"}) {
+    for (int level = 0; level < 4; ++level) {
+      auto e = effect(std::string("texture Tex; technique T { pass P { FVF = XYZ | TEX1; ") +
+                      kUnlit + "Texture[0] = <Tex>; MipFilter[0] = " + filter +
+                      "; MaxMipLevel[0] = " + std::to_string(level) + "; } }");
+      ASSERT_TRUE(e);
+      ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
+      uint32_t want = std::string(filter) == "NONE" ? levels[0] : levels[std::min(level, 2)];
+      EXPECT_EQ(match(draw(*e, {{"POSITION0", 3}, {"TEXCOORD0", 2}}, data, 0xffffffff, 8, 8), 4, 4,
+                      want & 0xffffff, 0),
+                "")
+          << "MipFilter " << filter << ", MaxMipLevel " << level;
+    }
   }
 }
 
