@@ -746,6 +746,33 @@ TEST_P(DriverFidelityStages, ShaderConstantsClampOnlyInPs1) {
   }
 }
 
+// test_fragment_coords on an 8x8 X8R8G8B8 target: ps_3_0 vPos is the pixel's integer position.
+// c0 = (1, 0, 4, 4) through SetPixelShaderConstantF; green where vPos.x - 4 >= 0, blue where
+// vPos.y - 4 >= 0: pixels (3, 3), (4, 3), (3, 4), (4, 4) are black, green, blue and cyan
+// (visual.c's 319 | 320, 239 | 240 of 640x480, "pixel exact"); frc(vPos.xy) is 0 everywhere.
+TEST_P(DriverFidelityStages, VPosIsTheIntegerPixelPosition) {
+  static const char* kVs = "vs_3_0\n dcl_position v0\n dcl_position o0\n mov o0, v0";
+  const std::pair<const char*, std::vector<std::tuple<uint32_t, uint32_t, uint32_t>>> rows[] = {
+      {"ps_3_0\n dcl vPos.xy\n sub r0.xy, vPos.xy, c0.zw\n mov r1, c0\n mov r2.a, c0.y\n mov r2.r, "
+       "c0.y\n"
+       " cmp r2.g, r0.x, r1.x, r1.y\n cmp r2.b, r0.y, r1.x, r1.y\n mov oC0, r2",
+       {{3, 3, 0x00000000}, {4, 3, 0x0000ff00}, {3, 4, 0x000000ff}, {4, 4, 0x0000ffff}}},
+      {"ps_3_0\n def c0, 0.0, 0.0, 0.0, 0.0\n dcl vPos.xy\n mov r0, c0\n frc r0.xy, vPos.xy\n mov "
+       "oC0, r0",
+       {{3, 3, 0x00000000}, {6, 5, 0x00000000}}},
+  };
+  const float c0[4] = {1.0f, 0.0f, 4.0f, 4.0f};
+  ASSERT_EQ(renderer_->set_shader_constant_f(rt::ShaderStage::Pixel, 0, c0, 1), "");
+  for (const auto& [ps, probes] : rows) {
+    auto e =
+        effect(std::string("technique T { pass P { FVF = XYZ; ") + kUnlit +
+               "VertexShader = asm {\n" + kVs + "\n}; PixelShader = asm {\n" + ps + "\n}; } }");
+    ASSERT_TRUE(e) << ps;
+    rt::Image got = draw(*e, kPlain, plain_quad(), 0xff0000ff, 8, 8, rt::Format::X8R8G8B8);
+    for (auto [x, y, want] : probes) EXPECT_EQ(match(got, x, y, want, 0), "") << ps;
+  }
+}
+
 // vface_register_test: ps_3_0 cmp r0, vFace, green, red with culling off over two quads: the
 // bottom one wound counter-clockwise on screen (back-facing, red), the top one clockwise (green),
 // into the 8x8 target and into an 8x8 X8R8G8B8 texture then drawn over the target by the texture
