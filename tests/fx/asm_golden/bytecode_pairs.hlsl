@@ -1237,7 +1237,7 @@ float4 r0 = float4(0.0, 0.0, 0.0, 0.0);
 float4 t0 = float4(0.0, 0.0, 0.0, 0.0);
 float4 t1 = float4(0.0, 0.0, 0.0, 0.0);
 t0 = tex2D(fx9stage0, (tc0).xy);
-t1 = tex2D(fx9stage1, (float4(float2(tc1.x + 0.0 * (t0).x + 0.0 * (t0).y, tc1.y + 0.0 * (t0).x + 0.0 * (t0).y), tc1.zw)).xy);
+t1 = tex2D(fx9stage1, (float4(float2((tc1).x + 0.0 * (t0).x + 0.0 * (t0).y, (tc1).y + 0.0 * (t0).x + 0.0 * (t0).y), tc1.zw)).xy);
 r0 = t1;
 fx9_result = r0;
 }
@@ -1315,7 +1315,7 @@ float4 r0 = float4(0.0, 0.0, 0.0, 0.0);
 float4 t0 = float4(0.0, 0.0, 0.0, 0.0);
 float4 t1 = float4(0.0, 0.0, 0.0, 0.0);
 t0 = tex2D(fx9stage0, (tc0).xy);
-t1 = tex2D(fx9stage1, (float4(float2(tc1.x + 0.0 * (t0).x + 0.0 * (t0).y, tc1.y + 0.0 * (t0).x + 0.0 * (t0).y), tc1.zw)).xy) * ((t0).z * 0.0 + 0.0);
+t1 = tex2D(fx9stage1, (float4(float2((tc1).x + 0.0 * (t0).x + 0.0 * (t0).y, (tc1).y + 0.0 * (t0).x + 0.0 * (t0).y), tc1.zw)).xy) * ((t0).z * 0.0 + 0.0);
 r0 = t1;
 fx9_result = r0;
 }
