@@ -70,6 +70,16 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
   const Viewport& vp = renderer.viewport();
   float W = float(std::max(1u, vp.width)), H = float(std::max(1u, vp.height));
   renderer.apply_states();
+  // Render targets 1..3 the pixel shader writes no colour to keep their contents, as in D3D9
+  // (Wine's multiple_rendertargets_test); GL leaves unwritten fragment outputs undefined.
+  bool masked = false;
+  for (uint32_t i = 1; i < 4; ++i) {
+    const std::vector<uint32_t>& written = ps.stage->reflection.color_outputs;
+    if (!renderer.render_target(i) || std::find(written.begin(), written.end(), i) != written.end())
+      continue;
+    g.ColorMaski(i, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    masked = true;
+  }
   g.UseProgram(program);
   // fx9's own uniforms: the render-target size and the alpha test.
   auto patch = [&](const fx::StageReflection& r, std::vector<uint8_t>& block, const char* name,
@@ -105,7 +115,8 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
         {"fx9_DeviceWorld", 256},    {"fx9_DeviceView", 2},       {"fx9_DeviceProjection", 3},
         {"fx9_DeviceTexture0", 16},  {"fx9_DeviceTexture1", 17},  {"fx9_DeviceTexture2", 18},
         {"fx9_DeviceTexture3", 19},  {"fx9_DeviceTexture4", 20},  {"fx9_DeviceTexture5", 21},
-        {"fx9_DeviceTexture6", 22},  {"fx9_DeviceTexture7", 23}};
+        {"fx9_DeviceTexture6", 22},  {"fx9_DeviceTexture7", 23},  {"fx9_DeviceWorld1", 257},
+        {"fx9_DeviceWorld2", 258},   {"fx9_DeviceWorld3", 259}};
     for (auto [name, state] : kTransforms) {
       if (!f.internal || f.name != name || !f.is_matrix) continue;
       const std::array<float, 16>& m = renderer.transform(state);
@@ -212,6 +223,7 @@ std::string draw_with(Renderer& renderer, GLuint program, const GLuint ubo[2],
   for (const fx::StageInput& in : vs.stage->reflection.inputs)
     g.DisableVertexAttribArray(in.location);
   g.BindVertexArray(0);
+  if (masked) renderer.invalidate_gl_state();  // the next draw sets the render states' masks again
   return take_gl_errors(g);
 }
 
