@@ -3,20 +3,25 @@
 // and proof.png, the picture that shows the rows line up.
 //   fx9 preprocess --calib stereo.xml left.png right.png -o out/
 //   fx9 preprocess --calib stereo.xml cam1/%05d.png cam2/%05d.png -o out/ --frames 0:500
+//   fx9 preprocess --calib stereo.xml left.mkv right.mkv -o out/ --frames 100:200   (videos)
 //   fx9 preprocess    (no arguments: calibrates the bundled chessboard pairs, runs on pair 01)
 // Frames are decoded on one thread and written on another while the GPU works on the current
 // one; its textures stay resident, so a sequence runs at the slowest of the three.
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <future>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "capture/frame_image.h"
+#include "capture/source.h"
 #include "commands.h"
 #include "frame_sequence.h"
 #include "frame_timing.h"
@@ -62,6 +67,80 @@ std::string calibrate_bundled(const std::string& path, hostmath::StereoCalibrati
 struct LoadedFrame {
   rt::Image left, right;
   std::string error;
+};
+
+// LEFT and RIGHT as videos: `file:PATH`, or a file whose extension names a video container.
+bool is_video(const std::string& input) {
+  if (input.rfind("file:", 0) == 0) return true;
+  static const char* kVideo[] = {".mkv", ".mp4", ".m4v", ".avi", ".mov", ".webm", ".ogv",
+                                 ".ogg", ".mpg", ".mpeg", ".ts",  ".y4m", ".flv", ".wmv"};
+  std::string ext = fs::path(input).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  for (const char* v : kVideo)
+    if (ext == v) return true;
+  return false;
+}
+
+// Two videos decoded in step through fx9::capture's GStreamer source: frame n of one pairs with
+// frame n of the other (frame-accurate, whatever their timestamps). Frames arrive as RGB; a video
+// whose first frame is grey (every pixel r = g = b) is read as one channel, as a grey image file is.
+class VideoPair {
+ public:
+  static std::unique_ptr<VideoPair> open(const std::string& left, const std::string& right, std::string& error) {
+    auto v = std::unique_ptr<VideoPair>(new VideoPair);
+    capture::SourceOptions options;
+    options.format = capture::PixelFormat::RGB8;
+    for (auto [spec, side] : {std::pair{&left, &v->left_}, std::pair{&right, &v->right_}}) {
+      std::string s = spec->rfind("file:", 0) == 0 ? *spec : "file:" + *spec;
+      *side = capture::open_source(s, options, error);
+      if (!*side) return nullptr;
+    }
+    v->names_[0] = left;
+    v->names_[1] = right;
+    return v;
+  }
+  // The next pair into `out` (or out.error); false at the end of both videos. A video that ends
+  // before the other is an error.
+  bool next(LoadedFrame& out) {
+    capture::Frame f[2];
+    capture::ReadStatus st[2];
+    std::string e[2];
+    st[0] = left_->read(f[0], e[0]);
+    st[1] = right_->read(f[1], e[1]);
+    for (int k = 0; k < 2; ++k)
+      if (st[k] == capture::ReadStatus::Error) {
+        out.error = names_[k] + ": " + e[k];
+        return true;
+      }
+    if (st[0] != st[1]) {
+      int ended = st[0] == capture::ReadStatus::End ? 0 : 1;
+      out.error = names_[ended] + " ends after " + std::to_string(count_) + " frames, " + names_[1 - ended] +
+                  " goes on: the two videos must have as many frames";
+      return true;
+    }
+    if (st[0] == capture::ReadStatus::End) return false;
+    for (int k = 0; k < 2; ++k) {
+      rt::Image img = capture::to_image(f[k]);
+      if (count_ == 0) grey_[k] = is_grey(img);
+      (k == 0 ? out.left : out.right) = grey_[k] ? img.with_channels(1) : std::move(img);
+    }
+    ++count_;
+    return true;
+  }
+  size_t count() const { return count_; }  // pairs read so far
+
+ private:
+  VideoPair() = default;
+  static bool is_grey(const rt::Image& img) {
+    if (img.channels < 3) return img.channels == 1;
+    for (size_t i = 0; i + 2 < img.data.size(); i += img.channels)
+      if (img.data[i] != img.data[i + 1] || img.data[i] != img.data[i + 2]) return false;
+    return true;
+  }
+  std::unique_ptr<capture::FrameSource> left_, right_;
+  std::string names_[2];
+  bool grey_[2] = {false, false};
+  size_t count_ = 0;
 };
 
 LoadedFrame load_frame(const StereoFrame& frame, const hostmath::ImageSize& expected, bool scale) {
@@ -200,19 +279,37 @@ int preprocess(PreprocessArgs a) {
   }
 
   FrameList list;
-  std::string e = list_stereo_frames(a.inputs[0], a.inputs[1], list);
-  if (!e.empty()) return fail(e);
   FrameRange range;
-  if (!a.frames.empty()) {
-    e = parse_frame_range(a.frames, range);
+  std::string e;
+  if (!a.frames.empty() && !(e = parse_frame_range(a.frames, range)).empty()) return fail(e);
+  std::unique_ptr<VideoPair> videos;
+  std::vector<StereoFrame> frames;
+  LoadedFrame first_video_frame;  // the first pair of the slice, read to check there is one
+  if (is_video(a.inputs[0]) || is_video(a.inputs[1])) {
+    if (!is_video(a.inputs[0]) || !is_video(a.inputs[1]))
+      return fail("give two videos or two image inputs, not one of each");
+    videos = VideoPair::open(a.inputs[0], a.inputs[1], e);
+    if (!videos) return fail(e);
+    // --frames START: decode and pass over the first START pairs.
+    bool more = true;
+    while (more && videos->count() <= range.start) {
+      first_video_frame = LoadedFrame();
+      more = videos->next(first_video_frame);
+      if (!first_video_frame.error.empty()) return fail(first_video_frame.error);
+    }
+    if (!more)
+      return fail(a.frames.empty() ? std::string("the videos have no frames")
+                                   : "--frames " + a.frames + " selects none of the videos' " +
+                                         std::to_string(videos->count()) + " frames");
+    list.sequence = true;
+  } else {
+    e = list_stereo_frames(a.inputs[0], a.inputs[1], list);
     if (!e.empty()) return fail(e);
     if (range.start >= list.frames.size())
-      return fail("--frames " + a.frames + " selects none of the " +
-                  std::to_string(list.frames.size()) + " frames");
+      return fail("--frames " + a.frames + " selects none of the " + std::to_string(list.frames.size()) + " frames");
+    frames.assign(list.frames.begin() + long(range.start),
+                  list.frames.begin() + long(std::min(range.end, list.frames.size())));
   }
-  std::vector<StereoFrame> frames(
-      list.frames.begin() + long(range.start),
-      list.frames.begin() + long(std::min(range.end, list.frames.size())));
   bool proof = list.sequence ? a.proof : !a.no_proof;
   std::error_code ec;
   fs::create_directories(a.output, ec);
@@ -231,10 +328,37 @@ int preprocess(PreprocessArgs a) {
   }
 
   const hostmath::ImageSize expected = calibration.stereo.first.size;
-  Progress progress(frames.size());
+  // Pair i of the run (images: from the list; videos: the next pair, in order), checked against
+  // the calibration's size; nullopt past the last.
+  const size_t wanted = videos ? range.end - range.start : frames.size();
+  bool first_read = true;
+  auto load = [&](size_t i) -> std::optional<LoadedFrame> {
+    if (i >= wanted) return std::nullopt;
+    if (!videos) return load_frame(frames[i], expected, a.scale);
+    LoadedFrame f;
+    if (first_read) {
+      first_read = false;
+      f = std::move(first_video_frame);
+    } else if (!videos->next(f)) {
+      return std::nullopt;
+    }
+    if (!f.error.empty() || a.scale) return f;
+    for (int k = 0; k < 2; ++k) {
+      const rt::Image& img = k == 0 ? f.left : f.right;
+      if (int(img.width) != expected.width || int(img.height) != expected.height) {
+        f.error = a.inputs[size_t(k)] + ": frames of " + size_text(img.width, img.height) + ", the calibration is for " +
+                  size_text(uint32_t(expected.width), uint32_t(expected.height)) + " (--scale resamples to its size)";
+        break;
+      }
+    }
+    return f;
+  };
+  auto frame_at = [&](size_t i) {
+    return videos ? StereoFrame{a.inputs[0], a.inputs[1], long(range.start + i)} : frames[i];
+  };
+  Progress progress(videos ? 0 : frames.size());
   auto t0 = Clock::now();
-  std::future<LoadedFrame> next =
-      std::async(std::launch::async, load_frame, frames[0], expected, a.scale);
+  std::future<std::optional<LoadedFrame>> next = std::async(std::launch::async, load, size_t(0));
   std::future<std::string> writing;
   // Outstanding reads and writes finish before an error returns (no thread outlives the run,
   // every file written is whole).
@@ -243,36 +367,37 @@ int preprocess(PreprocessArgs a) {
     std::string w = writing.valid() ? writing.get() : "";
     return fail(why.empty() ? w : why);
   };
-  for (size_t i = 0; i < frames.size(); ++i) {
-    LoadedFrame f = next.get();
+  size_t done = 0;
+  for (size_t i = 0;; ++i) {
+    std::optional<LoadedFrame> loaded = next.get();
+    if (!loaded) break;
+    LoadedFrame& f = *loaded;
     if (!f.error.empty()) return stop(f.error);
-    if (i + 1 < frames.size())
-      next = std::async(std::launch::async, load_frame, frames[i + 1], expected, a.scale);
+    next = std::async(std::launch::async, load, i + 1);
     rt::Image out[2];
     for (int k = 0; k < 2; ++k) {
       e = rectifier->upload(k, k == 0 ? f.left : f.right);
       if (e.empty()) e = rectifier->render(k);
-      if (!e.empty()) return stop(frames[i].left + ": " + e);
+      if (!e.empty()) return stop(frame_at(i).left + ": " + e);
       // Grey cameras give grey files (a third of the bytes to compress and write).
       out[k] = rectifier->read_back(k).with_channels((k == 0 ? f.left : f.right).channels == 1 ? 1 : 3);
     }
     if (writing.valid() && !(e = writing.get()).empty()) return stop(e);
     writing = std::async(std::launch::async, write_frame,
-                         output_names(a.output, frames[i], list.sequence), std::move(out[0]),
+                         output_names(a.output, frame_at(i), list.sequence), std::move(out[0]),
                          std::move(out[1]), proof, !list.sequence);
-    progress.update(i + 1);
+    progress.update(++done);
   }
   if (writing.valid() && !(e = writing.get()).empty()) return stop(e);
   double total_ms = ms_since(t0);
-  std::cerr << "fx9 preprocess: " << frames.size()
-            << (frames.size() == 1 ? " stereo pair" : " stereo pairs") << " ("
+  std::cerr << "fx9 preprocess: " << done << (done == 1 ? " stereo pair" : " stereo pairs") << " ("
             << vision::rectify_mode_name(mode) << ", "
             << size_text(rectifier->width(), rectifier->height()) << ") -> " << a.output << "/";
   if (!list.sequence) std::cerr << " left_rect.png right_rect.png" << (proof ? " proof.png" : "");
   std::cerr << "\n";
   if (a.time) {
-    if (frames.size() > 1)
-      std::cerr << "  whole run: " << double(frames.size()) * 1000.0 / total_ms
+    if (done > 1)
+      std::cerr << "  whole run: " << double(done) * 1000.0 / total_ms
                 << " stereo pairs/s with decoding, upload, readback and PNG writing\n";
     e = print_timing(*device, *rectifier, mode);
     if (!e.empty()) return fail(e);
@@ -288,7 +413,8 @@ void register_preprocess(CLI::App& app, int& exit_code) {
                                      "undistort + rectify a stereo pair or two sequences on the "
                                      "GPU, with a picture that proves it");
   cmd->add_option("images", args->inputs,
-                  "LEFT RIGHT: two images, two numbered patterns (left_%04d.png) or two folders; "
+                  "LEFT RIGHT: two images, two numbered patterns (left_%04d.png), two folders or two "
+                  "videos (file:PATH or .mkv, .mp4, ...; frame n pairs with frame n); "
                   "none: the bundled "
                   "sample pair, calibrated from the bundled chessboard pairs");
   cmd->add_option("--calib", args->calibration,

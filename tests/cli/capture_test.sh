@@ -56,6 +56,33 @@ for k in 0 1 2; do
 done
 check "capture's rectified pairs equal fx9 preprocess's on the same frames" test $same -eq 1
 
+# fx9 preprocess reads the videos too, frame n with frame n: the same files as from the JPEGs
+# (numbered by position in the video), --frames slicing as for image sequences.
+"$fx9" preprocess --calib "$tmp/rig.xml" "$tmp/left.mkv" "$tmp/right.mkv" -o "$tmp/vid" 2>"$tmp/err"
+check "preprocess of two videos exits 0" test $? -eq 0
+same=1
+for k in 0 1 2; do
+  for side in left right; do
+    cmp -s "$tmp/vid/${side}_rect_00000$k.png" "$tmp/pre/${side}_rect_00000$((k + 1)).png" || same=0
+  done
+done
+check "preprocess of the videos equals preprocess of their frames" test $same -eq 1
+check "preprocess of the videos says three pairs" grep -q "3 stereo pairs" "$tmp/err"
+"$fx9" preprocess --calib "$tmp/rig.xml" "file:$tmp/left.mkv" "file:$tmp/right.mkv" -o "$tmp/vslice" --frames 1:3 2>/dev/null
+check "preprocess --frames 1:3 of videos writes frames 1 and 2 only" \
+  test -s "$tmp/vslice/left_rect_000002.png" -a ! -e "$tmp/vslice/left_rect_000000.png" -a ! -e "$tmp/vslice/left_rect_000003.png"
+check "a sliced video frame equals the whole run's" cmp -s "$tmp/vslice/right_rect_000001.png" "$tmp/vid/right_rect_000001.png"
+"$fx9" preprocess --calib "$tmp/rig.xml" "$tmp/left.mkv" "$tmp/right.mkv" -o "$tmp/vnone" --frames 5: 2>"$tmp/err"
+check "preprocess: --frames beyond the videos is an error" grep -q "selects none of the videos' 3 frames" "$tmp/err"
+gst-launch-1.0 -q multifilesrc location="data/right%02d.jpg" start-index=1 stop-index=2 \
+  caps=image/jpeg,framerate=10/1 ! jpegdec ! videoconvert ! video/x-raw,format=GRAY8 ! matroskamux ! \
+  filesink location="$tmp/short.mkv"
+"$fx9" preprocess --calib "$tmp/rig.xml" "$tmp/left.mkv" "$tmp/short.mkv" -o "$tmp/vshort" 2>"$tmp/err"
+check "preprocess: videos of different lengths exit 1" test $? -eq 1
+check "preprocess: the shorter video is named" grep -q "short.mkv ends after 2 frames" "$tmp/err"
+"$fx9" preprocess --calib "$tmp/rig.xml" "$tmp/left.mkv" data/right01.jpg -o "$tmp/vmixed" 2>"$tmp/err"
+check "preprocess: a video and an image is an error" grep -q "two videos or two image inputs" "$tmp/err"
+
 # --json, --frames: the report on stdout.
 "$fx9" capture --left "file:$tmp/left.mkv" --right "file:$tmp/right.mkv" --calib "$tmp/rig.xml" \
   --frames 2 --json >"$tmp/json" 2>"$tmp/err"
