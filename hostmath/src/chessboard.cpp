@@ -256,6 +256,32 @@ GridAttempt assemble_board(const GreyImage& fine, const std::vector<Candidate>& 
   return attempt;
 }
 
+// The assembled board's corners refined again in a window sized by the board itself (up to
+// 11 px either side, cornerSubPix's usual window, and under half the distance to the nearest
+// corner): the detection window (4 px at the finest scale) sees too few gradient pixels for
+// the last tenth of a pixel. A corner that would drift by more than a pixel keeps its place.
+std::vector<Vec2> refine_board(const GreyImage& fine, std::vector<Vec2> corners, BoardSize board) {
+  const std::vector<Vec2> detected = corners;
+  for (int r = 0; r < board.rows; ++r)
+    for (int c = 0; c < board.columns; ++c) {
+      size_t k = size_t(r * board.columns + c);
+      double nearest = 1e9;
+      for (auto [dc, dr] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        int cc = c + dc, rr = r + dr;
+        if (cc < 0 || rr < 0 || cc >= board.columns || rr >= board.rows) continue;
+        nearest = std::min(nearest, (detected[size_t(rr * board.columns + cc)] - detected[k]).norm());
+      }
+      int half = std::clamp(int(0.4 * nearest), 4, 11);
+      int margin = half + 2;
+      const Vec2& p = detected[k];
+      if (p.x() < margin || p.y() < margin || p.x() > fine.width - 1 - margin || p.y() > fine.height - 1 - margin)
+        continue;
+      Vec2 q = refine_corner(fine, p, half);
+      if ((q - p).norm() <= 1.0) corners[k] = q;
+    }
+  return corners;
+}
+
 }  // namespace
 
 Vec2 refine_corner(const GreyImage& smoothed, const Vec2& start, int half_window) {
@@ -307,7 +333,7 @@ Result<std::vector<Vec2>> find_chessboard_corners(const GreyImage& image, BoardS
     if (int(candidates.size()) < wanted) continue;
     GridAttempt attempt = assemble_board(fine, candidates, board);
     best_grid = std::max(best_grid, attempt.best_found);
-    if (!attempt.corners.empty()) return attempt.corners;
+    if (!attempt.corners.empty()) return refine_board(fine, attempt.corners, board);
   }
   std::string size = std::to_string(board.columns) + "x" + std::to_string(board.rows);
   if (most_candidates < wanted)

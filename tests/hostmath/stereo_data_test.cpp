@@ -69,6 +69,17 @@ TEST(StereoData, FundamentalMatrixFitsTheCorners) {
               mean_epipolar_distance(stereo_calibration().F, a, b), a.size());
 }
 
+// The corners' localisation limits the rig's epipolar residual: refined again in a window sized
+// by the board (refine_board), the 13 views' calibrated F leaves a mean under 0.10 px (0.117 px
+// with the detection window alone).
+TEST(StereoData, CornersAreLocalisedToATenthOfAPixel) {
+  std::vector<Vec2> a, b;
+  undistorted_correspondences(a, b);
+  double d = mean_epipolar_distance(stereo_calibration().F, a, b);
+  EXPECT_LT(d, 0.10);
+  std::printf("calibrated epipolar distance: mean %.3f px over %zu corners\n", d, a.size());
+}
+
 TEST(StereoData, RansacRecoversTheCornersAmongThirtyPercentOutliers) {
   std::vector<Vec2> a, b;
   undistorted_correspondences(a, b);
