@@ -10,28 +10,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
-#include <map>
 #include <string>
 
 #include "fx/effect_compiler.h"
-
-namespace {
-
-const std::map<std::string, std::string>& headers() {
-  static const std::map<std::string, std::string> h = [] {
-    std::map<std::string, std::string> m;
-    for (const char* rel : {"effects/common.fxh", "effects/undistort.fx",
-                            "tests/fx/errors/common.fxh", "tests/fx/golden/features.fxh"}) {
-      std::string path = std::string(FX9_SOURCE_DIR) + "/" + rel;
-      if (auto text = fx::read_text_file(path))
-        m[std::filesystem::path(rel).filename().string()] = *text;
-    }
-    return m;
-  }();
-  return h;
-}
-
-}  // namespace
+#include "seed_headers.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > 64 * 1024) return 0;
@@ -43,9 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.preprocess.read_file = [&input](const std::string& path) -> std::optional<std::string> {
     std::string name = std::filesystem::path(path).filename().string();
     if (name == "fuzz.fx") return input;
-    auto it = headers().find(name);
-    if (it == headers().end()) return std::nullopt;
-    return it->second;
+    return fx9_fuzz::seed_header(path);
   };
   auto result = fx::compile_effect_file("fuzz.fx", options);
   // Formatting walks every location: it must stay in bounds. Caret lines (which read the
