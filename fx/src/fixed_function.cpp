@@ -344,14 +344,17 @@ std::vector<std::string> fixed_function_pixel_stage(const FixedFunctionRequest& 
       std::string tc = "fx9_tc" + std::to_string(set);
       if (declared_sets.insert(set).second) input("TEXCOORD" + std::to_string(set), tc, "float4(0.0, 0.0, 0.0, 1.0)");
       std::string coord = tc;
-      if (!bump.empty()) coord = "float4(" + tc + ".xy + " + bump + ", " + tc + ".zw)";
       std::string sampler = stage_sampler_name(uint32_t(i), s.dim);
       uint32_t count = s.ttff & 0xff;
       std::string fetch;
       if ((s.ttff & kTtffProjected) && count >= 2) {
-        std::string w = "(" + coord + ")." + "xyzw"[count - 1];
-        coord = "float4((" + coord + ").xyz / " + w + ", 1.0)";
+        std::string w = tc + "." + "xyzw"[count - 1];
+        coord = "float4(" + tc + ".xyz / " + w + ", 1.0)";
       }
+      // The previous stage's bump offset moves the projected coordinates, undivided: what the
+      // drivers do for ps_1_x texbem (Wine's texbem_test, projected rows), which these stages
+      // run as.
+      if (!bump.empty()) coord = "float4((" + coord + ").xy + " + bump + ", (" + coord + ").zw)";
       if (s.dim == TextureDim::Cube) fetch = "texCUBE(" + sampler + ", (" + coord + ").xyz)";
       else if (s.dim == TextureDim::Tex3D) fetch = "tex3D(" + sampler + ", (" + coord + ").xyz)";
       else fetch = "tex2D(" + sampler + ", (" + coord + ").xy)";

@@ -366,6 +366,33 @@ TEST_P(DriverFidelity, BumpEnvMapReadsItsOwnStagesMatrix) {
     for (uint32_t x = 1; x < 4; ++x) EXPECT_EQ(match(got, x, y, grid_color(x - 1, y), 1), "");
 }
 
+// BUMPENVMAP before a stage with COUNT4 | PROJECTED coordinates: the offset moves the divided
+// coordinates, as ps_1_x texbem does on the drivers (texbem_test's projected rows; visual.c has
+// no fixed-function row). (2u, 2v, 0, 2) with du = 0.5 reads two texels right (wrapped); dividing
+// the offset too would read one.
+TEST_P(DriverFidelity, BumpEnvMapOffsetIsNotProjected) {
+  rt::Image bump_img(4, 4, 2);
+  for (uint32_t i = 0; i < 16; ++i) bump_img.data[i * 2] = 0.5f;
+  rt::Texture& bump = texture(rt::Format::V8U8, bump_img);
+  rt::Texture& tex = grid();
+  auto e = effect(R"(texture Bump; texture Tex; technique T { pass P {
+    Texture[0] = <Bump>; Texture[1] = <Tex>; MinFilter[1] = POINT; MagFilter[1] = POINT;
+    AddressU[1] = WRAP; AddressV[1] = CLAMP; TextureTransformFlags[1] = COUNT4 | PROJECTED;
+    ColorOp[0] = BUMPENVMAP; BumpEnvMat00[0] = 1.0; BumpEnvMat11[0] = 1.0;
+    ColorOp[1] = SELECTARG1; ColorArg1[1] = TEXTURE; } })");
+  ASSERT_TRUE(e);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Bump"), &bump).ok);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
+  auto data = quad([&](int x, int y, std::vector<float>& d) {
+    for (float f : {x * 4.0f - 0.5f, y * 4.0f - 0.5f, 0.5f, 1.0f, float(x), float(y), 2.0f * float(x),
+                    2.0f * float(y), 0.0f, 2.0f})
+      d.push_back(f);
+  });
+  rt::Image got = draw(*e, {{"POSITION0", 4}, {"TEXCOORD0", 2}, {"TEXCOORD1", 4}}, data, 0);
+  for (uint32_t y = 0; y < 4; ++y)
+    for (uint32_t x = 0; x < 4; ++x) EXPECT_EQ(match(got, x, y, grid_color((x + 2) % 4, y), 1), "");
+}
+
 // test_specular_lighting: a quad at z = 1 facing the viewer (normals (0, 0, -1)), white specular
 // material of power 30, identity transforms, on a 5x5 vertex grid; visual.c probes the vertices at
 // x, y in {-0.5, 0, 0.5} (pixels 2, 4, 6 of an 8x8 target here). Tolerance 1.
