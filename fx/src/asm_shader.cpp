@@ -74,12 +74,7 @@ class AsmLowering {
       const Pass* pass = users.empty() ? nullptr : users[0].first;
       std::vector<Expr*> blocks;
       if (v.initializer->kind == Expr::Kind::Asm) {
-        // Another pass whose texture-stage states change the generated code (projected
-        // coordinates, bump matrices, texture types) gets a function of its own, as D3D9 applies
-        // each pass's own states to the one shader object.
-        for (size_t k = 1; k < users.size(); ++k)
-          if (reads_stages_differently(*v.initializer, *pass, *users[k].first))
-            per_pass_.push_back({users[k].second, asm_copy(*v.initializer), users[k].first});
+        add_pass_variants(*v.initializer, users);
         blocks.push_back(v.initializer.get());
       }
       if (v.initializer->kind == Expr::Kind::InitList)
@@ -87,9 +82,11 @@ class AsmLowering {
           if (c->kind == Expr::Kind::Asm) blocks.push_back(c.get());
       for (Expr* e : blocks) lower(*e, pass);
     }
+    // Each variant lowered once; its passes' states name the generated function.
     for (PerPass& p : per_pass_) {
-      lower(*p.block, p.pass);
-      p.state->value = std::move(p.block);
+      lower(*p.block, p.passes[0].first);
+      for (size_t k = 1; k < p.passes.size(); ++k) p.passes[k].second->value = compile_copy(*p.block);
+      p.passes[0].second->value = std::move(p.block);
     }
     // The samplers texture stages read (fixed-function passes and assembly): one per stage a
     // pass binds with Texture[n] or Sampler[n].
@@ -139,25 +136,52 @@ class AsmLowering {
     return out;
   }
 
-  // Whether `block` translates differently under pass b's texture-stage states than under a's.
-  bool reads_stages_differently(const Expr& block, const Pass& a, const Pass& b) const {
-    AsmStageStates sa = stage_states(a), sb = stage_states(b);
-    Diagnostics scratch;  // the real lowering reports the block's errors once
-    auto ga = translate_asm(fx_.tokens, block.tokens, "fx9asm_probe", &sa, block.loc, scratch);
-    auto gb = translate_asm(fx_.tokens, block.tokens, "fx9asm_probe", &sb, block.loc, scratch);
-    if (!ga || !gb) return ga.has_value() != gb.has_value();
-    if (ga->lines.size() != gb->lines.size()) return true;
-    for (size_t i = 0; i < ga->lines.size(); ++i)
-      if (ga->lines[i].first != gb->lines[i].first) return true;
-    return false;
+  // A shader variable's passes whose texture-stage states change its generated code (projected
+  // coordinates, bump matrices, texture types) get a function of their own, as D3D9 applies each
+  // pass's own states to the one shader object; passes whose code is the same share one. The
+  // first pass's code stays the variable's.
+  void add_pass_variants(const Expr& block, const std::vector<std::pair<Pass*, StateAssignment*>>& users) {
+    if (users.size() < 2) return;
+    // The generated lines under a pass's states ("" when the block does not translate: the real
+    // lowering reports its errors, once).
+    auto code = [&](const Pass& pass) {
+      AsmStageStates st = stage_states(pass);
+      Diagnostics scratch;
+      auto shader = translate_asm(fx_.tokens, block.tokens, "fx9asm_probe", &st, block.loc, scratch);
+      std::string text;
+      if (shader)
+        for (const auto& line : shader->lines) text += line.first + "\n";
+      return text;
+    };
+    const std::string first = code(*users[0].first);
+    std::vector<std::string> variant_code;  // per_pass_ entries added here, in order
+    size_t base = per_pass_.size();
+    for (size_t k = 1; k < users.size(); ++k) {
+      std::string c = code(*users[k].first);
+      if (c == first) continue;
+      size_t v = 0;
+      while (v < variant_code.size() && variant_code[v] != c) ++v;
+      if (v == variant_code.size()) {
+        variant_code.push_back(c);
+        auto copy = std::make_unique<Expr>();
+        copy->kind = Expr::Kind::Asm;
+        copy->text = block.text;
+        copy->loc = block.loc;
+        copy->tokens = block.tokens;
+        per_pass_.push_back({std::move(copy), {}});
+      }
+      per_pass_[base + v].passes.push_back(users[k]);
+    }
   }
 
-  static std::unique_ptr<Expr> asm_copy(const Expr& block) {
+  // Another reference to a lowered block's `compile <profile> <function>()`.
+  static std::unique_ptr<Expr> compile_copy(const Expr& compile) {
     auto e = std::make_unique<Expr>();
-    e->kind = Expr::Kind::Asm;
-    e->text = block.text;
-    e->loc = block.loc;
-    e->tokens = block.tokens;
+    e->kind = compile.kind;
+    e->text = compile.text;
+    e->name = compile.name;
+    e->loc = compile.loc;
+    e->name_loc = compile.name_loc;
     return e;
   }
 
@@ -274,10 +298,11 @@ class AsmLowering {
   int counter_ = 0;
   bool helpers_added_ = false;
   // Shader-variable uses that get their own function: the pass state to point at it.
+  // A copy of a shader variable's asm block lowered under other passes' states, and those
+  // passes with the state that names the variable.
   struct PerPass {
-    StateAssignment* state;
     std::unique_ptr<Expr> block;
-    const Pass* pass;
+    std::vector<std::pair<Pass*, StateAssignment*>> passes;
   };
   std::vector<PerPass> per_pass_;
 };

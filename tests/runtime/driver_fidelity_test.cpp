@@ -605,14 +605,16 @@ TEST_P(DriverFidelity, FlatShadingTakesTheFirstVertexColour) {
 // the device's current states to the shader object: ps_1_1 `tex t0` divides by z in the pass
 // with TextureTransformFlags[0] = COUNT3 | PROJECTED and not in the other (fx9 used the first
 // pass's states for both). (2.5u, 2.5v, 2.5, 1) with (u, v) = (0.625, 0.125) samples texel (2, 0)
-// projected and the clamped (3, 1) unprojected; the rule, not a visual.c row.
+// projected and the clamped (3, 1) unprojected; the rule, not a visual.c row. The third pass has
+// the second's states again: the two share one generated function.
 TEST_P(DriverFidelity, SharedShaderVariableFollowsEachPassesStages) {
   rt::Texture& tex = grid();
   const std::string stage = "Texture[0] = <Tex>; MinFilter[0] = POINT; MagFilter[0] = POINT; AddressU[0] = CLAMP; "
                             "AddressV[0] = CLAMP; CullMode = NONE; ZEnable = FALSE; PixelShader = <ps>;";
   auto e = effect("texture Tex; PixelShader ps = asm { ps_1_1\n tex t0\n mov r0, t0 };\n"
                   "technique T { pass Projected { " + stage + " TextureTransformFlags[0] = COUNT3 | PROJECTED; }\n"
-                  "pass Plain { " + stage + " } }");
+                  "pass Plain { " + stage + " }\n"
+                  "pass PlainAgain { " + stage + " } }");
   ASSERT_TRUE(e);
   ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
   auto data = quad([&](int x, int y, std::vector<float>& d) {
@@ -620,7 +622,7 @@ TEST_P(DriverFidelity, SharedShaderVariableFollowsEachPassesStages) {
       d.push_back(f);
   });
   const std::vector<rt::VertexElement> layout = {{"POSITION0", 4}, {"TEXCOORD0", 4}};
-  for (uint32_t pass : {0u, 1u}) {
+  for (uint32_t pass : {0u, 1u, 2u}) {
     textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D, rt::Format::A8R8G8B8, 4, 4));
     ASSERT_EQ(renderer_->set_render_target(0, textures_.back().get()), "");
     renderer_->clear(rt::kClearTarget, 0, 1.0f, 0);
@@ -632,7 +634,7 @@ TEST_P(DriverFidelity, SharedShaderVariableFollowsEachPassesStages) {
     ASSERT_TRUE(e->end_pass().ok);
     ASSERT_TRUE(e->end().ok);
     EXPECT_EQ(match(renderer_->read_target(0), 1, 1, pass == 0 ? grid_color(2, 0) : grid_color(3, 1), 1), "")
-        << (pass == 0 ? "projected pass" : "plain pass");
+        << "pass " << pass;
   }
 }
 
