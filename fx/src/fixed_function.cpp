@@ -645,11 +645,9 @@ std::vector<std::string> fixed_function_vertex_stage(const FixedFunctionRequest&
         if (matrix.empty() && stage < 8) device_textures.insert(stage), matrix = device;
         v = "mul(" + base + ", " + (matrix.empty() ? m("TextureTransform", int(stage)) : matrix) + ")";
         // COUNTn keeps n results; the rest read 0 (a volume texture under COUNT2 samples w = 0).
-        if (!projected && count < 4) {
-          std::string keep = "float4(" + v + ")";
-          v = "float4(" + keep + ".x, " + (count > 1 ? keep + ".y" : "0.0") + ", " + (count > 2 ? keep + ".z" : "0.0") +
-              ", 0.0)";
-        }
+        // COUNT1 never gets here unprojected.
+        if (!projected && count == 2) v = "float4((" + v + ").xy, 0.0, 0.0)";
+        if (!projected && count == 3) v = "float4((" + v + ").xyz, 0.0)";
       }
       body.push_back(out + " = " + v + ";");
     }
