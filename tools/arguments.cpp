@@ -82,4 +82,13 @@ std::string bundled_effects_dir() {
   return FX9_EFFECTS_DIR;
 }
 
+int run_command_line(CLI::App& app, int argc, char** argv, const int& exit_code) {
+  try {
+    app.parse(translate_fxc_arguments(argc, argv));
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return exit_code;
+}
+
 }  // namespace fx9_tools

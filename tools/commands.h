@@ -27,6 +27,10 @@ void add_standalone_args(CLI::App& cmd, EffectArgs& args);
 // fxc's spellings (/T ps_3_0, /E main, /D X=1, /I dir, also /Tps_3_0) as fx9's options.
 std::vector<std::string> translate_fxc_arguments(int argc, char** argv);
 
+// Parses the command line (fxc's spellings translated), which runs the chosen command's callback:
+// `exit_code` as the command set it, 0 for --help, 2 for a bad option (CLI11 says which).
+int run_command_line(CLI::App& app, int argc, char** argv, const int& exit_code);
+
 void add_effect_args(CLI::App& cmd, EffectArgs& args);
 
 // "fx9: error: MESSAGE" on stderr; returns 1, the exit code of a run that failed on its input.

@@ -22,12 +22,5 @@ int main(int argc, char** argv) {
 #ifdef FX9_HAVE_VIEW
   fx9_tools::register_view(app, exit_code);
 #endif
-  try {
-    std::vector<std::string> args = fx9_tools::translate_fxc_arguments(argc, argv);
-    app.parse(args);
-  } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
-  return exit_code;
+  return fx9_tools::run_command_line(app, argc, argv, exit_code);
 }

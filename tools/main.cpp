@@ -20,12 +20,5 @@ int main(int argc, char** argv) {
   // Named here for fx9 --help; their options are the GL tools' own (fx9 run --help).
   for (const fx9_tools::GlCommand& c : fx9_tools::kGlCommands)
     app.add_subcommand(c.name, c.description);
-  try {
-    std::vector<std::string> args = fx9_tools::translate_fxc_arguments(argc, argv);
-    app.parse(args);
-  } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
-  return exit_code;
+  return fx9_tools::run_command_line(app, argc, argv, exit_code);
 }
