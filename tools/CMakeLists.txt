@@ -15,7 +15,7 @@ target_compile_definitions(fx9_compiler_commands PUBLIC
 
 add_library(fx9_commands STATIC
   run_command.cpp calibrate_command.cpp corners_command.cpp
-  preprocess_command.cpp frame_sequence.cpp stereo_command.cpp
+  preprocess_command.cpp rectify_mode_args.cpp frame_sequence.cpp stereo_command.cpp
   bench_command.cpp bench_plot.cpp frame_timing.cpp scene_args.cpp)
 target_include_directories(fx9_commands PUBLIC .)
 target_link_libraries(fx9_commands PUBLIC fx9_compiler_commands fx runtime hostmath scene vision

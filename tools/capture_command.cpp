@@ -19,6 +19,7 @@
 #include "capture/capture.h"
 #include "capture/frame_image.h"
 #include "commands.h"
+#include "rectify_mode_args.h"
 #include "hostmath/calibration_io.h"
 #include "runtime/device.h"
 #include "vision/stereo_rectifier.h"
@@ -36,7 +37,8 @@ struct CaptureArgs {
   std::string effects_dir = bundled_effects_dir();
   uint64_t frames = 0;
   double sync_us = 125;
-  bool json = false, grey = false, fused = false, two_pass = false, map = false;
+  bool json = false, grey = false;
+  RectifyModeArgs mode;
   double exposure_us = -1, gain_db = -1, fps = -1;
   bool trigger = false;
 };
@@ -94,8 +96,8 @@ int run_capture(const CaptureArgs& a) {
   if (a.calibration.empty())
     return fail("give the stereo calibration: --calib FILE (fx9 calibrate -o writes one)");
   if (!(a.sync_us > 0)) return fail("--sync-us takes a tolerance above 0 microseconds");
-  if (int(a.fused) + int(a.two_pass) + int(a.map) > 1)
-    return fail("--fused, --two-pass and --map exclude each other");
+  vision::RectifyMode mode;
+  if (std::string e = rectify_mode(a.mode, mode); !e.empty()) return fail(e);
   capture::SourceOptions so;
   if (!capture::parse_pixel_format(a.format, so.format))
     return fail("--format '" + a.format +
@@ -110,9 +112,6 @@ int run_capture(const CaptureArgs& a) {
   rt::DeviceKind kind;
   if (!rt::parse_device_kind(a.device, kind))
     return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
-  vision::RectifyMode mode = a.two_pass ? vision::RectifyMode::TwoPass
-                             : a.map    ? vision::RectifyMode::Map
-                                        : vision::RectifyMode::Fused;
   auto calibration = hostmath::read_stereo_calibration(a.calibration);
   if (!calibration) return fail(calibration.error());
   // The GPU first: a broken effect or device fails before any camera starts.
@@ -275,9 +274,7 @@ void register_capture(CLI::App& app, int& exit_code) {
                   "on the GPU by bayer.fx)");
   cmd->add_option("--demosaic", args->demosaic, "Bayer: malvar (default) or bilinear");
   cmd->add_flag("--grey", args->grey, "Bayer: grey output (the corner path) instead of colour");
-  cmd->add_flag("--fused", args->fused, "one pass: homography + lens model (the default)");
-  cmd->add_flag("--two-pass", args->two_pass, "distortion correction, then rectification");
-  cmd->add_flag("--map", args->map, "a precomputed backward map texture");
+  add_rectify_mode_args(*cmd, args->mode);
   cmd->add_option("--exposure-us", args->exposure_us, "aravis: exposure time");
   cmd->add_option("--gain-db", args->gain_db, "aravis: gain");
   cmd->add_option("--fps", args->fps, "aravis: frame rate");

@@ -25,6 +25,7 @@
 #include "commands.h"
 #include "frame_sequence.h"
 #include "frame_timing.h"
+#include "rectify_mode_args.h"
 #include "vision/chessboard_calibration.h"
 #include "vision/rectification_proof.h"
 #include "vision/stereo_rectifier.h"
@@ -41,7 +42,7 @@ struct PreprocessArgs {
   std::string calibration, output, frames;
   std::string device = "osmesa";
   std::string effects_dir = bundled_effects_dir();
-  bool fused = false, two_pass = false, map = false;
+  RectifyModeArgs mode;
   bool scale = false, time = false, proof = false, no_proof = false;
   double alpha = -1;  // < 0: the calibration's rectified view (each image centre kept)
 };
@@ -236,11 +237,8 @@ std::string print_timing(rt::Device& device, vision::StereoRectifier& rectifier,
 }
 
 int preprocess(PreprocessArgs a) {
-  if (int(a.fused) + int(a.two_pass) + int(a.map) > 1)
-    return fail("--fused, --two-pass and --map exclude each other");
-  vision::RectifyMode mode = a.two_pass ? vision::RectifyMode::TwoPass
-                             : a.map    ? vision::RectifyMode::Map
-                                        : vision::RectifyMode::Fused;
+  vision::RectifyMode mode;
+  if (std::string e = rectify_mode(a.mode, mode); !e.empty()) return fail(e);
   rt::DeviceKind kind;
   if (!rt::parse_device_kind(a.device, kind))
     return fail("unknown device '" + a.device + "' (expected osmesa or egl)");
@@ -422,10 +420,7 @@ void register_preprocess(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", args->output,
                   "output folder (default with no images: out/preprocess)");
   cmd->add_option("--frames", args->frames, "START:END of a sequence (positions, END excluded)");
-  cmd->add_flag("--fused", args->fused, "one pass: homography + lens model (the default)");
-  cmd->add_flag("--two-pass", args->two_pass,
-                "distortion correction, then rectification (the thesis's order)");
-  cmd->add_flag("--map", args->map, "a precomputed backward map texture");
+  add_rectify_mode_args(*cmd, args->mode);
   cmd->add_option("--alpha", args->alpha,
                   "0..1 as OpenCV's stereoRectify: 0 only valid pixels in view, 1 every raw pixel kept "
                   "(default: each image centre kept at the calibration's focal length)");
