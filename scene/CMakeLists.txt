@@ -14,6 +14,6 @@ add_library(scene
 target_include_directories(scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fx9> PRIVATE src)
 set_target_properties(scene PROPERTIES OUTPUT_NAME fx9_scene)
-target_link_libraries(scene PUBLIC runtime hostmath PRIVATE fx9_warnings assimp::assimp)
+target_link_libraries(scene PUBLIC runtime hostmath PRIVATE fx9_warnings fx9_base assimp::assimp)
 # Meshes: built-in (the teapot from Newell's patches) and files through Assimp.
 target_sources(scene PRIVATE src/mesh.cpp src/builtin_meshes.cpp src/mesh_file.cpp)

@@ -128,6 +128,11 @@ target_link_libraries(runtime_tests PRIVATE OpenImageIO::OpenImageIO)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime
   ENVIRONMENT "LP_NUM_THREADS=2;FX9_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
 
+# base/: the helpers under every layer.
+add_executable(base_tests base/isolated_process_test.cpp)
+target_link_libraries(base_tests PRIVATE fx9_base fx9_warnings GTest::gtest_main)
+gtest_discover_tests(base_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS base)
+
 # scene/: what effects need around them (scripts, ...), rendered on both devices.
 add_executable(scene_tests scene/script_test.cpp)
 target_link_libraries(scene_tests PRIVATE scene fx9_render_support fx9_warnings GTest::gtest_main)

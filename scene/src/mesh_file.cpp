@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <string_view>
 #include <utility>
 
+#include "fx9/isolated_process.h"
 #include "scene/mesh.h"
 
 namespace scene {
@@ -170,23 +174,128 @@ std::string join_scene(const aiScene& scene, Mesh& out) {
   return out.check();
 }
 
-std::string finish(const aiScene* scene, Assimp::Importer& importer, const std::string& name,
-                   Mesh& out) {
-  if (scene) scene = importer.ApplyPostProcessing(kConvertFlags);
-  if (!scene) {
-    std::string why = importer.GetErrorString();
-    return name + ": error: cannot read the mesh: " + (why.empty() ? "unknown format" : why);
+// What the import child sends: kAssimpDone once Assimp has returned (so that a crash after it is
+// fx9's, not Assimp's), then kError + the message or kMesh + the arrays.
+constexpr char kAssimpDone = 'A', kError = 'E', kMesh = 'M';
+
+template <typename T>
+void put_array(std::string& bytes, const std::vector<T>& values) {
+  uint64_t n = values.size();
+  bytes.append(reinterpret_cast<const char*>(&n), sizeof n);
+  if (n) bytes.append(reinterpret_cast<const char*>(values.data()), n * sizeof(T));
+}
+
+std::string serialise(const Mesh& mesh) {
+  std::string bytes(1, kMesh);
+  put_array(bytes, mesh.positions);
+  put_array(bytes, mesh.normals);
+  put_array(bytes, mesh.tangents);
+  put_array(bytes, mesh.binormals);
+  for (const auto& set : mesh.texcoords) put_array(bytes, set);
+  put_array(bytes, mesh.colors);
+  put_array(bytes, mesh.blend_weights);
+  put_array(bytes, mesh.blend_indices);
+  put_array(bytes, mesh.indices);
+  uint64_t bones = mesh.bones.size();
+  bytes.append(reinterpret_cast<const char*>(&bones), sizeof bones);
+  for (const std::string& b : mesh.bones) put_array(bytes, std::vector<char>(b.begin(), b.end()));
+  return bytes;
+}
+
+// Reads what serialise wrote; false when the bytes end early or hold more than a mesh may.
+class Reader {
+ public:
+  explicit Reader(std::string_view bytes) : bytes_(bytes) {}
+  bool count(uint64_t& n) {
+    if (bytes_.size() < sizeof n) return false;
+    std::memcpy(&n, bytes_.data(), sizeof n);
+    bytes_.remove_prefix(sizeof n);
+    return true;
   }
+  template <typename T>
+  bool array(std::vector<T>& values) {
+    uint64_t n;
+    if (!count(n) || n > bytes_.size() / sizeof(T)) return false;
+    values.resize(n);
+    if (n) std::memcpy(values.data(), bytes_.data(), n * sizeof(T));
+    bytes_.remove_prefix(n * sizeof(T));
+    return true;
+  }
+  bool done() const { return bytes_.empty(); }
+
+ private:
+  std::string_view bytes_;
+};
+
+bool deserialise(std::string_view bytes, Mesh& mesh) {
+  Reader r(bytes);
+  bool ok = r.array(mesh.positions) && r.array(mesh.normals) && r.array(mesh.tangents) &&
+            r.array(mesh.binormals);
+  for (auto& set : mesh.texcoords) ok = ok && r.array(set);
+  ok = ok && r.array(mesh.colors) && r.array(mesh.blend_weights) && r.array(mesh.blend_indices) &&
+       r.array(mesh.indices);
+  uint64_t bones = 0;
+  if (!ok || !r.count(bones) || bones > kMaxMeshVertices) return false;
+  for (uint64_t b = 0; b < bones; ++b) {
+    std::vector<char> name;
+    if (!r.array(name)) return false;
+    mesh.bones.emplace_back(name.begin(), name.end());
+  }
+  return r.done();
+}
+
+// Runs the import in a child process (fx9::run_isolated): `read` is ReadFile or
+// ReadFileFromMemory on the child's importer. The child's address space is capped at 8 GiB
+// plus 16 bytes per byte of file, far above what a real mesh of that size needs, so that a count
+// in a broken file that asks for terabytes fails there instead of swapping the machine.
+std::string import_isolated(const std::function<const aiScene*(Assimp::Importer&)>& read,
+                            uint64_t file_bytes, const std::string& name, Mesh& out,
+                            double timeout_seconds) {
+  fx9::IsolationOptions options;
+  options.timeout_seconds = timeout_seconds;
+  options.address_space_bytes = (uint64_t(8) << 30) + 16 * file_bytes;
+  fx9::IsolatedRun run = fx9::run_isolated(
+      [&](fx9::ChildChannel& channel) {
+        Assimp::Importer importer;
+        configure(importer);
+        const aiScene* scene = read(importer);
+        if (scene) scene = importer.ApplyPostProcessing(kConvertFlags);
+        channel.send(&kAssimpDone, 1);
+        if (!scene) {
+          std::string why = importer.GetErrorString();
+          channel.send(kError + ("cannot read the mesh: " + (why.empty() ? "unknown format" : why)));
+          return;
+        }
+        Mesh mesh;
+        std::string e = join_scene(*scene, mesh);
+        channel.send(e.empty() ? serialise(mesh) : kError + e);
+      },
+      options);
+  std::string_view output = run.output;
+  bool assimp_done = !output.empty() && output[0] == kAssimpDone;
+  if (run.outcome != fx9::IsolatedRun::Outcome::finished) {
+    if (assimp_done)  // fx9's own conversion failed: a bug, whatever the file holds
+      return name + ": error: internal error: fx9's mesh conversion " + run.describe() +
+             " (please report it with the file)";
+    return name + ": error: cannot read the mesh: Assimp " + run.describe() +
+           (run.outcome == fx9::IsolatedRun::Outcome::timed_out
+                ? " (" + std::to_string(timeout_seconds) + " s) on it"
+                : " on it");
+  }
+  if (!assimp_done || output.size() < 2)
+    return name + ": error: internal error: the mesh import sent nothing back";
+  output.remove_prefix(1);
+  if (output[0] == kError) return name + ": error: " + std::string(output.substr(1));
   Mesh mesh;
-  std::string e = join_scene(*scene, mesh);
-  if (!e.empty()) return name + ": error: " + e;
+  if (output[0] != kMesh || !deserialise(output.substr(1), mesh) || !mesh.check().empty())
+    return name + ": error: internal error: the mesh import sent back a broken mesh";
   out = std::move(mesh);
   return "";
 }
 
 }  // namespace
 
-std::string load_mesh_file(const std::string& path, Mesh& out) {
+std::string load_mesh_file(const std::string& path, Mesh& out, double timeout_seconds) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     return path + ": error: " + (std::filesystem::exists(path, ec) ? "not a file" : "no such file");
@@ -195,21 +304,22 @@ std::string load_mesh_file(const std::string& path, Mesh& out) {
   if (size > kMaxMeshFileBytes)
     return path + ": error: " + std::to_string(size) + " bytes (mesh files of at most " +
            std::to_string(kMaxMeshFileBytes) + " are read)";
-  Assimp::Importer importer;
-  configure(importer);
-  return finish(importer.ReadFile(path, kImportFlags), importer, path, out);
+  return import_isolated(
+      [&](Assimp::Importer& importer) { return importer.ReadFile(path, kImportFlags); }, size,
+      path, out, timeout_seconds);
 }
 
 std::string load_mesh_memory(const void* data, size_t size, const std::string& format_hint,
-                             const std::string& name, Mesh& out) {
+                             const std::string& name, Mesh& out, double timeout_seconds) {
   if (size == 0) return name + ": error: the mesh file is empty";
   if (size > kMaxMeshFileBytes)
     return name + ": error: " + std::to_string(size) + " bytes (mesh files of at most " +
            std::to_string(kMaxMeshFileBytes) + " are read)";
-  Assimp::Importer importer;
-  configure(importer);
-  return finish(importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str()), importer,
-                name, out);
+  return import_isolated(
+      [&](Assimp::Importer& importer) {
+        return importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str());
+      },
+      size, name, out, timeout_seconds);
 }
 
 std::string load_mesh(const std::string& name_or_path, Mesh& out) {

@@ -28,6 +28,8 @@ constexpr size_t kMaxTexcoordSets = 8;
 constexpr size_t kMaxMeshVertices = size_t(1) << 24;
 constexpr size_t kMaxMeshTriangles = size_t(1) << 25;
 constexpr uint64_t kMaxMeshFileBytes = uint64_t(1) << 30;
+// How long a mesh import may take before it is given up (a 100 MB .x file takes about 10 s).
+constexpr double kMeshImportSeconds = 120;
 
 // A bounding sphere: all positions lie within `radius` of `centre` (the box's centre).
 struct Bounds {
@@ -93,10 +95,16 @@ bool builtin_mesh(const std::string& name, Mesh& out);
 // Normals are generated (smooth) where missing, tangents and binormals from the texture
 // coordinates where missing (or any frame around the normal when there are none). "" or an error
 // naming the file ("teapot.x: error: ...").
-std::string load_mesh_file(const std::string& path, Mesh& out);
+// Assimp runs in a child process (fx9/isolated_process.h): Debian's Assimp crashes, loops and
+// leaks on some malformed files, which then cost an error ("Assimp crashed (signal 11, SIGSEGV)
+// on it", "did not finish in time") and nothing else; the import is killed after
+// `timeout_seconds`.
+std::string load_mesh_file(const std::string& path, Mesh& out,
+                           double timeout_seconds = kMeshImportSeconds);
 // The same from memory; `format_hint` is the file's extension without the dot ("x", "obj").
 std::string load_mesh_memory(const void* data, size_t size, const std::string& format_hint,
-                             const std::string& name, Mesh& out);
+                             const std::string& name, Mesh& out,
+                             double timeout_seconds = kMeshImportSeconds);
 // "sphere" | "cube" | "plane" | "torus" | "teapot" | a file.
 std::string load_mesh(const std::string& name_or_path, Mesh& out);
 
