@@ -2,8 +2,14 @@
 // and the lowering of an effect's asm blocks into generated functions.
 #include "asm_shader.h"
 
+#include <algorithm>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+
 #include "asm/text_parser.h"
 #include "fixed_function.h"
+#include "load_caches.h"
 #include "fx/states.h"
 #include "fx/validate.h"
 
@@ -27,30 +33,72 @@ std::optional<AsmShader> translate_asm_program(const shader_asm::Program& progra
 
 namespace {
 
-// Lexes generated HLSL lines into tokens that point at the assembly they came from.
-void lex_generated(const std::vector<std::pair<std::string, SourceLoc>>& lines,
-                   std::vector<Token>& out) {
-  // One lexer run over all lines (a run per line cost more than the lexing itself), then each
-  // token takes its line's origin.
-  std::string text;
-  for (const auto& line : lines) text += line.first + "\n";
+// Generated HLSL lexed and parsed, its locations still lines of the joined text (loc.line, from
+// 1): the caller maps each back to the assembly it came from.
+struct GeneratedUnit {
+  std::vector<Token> tokens;
+  std::vector<Function> functions;
+  std::string error;  // the first parse error ("" when it parsed)
+};
+
+std::shared_ptr<const GeneratedUnit> parse_generated_text(std::string text) {
+  auto unit = std::make_shared<GeneratedUnit>();
+  uint32_t line_count = uint32_t(std::count(text.begin(), text.end(), '\n'));
   SourceFile file("<fx9 asm>", std::move(text));
   Diagnostics scratch;
   std::vector<Token> tokens = lex(file, 0, scratch);
-  out.reserve(out.size() + tokens.size());
+  std::vector<Token> kept;
+  kept.reserve(tokens.size());
   uint32_t last_line = 0;
   for (Token& tok : tokens) {
     if (tok.kind == TokenKind::End) break;
-    uint32_t line = tok.loc.line;  // 1-based line of the joined text
-    if (line == 0 || line > lines.size()) continue;
+    uint32_t line = tok.loc.line;
+    if (line == 0 || line > line_count) continue;
     tok.line_start = line != last_line;
     // As when each line was lexed alone: a line's first token follows a space only when the
     // line is indented (the newline before it is not one), so the HLSL keeps its spacing.
     if (tok.line_start) tok.space_before = tok.loc.col > 1;
     last_line = line;
-    tok.loc = lines[line - 1].second;
-    out.push_back(std::move(tok));
+    kept.push_back(std::move(tok));
   }
+  Diagnostics local;
+  std::unique_ptr<Effect> parsed = parse(std::move(kept), local);
+  if (local.has_errors()) {
+    unit->error = local.list().front().message;
+    return unit;
+  }
+  unit->tokens = std::move(parsed->tokens);
+  unit->functions = std::move(parsed->functions);
+  return unit;
+}
+
+struct GeneratedParseCache {
+  std::mutex mutex;
+  std::unordered_map<std::string, std::shared_ptr<const GeneratedUnit>> entries;
+};
+GeneratedParseCache& generated_parse_cache() {
+  static GeneratedParseCache cache;
+  return cache;
+}
+
+// The same generated text parses the same way: shaders met again (an effect loaded again, the
+// same compiled effect in another process stage) reuse their parse, which was most of the cost
+// of loading a compiled effect whose stages are cached. Bounded: cleared when full.
+std::shared_ptr<const GeneratedUnit> parse_generated(
+    const std::vector<std::pair<std::string, SourceLoc>>& lines) {
+  std::string text;
+  for (const auto& line : lines) text += line.first + "\n";
+  GeneratedParseCache& c = generated_parse_cache();
+  {
+    std::lock_guard<std::mutex> lock(c.mutex);
+    if (auto it = c.entries.find(text); it != c.entries.end()) return it->second;
+  }
+  std::shared_ptr<const GeneratedUnit> unit = parse_generated_text(text);
+  if (!unit->error.empty()) return unit;
+  std::lock_guard<std::mutex> lock(c.mutex);
+  if (c.entries.size() >= 512) c.entries.clear();
+  c.entries.emplace(std::move(text), unit);
+  return unit;
 }
 
 void shift(TokenRange& r, uint32_t by) {
@@ -247,23 +295,30 @@ class AsmLowering {
       }
     }
     for (auto& l : shader->lines) lines.push_back(l);
-    std::vector<Token> tokens;
-    lex_generated(lines, tokens);
-    Diagnostics local;
-    std::unique_ptr<Effect> unit = parse(std::move(tokens), local);
-    if (local.has_errors()) {
+    std::shared_ptr<const GeneratedUnit> unit = parse_generated(lines);
+    if (!unit->error.empty()) {
       // A bug in the generator, not the user's: say so at the block.
       diags_.error(e.loc, "internal error: the HLSL generated for this asm block does not parse: " +
-                              local.list().front().message);
+                              unit->error);
       e.kind = Expr::Kind::Null;
       return;
     }
+    // Each generated line's tokens point at the assembly it came from.
+    auto origin = [&](SourceLoc loc) {
+      return loc.line >= 1 && loc.line <= lines.size() ? lines[loc.line - 1].second : e.loc;
+    };
     uint32_t by = uint32_t(fx_.tokens.size());
-    for (Token& t : unit->tokens) fx_.tokens.push_back(std::move(t));
-    for (Function& f : unit->functions) {
+    fx_.tokens.reserve(fx_.tokens.size() + unit->tokens.size());
+    for (const Token& t : unit->tokens) {
+      fx_.tokens.push_back(t);
+      fx_.tokens.back().loc = origin(t.loc);
+    }
+    for (Function f : unit->functions) {
+      f.loc = origin(f.loc);
       shift(f.tokens, by);
       shift(f.return_type_tokens, by);
       for (Param& p : f.params) {
+        p.loc = origin(p.loc);
         shift(p.type_tokens, by);
         shift(p.default_tokens, by);
       }
@@ -308,6 +363,12 @@ class AsmLowering {
 };
 
 }  // namespace
+
+void clear_generated_parse_cache() {
+  GeneratedParseCache& c = generated_parse_cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  c.entries.clear();
+}
 
 void lower_asm_shaders(Effect& effect, Diagnostics& diags) {
   AsmLowering(effect, diags).run();

@@ -12,6 +12,7 @@
 #include "fx/preprocessor.h"
 #include "fx9/atomic_file.h"
 #include "hlsl_emitter.h"
+#include "load_caches.h"
 #include "fixed_function.h"
 #include "spirv_backends.h"
 
@@ -410,6 +411,8 @@ void clear_translation_cache() {
   std::lock_guard<std::mutex> lock(c.mutex);
   c.entries.clear();
   c.hits = c.misses = c.disk_hits = c.disk_writes = 0;
+  clear_generated_parse_cache();
+  clear_decompile_cache();
 }
 
 std::optional<PassProgram> translate_pass(const Effect& fx, size_t technique_index,

@@ -73,6 +73,31 @@ TEST(AsmFrontEnd, GeneratedLinesPointAtTheirInstructions) {
   EXPECT_TRUE(found);
 }
 
+TEST(AsmFrontEnd, ReusedParsesPointAtTheirOwnInstructions) {
+  // The parse of generated code is kept per process: the same block lower down in another
+  // effect generates the same text, and its tokens must still point at its own lines.
+  const std::string block = "technique T { pass P { PixelShader = asm {\n  ps_2_0\n"
+                            "  def c0, 1, 2, 3, 4\n  mov r0, c0\n  mov oC0, r0.wzyx\n}; } }";
+  for (uint32_t shift : {0u, 3u, 0u}) {
+    auto r = compile(std::string(shift, '\n') + block);
+    ASSERT_TRUE(r->ok()) << r->format_diagnostics();
+    const fx::Function* f = nullptr;
+    for (const fx::Function& fn : r->effect->functions)
+      if (fn.name == "fx9asm0") f = &fn;
+    ASSERT_TRUE(f);
+    EXPECT_EQ(f->loc.line, 1u + shift);  // the block's own location (the function's name)
+    size_t found = 0;
+    for (uint32_t i = f->tokens.begin; i < f->tokens.end; ++i) {
+      const fx::Token& t = r->effect->tokens[i];
+      if (t.text != "wzyx") continue;
+      ++found;
+      EXPECT_EQ(t.loc.line, 5u + shift);
+      EXPECT_EQ(t.loc.col, 3u);
+    }
+    EXPECT_EQ(found, 1u);
+  }
+}
+
 TEST(AsmFrontEnd, ErrorsAreLocatedWithFileLineAndColumn) {
   auto r = compile("technique T { pass P { PixelShader = asm {\n  ps_1_1\n  tex t0\n  mul r0, t0, c9\n}; } }");
   ASSERT_FALSE(r->ok());

@@ -87,6 +87,8 @@ struct CacheStats {
   size_t disk_hits = 0, disk_writes = 0;
 };
 CacheStats translation_cache_stats();
+// Also drops the per-process caches of decompiled binaries and of the parsed code generated for
+// asm blocks, so that the next load is as cold as the first.
 void clear_translation_cache();
 
 }  // namespace fx

@@ -3,7 +3,10 @@
 #include "fx/binary.h"
 
 #include <cstring>
+#include <mutex>
+#include <unordered_map>
 
+#include "load_caches.h"
 #include "effect_binary.h"
 #include "shader_bytecode.h"
 
@@ -78,8 +81,10 @@ std::string describe_foreign_binary(std::string_view b) {
   return "";
 }
 
-bool binary_to_effect_source(std::string_view bytes, const std::string& name, std::string& source,
-                             std::string& error) {
+namespace {
+
+bool decompile(std::string_view bytes, const std::string& name, std::string& source,
+               std::string& error) {
   bytecode::Error e;
   switch (detect_binary(bytes)) {
     case BinaryFormat::VertexShader:
@@ -107,6 +112,54 @@ bool binary_to_effect_source(std::string_view bytes, const std::string& name, st
   std::string what = describe_foreign_binary(bytes);
   error = "not a compiled effect or shader" + (what.empty() ? std::string() : ": " + what);
   return false;
+}
+
+constexpr size_t kDecompileCacheBytes = size_t(64) << 20;
+struct DecompileCache {
+  std::mutex mutex;
+  std::unordered_map<std::string, std::string> entries;
+  size_t bytes = 0;
+};
+DecompileCache& decompile_cache() {
+  static DecompileCache cache;
+  return cache;
+}
+
+}  // namespace
+
+void clear_decompile_cache() {
+  DecompileCache& c = decompile_cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  c.entries.clear();
+  c.bytes = 0;
+}
+
+bool binary_to_effect_source(std::string_view bytes, const std::string& name, std::string& source,
+                             std::string& error) {
+  // A compiled effect loaded again (D3DXCreateEffect on the same blob, fx9 view reloading)
+  // decompiles to the same source: kept per process, keyed by the bytes and the name the source
+  // carries, up to 64 MiB of them. Errors are not kept (they are cheap and name offsets).
+  std::string key(bytes);
+  key += '\0';
+  key += name;
+  DecompileCache& c = decompile_cache();
+  {
+    std::lock_guard<std::mutex> lock(c.mutex);
+    if (auto it = c.entries.find(key); it != c.entries.end()) {
+      source = it->second;
+      return true;
+    }
+  }
+  if (!decompile(bytes, name, source, error)) return false;
+  std::lock_guard<std::mutex> lock(c.mutex);
+  size_t size = key.size() + source.size();
+  if (c.bytes + size > kDecompileCacheBytes) {
+    c.entries.clear();
+    c.bytes = 0;
+  }
+  if (size <= kDecompileCacheBytes && c.entries.emplace(std::move(key), source).second)
+    c.bytes += size;
+  return true;
 }
 
 bool disassemble_binary(std::string_view bytes, std::string& text, std::string& error) {
