@@ -254,6 +254,16 @@ TEST(Bytecode, MalformedShadersAreLocatedErrors) {
   // The wrong parameter-token count.
   EXPECT_FALSE(fx::disassemble_binary(bytes_of({0xffff0200, 0x03000001, 0x800f0800, 0x80e40000, 0x0000ffff}), text, error));
   EXPECT_NE(error.find("byte"), std::string::npos) << error;
+  // A well-formed instruction its profile does not have: located by its byte, not by a line of
+  // the assembly text made from it (which the user never saw).
+  auto cmp = compile("cmp.vso", bytes_of({0xfffe0101, 0x00000058, 0x800f0000, 0x80e40001,
+                                          0x80e40002, 0x80e40003, 0x0000ffff}));
+  EXPECT_FALSE(cmp->ok());
+  EXPECT_NE(cmp->format_diagnostics().find(
+                "cmp.vso: byte 4 (0x4): cmp: instruction 'cmp' is not available in vs_1_1"),
+            std::string::npos)
+      << cmp->format_diagnostics();
+  EXPECT_EQ(cmp->format_diagnostics().find("decompiled"), std::string::npos) << cmp->format_diagnostics();
   // Not a binary at all, and a binary fx9 does not read.
   auto png = compile("picture.fx", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
   EXPECT_FALSE(png->ok());

@@ -90,7 +90,7 @@ bool decompile(std::string_view bytes, const std::string& name, std::string& sou
     case BinaryFormat::VertexShader:
     case BinaryFormat::PixelShader: {
       auto s = bytecode::decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), e);
-      if (!s) {
+      if (!s || !bytecode::check_profile(*s, e)) {
         error = e.format();
         return false;
       }
@@ -168,7 +168,7 @@ bool disassemble_binary(std::string_view bytes, std::string& text, std::string& 
     case BinaryFormat::VertexShader:
     case BinaryFormat::PixelShader: {
       auto s = bytecode::decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), e);
-      if (!s) {
+      if (!s || !bytecode::check_profile(*s, e)) {
         error = e.format();
         return false;
       }

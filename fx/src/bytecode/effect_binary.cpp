@@ -288,7 +288,7 @@ class Loader {
       if ((type == kVertexShader || type == kPixelShader) && !b.bytes.empty() && !e.shaders[id]) {
         Error se;
         auto sh = decode(b.bytes.data(), b.bytes.size(), se, at_ + b.offset);
-        if (!sh) {
+        if (!sh || !check_profile(*sh, se)) {
           error_ = se;
           return false;
         }

@@ -624,6 +624,20 @@ std::string profile_name(const Shader& s) {
   return v;
 }
 
+bool check_profile(const Shader& shader, Error& error) {
+  for (const shader_asm::Instruction& in : shader.program.code) {
+    Diagnostics diags;
+    std::string spelled = shader_asm::mnemonic(in);
+    if (shader_asm::check_opcode(shader.program.version, in, spelled, {}, diags) &&
+        shader_asm::check_operands(shader.program.version, in, diags))
+      continue;
+    error = {in.offset, spelled + ": " + (diags.list().empty() ? std::string("not valid here")
+                                                                 : diags.list().front().message)};
+    return false;
+  }
+  return true;
+}
+
 std::string hlsl_type(const TypeInfo& t) {
   static const char* kNames[] = {"void",      "bool",        "int",         "float",        "string",
                                  "texture",   "texture1D",   "texture2D",   "texture3D",    "textureCUBE",

@@ -107,6 +107,12 @@ struct Error {
 // in a container). Stops at the end token; bytes after it are not read.
 std::optional<Shader> decode(const uint8_t* data, size_t size, Error& error, size_t base = 0);
 
+// The profile checks the assembly path runs (shader_asm::check_program), on a decoded shader:
+// the first failure as an error at its instruction's byte offset, which the assembly text made
+// from the shader could not say ("byte 8 (0x8): cmp: instruction 'cmp' is not available in
+// vs_1_1").
+bool check_profile(const Shader& shader, Error& error);
+
 // Reads a CTAB block (the bytes after the 'CTAB' FOURCC); offsets in errors from `base`.
 std::optional<ConstantTable> decode_constant_table(const uint8_t* data, size_t size, Error& error,
                                                    size_t base = 0);
