@@ -86,6 +86,7 @@ void PairedCapture::read_loop(bool left_side) {
 void PairedCapture::finish_locked(const std::string& reason, const std::string& error) {
   if (finished_) return;
   finished_ = true;
+  pairer_.discard_waiting();
   end_ = reason;
   error_ = error;
   for (auto& s : sources_) s->stop();

@@ -47,6 +47,13 @@ void FramePairer::trim(size_t max_waiting) {
   match();
 }
 
+void FramePairer::discard_waiting() {
+  report_.unmatched_left += left_.size();
+  report_.unmatched_right += right_.size();
+  left_.clear();
+  right_.clear();
+}
+
 void FramePairer::match() {
   for (;;) {
     if (left_.empty() || right_.empty()) {

@@ -61,6 +61,9 @@ class FramePairer {
   // Drops the oldest frames of a side that has more than `max_waiting` waiting (the other side
   // has stalled), counted as overflow of that side.
   void trim(size_t max_waiting);
+  // The run is over (stopped, a pair limit met, a source failed): frames still waiting for a
+  // partner are counted as unmatched, so that every frame received is in the report.
+  void discard_waiting();
   bool left_ended() const { return left_ended_; }
   bool right_ended() const { return right_ended_; }
 
