@@ -257,7 +257,8 @@ void register_capture(CLI::App& app, int& exit_code) {
       "grab two cameras (or video files), pair their frames by timestamp and rectify each pair "
       "on the GPU as fx9 preprocess does, with a sync report");
   cmd->add_option("--left", args->left,
-                  "left source: file:PATH, gst:'PIPELINE', v4l2:/dev/videoN or aravis:NAME");
+                  "left source: file:PATH, gst:'PIPELINE', v4l2:/dev/videoN, aravis:NAME or "
+                  "aravis:fake:IMAGES (a fake camera showing those images)");
   cmd->add_option("--right", args->right, "right source, as --left");
   cmd->add_option("--calib", args->calibration,
                   "stereo calibration (OpenCV XML or YAML as fx9 calibrate writes)");

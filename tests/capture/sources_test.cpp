@@ -8,8 +8,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
+#include <thread>
 
+#include "capture/capture.h"
 #include "capture/source.h"
 #include "runtime/image.h"
 
@@ -168,6 +172,89 @@ TEST(Sources, TheAravisFakeCameraGivesFramesWithCameraTimestamps) {
   EXPECT_EQ(b.sequence, 1u);
   s->stop();
   EXPECT_EQ(s->read(a, error), capture::ReadStatus::End);
+}
+
+}  // namespace
+
+namespace {
+
+// The bundled chessboard frame k (1..13) of one side as 8-bit grey, as the fake camera sends it.
+std::vector<uint8_t> bundled_grey(const char* side, int k) {
+  char path[512];
+  std::snprintf(path, sizeof path, "%s/data/%s%02d.jpg", FX9_SOURCE_DIR, side, k);
+  rt::Image image;
+  EXPECT_EQ(rt::read_image(path, image), "") << path;
+  std::vector<uint8_t> grey(size_t(image.width) * image.height);
+  for (size_t i = 0; i < grey.size(); ++i)
+    grey[i] = uint8_t(std::lround(image.data[i * image.channels] * 255.0f));
+  return grey;
+}
+
+// Two image-fed fake cameras (aravis:fake:IMAGES) at 20 fps as a rig, `right_offset_ns` added to
+// the right camera's timestamps; runs until `pairs` are kept (0: for two seconds).
+capture::SyncReport run_fake_rig(int64_t right_offset_ns, uint64_t pairs,
+                                 std::vector<capture::FramePair>& kept) {
+  capture::SourceOptions o;
+  o.frame_rate = 20;
+  std::string error;
+  auto left = capture::open_source("aravis:fake:" FX9_SOURCE_DIR "/data/left%02d.jpg", o, error);
+  EXPECT_TRUE(left) << error;
+  o.timestamp_offset_ns = right_offset_ns;
+  auto right = capture::open_source("aravis:fake:" FX9_SOURCE_DIR "/data/right%02d.jpg", o, error);
+  EXPECT_TRUE(right) << error;
+  if (!left || !right) return {};
+  capture::CaptureOptions c;
+  c.max_pairs = pairs;
+  c.queue_pairs = 64;  // the test takes its time; no pair may drop for that
+  capture::PairedCapture rig(std::move(left), std::move(right), c);
+  rig.start();
+  std::thread stopper;
+  if (pairs == 0)
+    stopper = std::thread([&] {
+      std::this_thread::sleep_for(std::chrono::seconds(2));
+      rig.stop("two seconds");
+    });
+  capture::FramePair p;
+  while (rig.next(p)) kept.push_back(std::move(p));
+  if (stopper.joinable()) stopper.join();
+  return rig.report();
+}
+
+TEST(Sources, TwoFakeCamerasFedTheBundledPairsAreASynchronisedRig) {
+  if (!capture::source_kind_available("aravis")) GTEST_SKIP() << "built without Aravis";
+  std::vector<capture::FramePair> kept;
+  capture::SyncReport r = run_fake_rig(0, 6, kept);
+  ASSERT_GE(kept.size(), 6u) << capture::to_text(r);
+  EXPECT_EQ(r.dropped_beyond_tolerance, 0u) << capture::to_text(r);
+  EXPECT_EQ(r.max_abs_skew_ns, 0) << capture::to_text(r);
+  EXPECT_EQ(r.clock_left, capture::TimestampClock::Camera);
+  // Each pair is the bundled pair k of the instant both were made for, byte for byte: what
+  // fx9 preprocess reads from the JPEG files, so its rectification of them is the same.
+  for (const capture::FramePair& p : kept) {
+    ASSERT_EQ(p.left.timestamp_ns, p.right.timestamp_ns);
+    ASSERT_EQ(p.left.width, 640u);
+    ASSERT_EQ(p.left.height, 480u);
+    // The bundled pairs are 01..09 and 11..14: image k of the 13 is the instant's number mod 13.
+    int k = int(p.left.timestamp_ns / 50000000 % 13) + 1;
+    if (k >= 10) ++k;
+    EXPECT_TRUE(p.left.data == bundled_grey("left", k)) << "left " << k;
+    EXPECT_TRUE(p.right.data == bundled_grey("right", k)) << "right " << k;
+  }
+}
+
+TEST(Sources, AFakeCameraShiftedPastTheToleranceLosesEveryPairCounted) {
+  if (!capture::source_kind_available("aravis")) GTEST_SKIP() << "built without Aravis";
+  // 200 us against the 125 us tolerance: every frame that met its partner is dropped with it.
+  std::vector<capture::FramePair> kept;
+  capture::SyncReport r = run_fake_rig(200000, 0, kept);
+  EXPECT_TRUE(kept.empty());
+  EXPECT_EQ(r.kept, 0u) << capture::to_text(r);
+  EXPECT_GT(r.dropped_beyond_tolerance, 10u) << capture::to_text(r);
+  // Counted exactly: every frame received is in a dropped pair or unmatched (the first and the
+  // last, where one camera started or stopped a period before the other).
+  EXPECT_EQ(r.frames_left, r.dropped_beyond_tolerance + r.unmatched_left) << capture::to_text(r);
+  EXPECT_EQ(r.frames_right, r.dropped_beyond_tolerance + r.unmatched_right) << capture::to_text(r);
+  EXPECT_EQ(r.max_abs_skew_ns, 0);  // over kept pairs, of which there are none
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 # fx9 capture end to end: two file: sources made here from the bundled chessboard pairs (raw GRAY8
 # in Matroska, lossless, by gst-launch-1.0), rectified pairs equal to fx9 preprocess's on the same
 # frames, the sync report (text and --json), a right camera shifted past the tolerance (gst:
-# videotestsrc), errors.
+# videotestsrc), two image-fed fake GenICam cameras as a synchronised rig, errors.
 # Run by ctest with FX9 pointing at the binary and the source tree as working directory.
 set -u
 fx9=${FX9:?FX9 must name the fx9 binary}
@@ -103,6 +103,32 @@ check "capture: no rectified pair written for dropped pairs" test ! -e "$tmp/lat
 "$fx9" capture --left "$src $caps" --right "$src timestamp-offset=200000 $caps" --calib "$tmp/rig.xml" \
   --sync-us 250 --json >"$tmp/json" 2>"$tmp/err"
 check "capture --sync-us 250 keeps them, skew 200 us" grep -q '"pairs_kept": 3.*"max_skew_us": 200' "$tmp/json"
+
+# Two image-fed fake GenICam cameras (aravis:fake:IMAGES, in process): a synchronised rig, each
+# frame stamped with the 100 ms instant it was made for and showing bundled pair k of that
+# instant on both sides. Every pair kept with no skew, and each rectified pair equals fx9
+# preprocess's of the bundled pair it shows.
+"$fx9" capture --left "aravis:fake:data/left%02d.jpg" --right "aravis:fake:data/right%02d.jpg" \
+  --fps 10 --frames 3 --calib "$tmp/rig.xml" -o "$tmp/fake" >"$tmp/out" 2>"$tmp/err"
+rc=$?
+if grep -q "built without Aravis" "$tmp/err"; then
+  echo "capture CLI: built without Aravis: the fake-camera rig is not tried"
+else
+  check "capture of two fake cameras exits 0" test $rc -eq 0
+  check "capture: the fake rig keeps three pairs with no skew" \
+    grep -q '"pairs_kept": 3, "pairs_dropped": 0.*"max_skew_us": 0' "$tmp/fake/sync.json"
+  same=1
+  numbers=(01 02 03 04 05 06 07 08 09 11 12 13 14)
+  for i in 0 1 2; do
+    ns=$(sed -n "$((i + 2))p" "$tmp/fake/pairs.csv" | cut -d, -f2)
+    n=${numbers[$(((ns / 100000000) % 13))]}
+    "$fx9" preprocess --calib "$tmp/rig.xml" "data/left$n.jpg" "data/right$n.jpg" -o "$tmp/fpre$i" 2>/dev/null
+    for side in left right; do
+      cmp -s "$tmp/fake/${side}_rect_00000$i.png" "$tmp/fpre$i/${side}_rect.png" || same=0
+    done
+  done
+  check "capture: the fake rig's rectified pairs equal fx9 preprocess's of the pairs they show" test $same -eq 1
+fi
 
 # Two live sources that never end, stopped by SIGINT: exit 0, the report, both files of every
 # pair. Free-running (not triggered together), they are out of phase by up to half a frame:

@@ -4,6 +4,11 @@
 //   v4l2:/dev/videoN     a V4L2 device through GStreamer's v4l2src, buffer PTS
 //   aravis:NAME          a GenICam camera through Aravis 0.8 (NAME as arv-tool lists it; empty:
 //                        the first), the camera's timestamps
+//   aravis:fake          Aravis's own fake camera (a test pattern)
+//   aravis:fake:IMAGES   a fake GenICam camera in process whose frames are IMAGES (a file, or a
+//                        numbered sequence "left%02d.jpg"), Mono8, looped; it stamps each frame
+//                        with the multiple of its frame period it was made for, so two of them
+//                        at one frame rate are a synchronised rig (image k on both at once)
 // Sources that were not built in (no GStreamer, no Aravis) are an error naming the package.
 #pragma once
 
@@ -39,6 +44,9 @@ struct SourceOptions {
   // camera's), hardware trigger on Line0 (a synchronised rig).
   double exposure_us = -1, gain_db = -1, frame_rate = -1;
   bool hardware_trigger = false;
+  // Added to every frame's timestamp: a known constant offset between two cameras' clocks (or a
+  // rig's tolerance tried out).
+  int64_t timestamp_offset_ns = 0;
 };
 
 // Returns nullptr and a message naming the spec and the problem when it cannot open.
