@@ -724,13 +724,22 @@ class Emitter {
             break;
           }
           if (v.is_static()) {
-            if (emitted_statements.insert(v.tokens.begin).second)
+            if (emitted_statements.insert(v.tokens.begin).second) {
+              int skip = 0;
               w_.tokens(fx_, v.tokens, [&](uint32_t i, HlslWriter& w) {
+                if (skip > 0) return --skip, true;
                 auto insert = inserts_.find(i);
+                std::string before = insert == inserts_.end() ? "" : insert->second;
+                if (std::vector<std::string> parts = matrix_swizzle_parts(i, v.tokens); !parts.empty()) {
+                  w.token_text(before + matrix_swizzle_read(fx_.tokens[i].text, parts), fx_.tokens[i].loc);
+                  skip = 2;
+                  return true;
+                }
                 if (insert == inserts_.end()) return false;
-                w.token_text(insert->second + fx_.tokens[i].text, fx_.tokens[i].loc);
+                w.token_text(before + fx_.tokens[i].text, fx_.tokens[i].loc);
                 return true;
               });
+            }
             break;
           }
           std::string mods;
@@ -758,8 +767,30 @@ class Emitter {
     }
   }
 
-  void function_body(const Function& f) {
+  // M._m00_m11 (several matrix components) -> floatN(M._m00, M._m11): glslang writes invalid
+  // SPIR-V for multi-component matrix swizzles (in functions and in static initializers alike).
+  // The components when token i starts one within `range`, else none.
+  std::vector<std::string> matrix_swizzle_parts(uint32_t i, TokenRange range) const {
     static const std::regex kMatrixSwizzle("^((_m[0-3][0-3]){2,4}|(_[1-4][1-4]){2,4})$");
+    const Token& t = fx_.tokens[i];
+    if (!t.is_ident() || i + 2 >= range.end || !fx_.tokens[i + 1].is(".") ||
+        !fx_.tokens[i + 2].is_ident() || !std::regex_match(fx_.tokens[i + 2].text, kMatrixSwizzle) ||
+        (i > range.begin && fx_.tokens[i - 1].is(".")))
+      return {};
+    const std::string& sw = fx_.tokens[i + 2].text;
+    size_t part = sw[1] == 'm' ? 4 : 3;
+    std::vector<std::string> parts;
+    for (size_t k = 0; k < sw.size(); k += part) parts.push_back(sw.substr(k, part));
+    return parts;
+  }
+  static std::string matrix_swizzle_read(const std::string& matrix,
+                                         const std::vector<std::string>& parts) {
+    std::string text = float_type(uint32_t(parts.size())) + "(";
+    for (size_t k = 0; k < parts.size(); ++k) text += (k ? ", " : "") + matrix + "." + parts[k];
+    return text + ")";
+  }
+
+  void function_body(const Function& f) {
     uint32_t body = f.tokens.begin;  // the '{' that opens the body
     while (body < f.tokens.end && !fx_.tokens[body].is("{")) ++body;
     w_.tokens(fx_, f.tokens, [&](uint32_t i, HlslWriter& w) {
@@ -776,16 +807,7 @@ class Emitter {
       if (i > body && t.is_ident() && i + 1 < f.tokens.end && fx_.tokens[i + 1].is("(") &&
           !fx_.tokens[i - 1].is("."))
         convert_call_arguments(i, f.tokens.end);
-      // M._m00_m11 (several matrix components) -> floatN(M._m00, M._m11): glslang writes
-      // invalid SPIR-V for multi-component matrix swizzles.
-      if (t.is_ident() && i + 2 < f.tokens.end && fx_.tokens[i + 1].is(".") &&
-          fx_.tokens[i + 2].is_ident() &&
-          std::regex_match(fx_.tokens[i + 2].text, kMatrixSwizzle) &&
-          !(i > f.tokens.begin && fx_.tokens[i - 1].is("."))) {
-        const std::string& sw = fx_.tokens[i + 2].text;
-        size_t part = sw[1] == 'm' ? 4 : 3;
-        std::vector<std::string> parts;
-        for (size_t k = 0; k < sw.size(); k += part) parts.push_back(sw.substr(k, part));
+      if (std::vector<std::string> parts = matrix_swizzle_parts(i, f.tokens); !parts.empty()) {
         // An assignment statement (m._m00_m10_m20_m30 = v;) stores element by element through
         // a temporary: { float4 fx9_sw0 = v; m._m00 = fx9_sw0.x; ... }.
         static const std::set<std::string> kAssignOps = {"=", "+=", "-=", "*=", "/="};
@@ -811,9 +833,7 @@ class Emitter {
           skip_ = 3;
           return true;
         }
-        std::string text = float_type(uint32_t(parts.size())) + "(";
-        for (size_t k = 0; k < parts.size(); ++k) text += (k ? ", " : "") + t.text + "." + parts[k];
-        w.token_text(text + ")", t.loc);
+        w.token_text(matrix_swizzle_read(t.text, parts), t.loc);
         skip_ = 2;
         return true;
       }

@@ -1,6 +1,7 @@
 // Recursive-descent parser for the effect language. HLSL bodies are not parsed here (glslang
 // does that); the parser records where they are and what they reference.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -998,6 +999,12 @@ std::unique_ptr<Effect> parse(std::vector<Token> tokens, Diagnostics& diags,
     if (!fx->tokens.empty()) end.loc = fx->tokens.back().loc;
     fx->tokens.push_back(end);
   }
+  // matrix, vector and asm are keywords in any case in D3D9 HLSL (XNA-era files write Matrix);
+  // glslang and the rest of fx9 take them in lower case. No name can be spelled so.
+  for (Token& t : fx->tokens)
+    if (t.is_ident() && t.text.size() <= 6 && !std::islower(static_cast<unsigned char>(t.text[0])) &&
+        (iequals(t.text, "matrix") || iequals(t.text, "vector") || iequals(t.text, "asm")))
+      for (char& c : t.text) c = char(std::tolower(static_cast<unsigned char>(c)));
   Parser(*fx, diags, options).run();
   lower_d3d10_objects(*fx);
   lower_state_objects(*fx, diags);

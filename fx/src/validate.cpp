@@ -317,8 +317,11 @@ class Validator {
     }
     std::set<std::string> technique_names;
     for (const Technique& t : fx_.techniques) {
+      // D3DX compiles both (MikuMikuEffect files tell such techniques apart by annotations);
+      // looked up by name, the first is found.
       if (!t.name.empty() && !technique_names.insert(t.name).second)
-        diags_.error(t.loc, "technique '" + t.name + "' is defined twice");
+        diags_.warning(t.loc, "technique '" + t.name +
+                                  "' is defined twice: both are kept, and its name finds the first");
       for (const Pass& p : t.passes)
         for (const StateAssignment& s : p.states) pass_state(s);
     }

@@ -104,7 +104,8 @@ TEST(Compat, HlslTypeNames) {
 TEST(Compat, EffectKeywordsInAnyCase) {
   auto r = compile(compat("case_keywords.fx"));
   ASSERT_TRUE(r->ok()) << r->format_diagnostics();
-  ASSERT_EQ(r->techniques.size(), 2u);
+  ASSERT_EQ(r->techniques.size(), 3u);
+  EXPECT_EQ(variable(*r, "Rotation").type.name, "matrix");  // written Matrix
   EXPECT_EQ(variable(*r, "DiffuseMap").type.base, fx::BaseType::Texture);
   EXPECT_EQ(variable(*r, "DiffuseSampler").type.base, fx::BaseType::Sampler);
   EXPECT_TRUE(pass(*r, 1, 0).generated_vertex);  // VertexShader = null

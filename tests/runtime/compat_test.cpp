@@ -154,6 +154,27 @@ technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
     }
 }
 
+TEST_P(Compat, StaticInitializersReadMatrixSwizzles) {
+  // MikuMikuEffect's `static float3 AcsOffset = WorldMatrix._41_42_43;`: glslang stores the
+  // swizzle's index instead of the elements unless fx9 spells the components out.
+  auto e = effect(R"(
+float4x4 W;
+static float2 Offset = W._41_42;
+static float Scale = length(W._11_12_13);
+static float3 Rows[2] = { W._m00_m01_m02, W._21_22_23 };
+float4 PS() : COLOR { return float4(Offset, Scale * 0.1, Rows[0].y + Rows[1].z); }
+technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  // D3DX order, m[(r - 1) * 4 + (c - 1)] = _rc.
+  float m[16] = {0.3f, 0.02f, 0.4f, 0, 0, 0, 0.05f, 0, 0, 0, 0.7f, 0, 0.25f, 0.5f, 0, 1};
+  ASSERT_TRUE(e->set_matrix(e->parameter_by_name(rt::kNoHandle, "W"), m).ok);
+  rt::Image got = render(*e, 2, 2);
+  EXPECT_NEAR(got.at(0, 0, 0), 0.25f, 1e-6f);  // _41
+  EXPECT_NEAR(got.at(0, 0, 1), 0.5f, 1e-6f);   // _42
+  EXPECT_NEAR(got.at(0, 0, 2), std::sqrt(0.3f * 0.3f + 0.02f * 0.02f + 0.4f * 0.4f) * 0.1f, 1e-6f);
+  EXPECT_NEAR(got.at(0, 0, 3), 0.02f + 0.05f, 1e-6f);  // _12 + _23
+}
+
 TEST_P(Compat, RegisterSamplerReadsTheDevicesTextureStage) {
   rt::Texture& tex = texture_4x4();
   auto e = effect(R"(sampler TextureSampler : register(s1);

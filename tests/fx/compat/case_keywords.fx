@@ -33,3 +33,14 @@ tEchnique MixedCase
         PixelShader = 0;
     }
 }
+// D3D9 HLSL's other case-insensitive keywords: XNA-era files write Matrix (and VECTOR), and asm.
+Matrix Rotation;
+float4 VSOtherCase(float4 p : POSITION) : POSITION { Matrix m = Rotation; VECTOR v = mul(p, m); return v; }
+technique OtherKeywords
+{
+    pass P0
+    {
+        VertexShader = compile vs_2_0 VSOtherCase();
+        PixelShader = ASM { ps_2_0 mov oC0, c0 };
+    }
+}
