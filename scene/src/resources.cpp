@@ -51,7 +51,9 @@ struct Intrinsic {
   rt::TextureType type;
 };
 constexpr Intrinsic kIntrinsics[] = {{"texcube", rt::TextureType::Cube},
-                                     {"tex3d", rt::TextureType::Tex3D}};
+                                     {"tex3d", rt::TextureType::Tex3D},
+                                     {"tex2d", rt::TextureType::Tex2D},
+                                     {"tex1d", rt::TextureType::Tex2D}};
 
 const char* type_name(rt::TextureType t) {
   return t == rt::TextureType::Cube ? "Cube" : t == rt::TextureType::Tex3D ? "3D" : "2D";
@@ -340,8 +342,12 @@ Resources load_resources(rt::Effect& effect, rt::Renderer& renderer,
     line.parameter = h;
     line.name = desc->name;
 
-    // The type: an annotation, the declaration, the sampler that reads it; else 2D.
+    // The type: an annotation, the declaration, the sampler that reads it; else 2D. Where the
+    // annotation and the shader disagree the shader wins: D3D9 binds whatever the host loaded,
+    // and a texture of another type than the sampler reads is a failed draw, not a picture
+    // (DirectX SDK samples annotate 2D textures "CUBE").
     std::optional<rt::TextureType> type;
+    auto read_as = sampled.find(desc->name);
     for (const char* a : kTypeAnnotations)
       if (!type)
         if (auto t = string_annotation(effect, h, desc->name, a))
@@ -349,13 +355,19 @@ Resources load_resources(rt::Effect& effect, rt::Renderer& renderer,
             if (normalise(*t) == ts.spelling) {
               type = ts.type;
               line.note = std::string(a) + " = \"" + *t + "\"";
+              if (read_as != sampled.end() && read_as->second != ts.type) {
+                out.warnings.push_back(effect_path + ": texture '" + desc->name + "': " + a +
+                                       " = \"" + *t + "\", but the shader reads it as a " +
+                                       type_name(read_as->second) + " texture: loading that");
+                type = read_as->second;
+                line.note += ", read as " + std::string(type_name(*type));
+              }
             }
     if (!type && (type = dim_type(v->type.dim))) line.note = "declared " + v->type.name;
-    if (!type)
-      if (auto it = sampled.find(desc->name); it != sampled.end()) {
-        type = it->second;
-        line.note = "read as a " + std::string(type_name(*type)) + " texture by its sampler";
-      }
+    if (!type && read_as != sampled.end()) {
+      type = read_as->second;
+      line.note = "read as a " + std::string(type_name(*type)) + " texture by its sampler";
+    }
     line.type = type.value_or(rt::TextureType::Tex2D);
 
     auto where = [&] { return effect_path + ": texture '" + desc->name + "': "; };

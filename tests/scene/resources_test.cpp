@@ -120,6 +120,29 @@ TEST_P(ResourcesTest, TypeFromSamplersAndAnnotations) {
   EXPECT_EQ(e->get_texture(find(res, "u")->parameter), nullptr);
 }
 
+TEST_P(ResourcesTest, TheShadersReadingWinsOverATypeAnnotation) {
+  // The DirectX SDK's StateManager snow.fx annotates a 2D texture type = "CUBE": D3D9 binds the
+  // file the host loaded, and a cube texture behind tex2D is a failed draw.
+  auto e = effect(
+      "texture t < string type = \"CUBE\"; string name = \"nothing.dds\"; >;\n"
+      "sampler s = sampler_state { Texture = (t); };\n"
+      "float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }\n"
+      "technique T { pass P { PixelShader = compile ps_2_0 PS(); } }\n");
+  ASSERT_TRUE(e);
+  scene::Resources res = scene::load_resources(*e, *renderer_);
+  EXPECT_EQ(find(res, "t")->type, rt::TextureType::Tex2D);
+  ASSERT_EQ(res.warnings.size(), 2u);  // the disagreement, the missing file
+  EXPECT_NE(res.warnings[0].find("type = \"CUBE\", but the shader reads it as a 2D texture"),
+            std::string::npos)
+      << res.warnings[0];
+  rt::Texture* t = e->get_texture(find(res, "t")->parameter);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->type(), rt::TextureType::Tex2D);
+  // And it draws.
+  rt::Image out = render(*e, 4, 4);
+  EXPECT_GT(out.width, 0u);
+}
+
 // D3DXFillTextureTX: every texel is the function at the texel's centre with the texel size.
 TEST_P(ResourcesTest, ProceduralTexturesMatchTheFunction) {
   auto e = load("sdk_sample.fx");
