@@ -951,7 +951,11 @@ class Emitter {
       std::string in = "fx9_in" + std::to_string(k);
       uint32_t n = leaf.type.cols;
       std::string cast = "(" + leaf.type.name + ")";
-      if (vertex()) {
+      if (vertex() && leaf.semantic == "_INDEX0") {
+        // MikuMikuEffect's vertex number: no attribute, the draw's own vertex index.
+        params.push_back("in uint " + in + " : SV_VertexID");
+        pre.push_back(assign(leaf, cast + in));
+      } else if (vertex()) {
         params.push_back("in " + leaf.type.name + " " + in + " : " + leaf.semantic);
         pre.push_back(assign(leaf, in));
       } else if (leaf.semantic == "VPOS0" || leaf.semantic == "POSITION0") {

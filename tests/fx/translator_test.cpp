@@ -103,6 +103,21 @@ TEST(Translator, VposVfaceDepthAndMultipleRenderTargets) {
   expect_links(p);
 }
 
+TEST(Translator, MmdVertexIndexIsTheDrawsVertexNumber) {
+  // MikuMikuEffect's `int id : _INDEX`: no vertex attribute, the vertex's number in the draw.
+  auto t = translate(R"(
+    struct VO { float4 pos : POSITION; float4 col : COLOR0; };
+    VO VS(float4 p : POSITION, int id : _INDEX) { VO o; o.pos = p; o.col = id / 97.0; return o; }
+    float4 PS(float4 c : COLOR0) : COLOR { return c; }
+    technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(t.result->ok()) << t.result->format_diagnostics();
+  const auto& p = t.pass();
+  EXPECT_NE(p.vertex.glsl.find("gl_VertexID"), std::string::npos) << p.vertex.glsl;
+  ASSERT_EQ(p.vertex.reflection.inputs.size(), 1u);  // POSITION only
+  EXPECT_EQ(p.vertex.reflection.inputs[0].semantic, "POSITION0");
+  expect_links(p);
+}
+
 TEST(Translator, Vs2ColorOutputsSaturateVs3DoNot) {
   std::string src = std::string(kQuad) + R"(
     struct O { float4 pos : POSITION; float4 c : COLOR0; };
