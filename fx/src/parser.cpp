@@ -207,8 +207,10 @@ class Parser {
       for (;;) {
         const Token& n = expect_ident("a type name");
         if (!check("[")) {
+          // typedef VS_OUTPUT PS_INPUT; names the struct itself (its members are looked up
+          // by the struct's name); other aliases keep their own name.
           Type alias = target;
-          alias.name = n.text;
+          if (target.base != BaseType::Struct) alias.name = n.text;
           aliases_[n.text] = alias;
         } else {
           array_dims();
