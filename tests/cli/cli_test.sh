@@ -49,6 +49,17 @@ mkdir -p "$tmp/bad"
 check "a failed translate exits 1" test $? -eq 1
 check "a failed translate writes nothing" test -z "$(ls -A "$tmp/bad")"
 
+# A file of shaders without a technique is checked as fx9 run draws it: main() as ps_3_0.
+printf 'sampler s0 : register(s0);\nfloat4 main(float2 t : TEXCOORD0) : COLOR { return tex2D(s0, t).bgra; }\n' >"$tmp/swap.fx"
+printf 'float4 main(float2 t : TEXCOORD0) : COLOR { return undefined_gain * t.xyxy; }\n' >"$tmp/shader_bad.fx"
+"$fx9" check "$tmp/swap.fx" >"$tmp/out" 2>"$tmp/err"
+check "check of a technique-less shader exits 0" test $? -eq 0
+check "check says it checked main() as ps_3_0" grep -q "no technique: main() checked as a ps_3_0 pixel shader" "$tmp/err"
+check "check counts it as one technique" grep -q "1 of 1 techniques valid" "$tmp/out"
+"$fx9" check "$tmp/shader_bad.fx" >/dev/null 2>"$tmp/err"
+check "check finds the error in a technique-less shader" \
+  bash -c "test $? -eq 1 && grep -q \"shader_bad.fx:1:52: error: 'undefined_gain': unknown variable\" '$tmp/err'"
+
 "$fx9" check no/such/file.fx >/dev/null 2>"$tmp/err"
 check "a missing file exits 2" test $? -eq 2
 check "a missing file is named" grep -q "cannot read effect file 'no/such/file.fx'" "$tmp/err"
