@@ -1,5 +1,5 @@
-#include <cctype>
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <set>
 #include <sstream>
@@ -81,10 +81,26 @@ const Technique* Effect::find_technique(const std::string& name) const {
   return nullptr;
 }
 
-const Expr* sampler_texture(const Variable& sampler) {
-  if (!sampler.initializer || sampler.initializer->kind != Expr::Kind::SamplerState) return nullptr;
+const Expr* sampler_state_of(const Variable& sampler, uint32_t element) {
+  const Expr* init = sampler.initializer.get();
+  if (!init) return nullptr;
+  if (init->kind == Expr::Kind::SamplerState) return element == 0 ? init : nullptr;
+  if (init->kind == Expr::Kind::InitList && element < init->children.size() &&
+      init->children[element]->kind == Expr::Kind::SamplerState)
+    return init->children[element].get();
+  return nullptr;
+}
+
+uint32_t sampler_state_count(const Variable& sampler) {
+  const Expr* init = sampler.initializer.get();
+  return init && init->kind == Expr::Kind::InitList ? std::max<uint32_t>(1, uint32_t(init->children.size())) : 1;
+}
+
+const Expr* sampler_texture(const Variable& sampler, uint32_t element) {
+  const Expr* state = sampler_state_of(sampler, element);
+  if (!state) return nullptr;
   const Expr* found = nullptr;
-  for (const StateAssignment& s : sampler.initializer->states) {
+  for (const StateAssignment& s : state->states) {
     if (!iequals(s.name, "Texture") || !s.value) continue;
     const Expr* e = s.value.get();
     if (e->kind == Expr::Kind::TextureRef) e = e->children[0].get();

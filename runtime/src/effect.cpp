@@ -507,8 +507,9 @@ bool Effect::is_parameter_used(Handle p, Handle technique) const {
     if (const fx::Variable* v = fx.find_variable(id)) {
       if (v->is_static() && v->initializer && mentions(*v->initializer, name)) return true;
       if (v->type.base == fx::BaseType::Sampler)
-        if (const fx::Expr* tex = fx::sampler_texture(*v))
-          if (mentions(*tex, name)) return true;
+        for (uint32_t k = 0; k < fx::sampler_state_count(*v); ++k)
+          if (const fx::Expr* tex = fx::sampler_texture(*v, k))
+            if (mentions(*tex, name)) return true;
     }
   }
   return false;

@@ -155,69 +155,76 @@ struct EffectScene::Impl {
         for (const fx::StageReflection* r : {&pass->vertex.reflection, &pass->pixel.reflection})
           for (const fx::SamplerBinding& b : r->samplers) {
             const fx::Variable* sampler = ast.find_variable(b.name);
-            if (!sampler || !done.insert(b.name).second) continue;
-            const fx::Expr* t_expr = fx::sampler_texture(*sampler);
-            // The texture's own declaration (textureCUBE, texture3D) says more than a generic
-            // `sampler` does.
-            rt::TextureType type = sampler_texture_type(*sampler);
-            if (const fx::Variable* tv = t_expr ? ast.find_variable(fx::expr_to_hlsl(*t_expr)) : nullptr;
-                tv && type == rt::TextureType::Tex2D)
-              type = sampler_texture_type(*tv);
-            rt::Handle h = rt::kNoHandle;
-            std::optional<uint32_t> stage;
-            std::string what;
-            if (t_expr) {
-              what = fx::expr_to_hlsl(*t_expr);
-              h = effect->parameter_by_name(rt::kNoHandle, what);
-              if (h == rt::kNoHandle || effect->get_texture(h)) continue;
-              // A script's render targets are made and bound by the script runner.
-              if (const fx::Variable* tv = ast.find_variable(what);
-                  tv && lower(tv->semantic).find("rendercolortarget") != std::string::npos)
-                continue;
-            } else {
-              stage = sampler_stage(*effect, *sampler);
-              if (!stage || renderer.texture(*stage)) continue;
-              what = "s" + std::to_string(*stage);
-              // A pass that binds the stage itself (Texture[n] = <t>, Sampler[n] = (s): assembly
-              // and bytecode shaders) reads that texture parameter: fill it instead.
-              for (const fx::Technique& tech : ast.techniques)
-                for (const fx::Pass& tp : tech.passes)
-                  if (const fx::Expr* bound = fx::pass_stage_texture(ast, tp, *stage);
-                      bound && h == rt::kNoHandle) {
-                    rt::Handle ph = effect->parameter_by_name(rt::kNoHandle, fx::expr_to_hlsl(*bound));
-                    if (ph != rt::kNoHandle) {
-                      h = ph;
-                      what = fx::expr_to_hlsl(*bound);
+            if (!sampler) continue;
+            // Each element of a sampler array initialised with sampler_states names its own.
+            for (uint32_t element = 0; element < fx::sampler_state_count(*sampler); ++element) {
+              if (!done.insert(b.name + "[" + std::to_string(element) + "]").second) continue;
+              const fx::Expr* t_expr = fx::sampler_texture(*sampler, element);
+              // The texture's own declaration (textureCUBE, texture3D) says more than a generic
+              // `sampler` does.
+              rt::TextureType type = sampler_texture_type(*sampler);
+              if (const fx::Variable* tv =
+                      t_expr ? ast.find_variable(fx::expr_to_hlsl(*t_expr)) : nullptr;
+                  tv && type == rt::TextureType::Tex2D)
+                type = sampler_texture_type(*tv);
+              rt::Handle h = rt::kNoHandle;
+              std::optional<uint32_t> stage;
+              std::string what;
+              if (t_expr) {
+                what = fx::expr_to_hlsl(*t_expr);
+                h = effect->parameter_by_name(rt::kNoHandle, what);
+                if (h == rt::kNoHandle || effect->get_texture(h)) continue;
+                // A script's render targets are made and bound by the script runner.
+                if (const fx::Variable* tv = ast.find_variable(what);
+                    tv && lower(tv->semantic).find("rendercolortarget") != std::string::npos)
+                  continue;
+              } else {
+                stage = sampler_stage(*effect, *sampler);
+                if (!stage || renderer.texture(*stage)) continue;
+                what = "s" + std::to_string(*stage);
+                // A pass that binds the stage itself (Texture[n] = <t>, Sampler[n] = (s): assembly
+                // and bytecode shaders) reads that texture parameter: fill it instead.
+                for (const fx::Technique& tech : ast.techniques)
+                  for (const fx::Pass& tp : tech.passes)
+                    if (const fx::Expr* bound = fx::pass_stage_texture(ast, tp, *stage);
+                        bound && h == rt::kNoHandle) {
+                      rt::Handle ph =
+                          effect->parameter_by_name(rt::kNoHandle, fx::expr_to_hlsl(*bound));
+                      if (ph != rt::kNoHandle) {
+                        h = ph;
+                        what = fx::expr_to_hlsl(*bound);
+                      }
                     }
-                  }
-              if (h != rt::kNoHandle && effect->get_texture(h)) continue;
+                if (h != rt::kNoHandle && effect->get_texture(h)) continue;
+              }
+              rt::TextureData data;
+              std::string source;
+              if (type == rt::TextureType::Tex2D && !options.default_image.empty() &&
+                  rt::read_texture_file(options.default_image, data).empty()) {
+                source = options.default_image + " (the default image: no file named)";
+              } else {
+                bool normal = lower(what).find("norm") != std::string::npos ||
+                              lower(what).find("bump") != std::string::npos;
+                data = rt::placeholder_texture(
+                    normal ? rt::Placeholder::FlatNormal : rt::Placeholder::Checker, type);
+                source = normal ? "placeholder: flat normal map (no file named)"
+                                : "placeholder: checker (no file named)";
+              }
+              std::string error;
+              auto texture = rt::create_texture(renderer.device(), data, error);
+              if (!texture) return what + ": " + error;
+              if (h == rt::kNoHandle) {  // the device's stage: nothing in the pass binds it
+                if (std::string e = renderer.set_texture(stage.value_or(0), texture.get());
+                    !e.empty())
+                  return e;
+              } else if (rt::Status s = effect->set_texture(h, texture.get()); !s) {
+                return what + ": " + s.message;
+              }
+              diagnostics += path + ": warning: texture '" + what + "' (sampled through " + b.name +
+                             ") has no file: using the " + source + "\n";
+              bindings.push_back({rt::kNoHandle, what, "texture", source, BindingKind::Default});
+              textures.push_back(std::move(texture));
             }
-            rt::TextureData data;
-            std::string source;
-            if (type == rt::TextureType::Tex2D && !options.default_image.empty() &&
-                rt::read_texture_file(options.default_image, data).empty()) {
-              source = options.default_image + " (the default image: no file named)";
-            } else {
-              bool normal = lower(what).find("norm") != std::string::npos ||
-                            lower(what).find("bump") != std::string::npos;
-              data = rt::placeholder_texture(
-                  normal ? rt::Placeholder::FlatNormal : rt::Placeholder::Checker, type);
-              source = normal ? "placeholder: flat normal map (no file named)"
-                              : "placeholder: checker (no file named)";
-            }
-            std::string error;
-            auto texture = rt::create_texture(renderer.device(), data, error);
-            if (!texture) return what + ": " + error;
-            if (h == rt::kNoHandle) {  // the device's stage: nothing in the pass binds it
-              if (std::string e = renderer.set_texture(stage.value_or(0), texture.get()); !e.empty())
-                return e;
-            } else if (rt::Status s = effect->set_texture(h, texture.get()); !s) {
-              return what + ": " + s.message;
-            }
-            diagnostics += path + ": warning: texture '" + what + "' (sampled through " + b.name +
-                           ") has no file: using the " + source + "\n";
-            bindings.push_back({rt::kNoHandle, what, "texture", source, BindingKind::Default});
-            textures.push_back(std::move(texture));
           }
       }
     return "";
@@ -333,11 +340,13 @@ struct EffectScene::Impl {
         // "Si" 1 (MME hands the scale over as Si x 10), transparency "Tr" 1, at the origin.
         std::string item = annotation("item");
         float value = item == "tr" ? 1.0f : (item.empty() || item == "si") ? 10.0f : 0.0f;
-        if (n == 1) values.assign(count, value);
+        if (n == 1)
+          values.assign(count, value);
         else
           for (uint32_t e = 0; e < count; ++e)
             for (uint32_t c = 0; c < n; ++c) values.push_back(c == 3 ? 1.0f : 0.0f);
-        what = "MME: a new accessory's " + (item.empty() ? std::string(n == 1 ? "scale" : "position") : item);
+        what = "MME: a new accessory's " +
+               (item.empty() ? std::string(n == 1 ? "scale" : "position") : item);
       } else if (annotation("Object") == "geometry" &&
                  (semantic == "diffuse" || semantic == "ambient" || semantic == "specular")) {
         values.assign(size_t(count) * n, 1.0f);  // MME: the object's material, white
@@ -347,7 +356,8 @@ struct EffectScene::Impl {
           for (uint32_t r = 0; r < d->rows; ++r)
             for (uint32_t c = 0; c < d->columns; ++c) values.push_back(r == c ? 1.0f : 0.0f);
         what = count > 1 ? "identity matrices" : "identity";
-      } else if (geometry && n >= 3 && has(b.name, {"color", "colour", "tint", "diffuse", "albedo"})) {
+      } else if (geometry && n >= 3 &&
+                 has(b.name, {"color", "colour", "tint", "diffuse", "albedo"})) {
         // Only on materials (an object's colour multiplies; a post effect's often adds).
         values.assign(size_t(count) * n, 1.0f);
         what = "white";
@@ -417,7 +427,8 @@ std::unique_ptr<EffectScene> EffectScene::load(rt::Renderer& renderer, const std
     auto shader = rt::Effect::create_from_file(renderer, path, standalone, again);
     diagnostics += again;
     if (!shader) return nullptr;
-    diagnostics += path + ": note: no technique: main() drawn as a ps_3_0 pixel shader over the "
+    diagnostics += path +
+                   ": note: no technique: main() drawn as a ps_3_0 pixel shader over the "
                    "screen quad (--profile and --entry choose otherwise)\n";
     s.effect = std::move(shader);
     // float4 p0 : register(c0) beside sampler s0 : register(s0) is MPC-HC's template: bind its
@@ -448,8 +459,9 @@ std::unique_ptr<EffectScene> EffectScene::load(rt::Renderer& renderer, const std
   ro.search_dirs = compile.preprocess.include_dirs;
   s.resources = load_resources(*s.effect, renderer, ro);
   for (const std::string& w : s.resources.warnings)  // "PATH: message" as compilers write it
-    diagnostics += path + ": warning: " +
-                   (w.rfind(path + ": ", 0) == 0 ? w.substr(path.size() + 2) : w) + "\n";
+    diagnostics += path +
+                   ": warning: " + (w.rfind(path + ": ", 0) == 0 ? w.substr(path.size() + 2) : w) +
+                   "\n";
   for (const ResourceBinding& r : s.resources.report) {
     if (r.status == ResourceBinding::Status::Unnamed) continue;
     std::string what = r.status == ResourceBinding::Status::File ? r.path
@@ -457,8 +469,9 @@ std::unique_ptr<EffectScene> EffectScene::load(rt::Renderer& renderer, const std
                            ? "procedural: " + r.requested
                            : "placeholder for " + r.requested + " (" + r.note + ")";
     s.bindings.push_back({r.parameter, r.name, "texture", what,
-                          r.status == ResourceBinding::Status::Placeholder ? BindingKind::Default
-                                                                           : BindingKind::Annotation});
+                          r.status == ResourceBinding::Status::Placeholder
+                              ? BindingKind::Default
+                              : BindingKind::Annotation});
   }
   for (const auto& [name, file] : options.textures)
     if (std::string e = s.bind_named_texture(name, file); !e.empty()) return fail(e);

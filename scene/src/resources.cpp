@@ -87,13 +87,15 @@ std::map<std::string, rt::TextureType> sampled_types(const fx::Effect& fx) {
   std::map<std::string, rt::TextureType> by_texture;
   for (const fx::Variable& v : fx.variables) {
     if (v.type.base != fx::BaseType::Sampler) continue;
-    const fx::Expr* t = fx::sampler_texture(v);
-    if (!t) continue;
-    const fx::Expr& n = t->kind == fx::Expr::Kind::Index ? *t->children[0] : *t;
-    std::optional<rt::TextureType> type = dim_type(v.type.dim);
-    if (!type)
-      if (auto it = by_sampler.find(v.name); it != by_sampler.end()) type = it->second;
-    if (type) by_texture.emplace(n.text, *type);
+    for (uint32_t k = 0; k < fx::sampler_state_count(v); ++k) {
+      const fx::Expr* t = fx::sampler_texture(v, k);
+      if (!t) continue;
+      const fx::Expr& n = t->kind == fx::Expr::Kind::Index ? *t->children[0] : *t;
+      std::optional<rt::TextureType> type = dim_type(v.type.dim);
+      if (!type)
+        if (auto it = by_sampler.find(v.name); it != by_sampler.end()) type = it->second;
+      if (type) by_texture.emplace(n.text, *type);
+    }
   }
   return by_texture;
 }

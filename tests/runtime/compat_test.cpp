@@ -175,6 +175,39 @@ technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
   EXPECT_NEAR(got.at(0, 0, 3), 0.02f + 0.05f, 1e-6f);  // _12 + _23
 }
 
+TEST_P(Compat, SamplerArrayElementsHaveTheirOwnTexturesAndStates) {
+  // sampler s[2] = { sampler_state { ... }, sampler_state { ... } }: element k is its own D3D9
+  // sampler, with its texture and states (here 1 x 1 textures of two colours, and a border
+  // colour on the second that CLAMP ignores but BORDER reads).
+  auto e = effect(R"(
+texture TexA; texture TexB;
+sampler Samps[2] = {
+  sampler_state { Texture = <TexA>; MinFilter = POINT; MagFilter = POINT; AddressU = CLAMP; AddressV = CLAMP; },
+  sampler_state { Texture = <TexB>; MinFilter = POINT; MagFilter = POINT; AddressU = BORDER; AddressV = BORDER;
+                  BorderColor = 0x00ff0000; } };
+float4 PS(float2 uv : TEXCOORD0) : COLOR {
+  return tex2D(Samps[0], uv) * 0.5 + tex2D(Samps[1], uv + float2(2, 0)) * 0.25;
+}
+technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(e);
+  auto solid = [&](float r, float g, float b) {
+    rt::Image img(1, 1, 4);
+    img.data = {r, g, b, 1};
+    textures_.push_back(std::make_unique<rt::Texture>(*device_, rt::TextureType::Tex2D,
+                                                      rt::Format::A32B32G32R32F, 1, 1));
+    EXPECT_EQ(textures_.back()->upload(img), "");
+    return textures_.back().get();
+  };
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "TexA"), solid(0.2f, 0.4f, 0.6f)).ok);
+  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "TexB"), solid(0.8f, 0.8f, 0.8f)).ok);
+  rt::Image got = render(*e, 2, 2);
+  // Samps[1] reads outside [0, 1] under BORDER: its border colour, red (0x00ff0000, alpha 0).
+  EXPECT_NEAR(got.at(0, 0, 0), 0.1f + 0.25f, 1e-6f);
+  EXPECT_NEAR(got.at(0, 0, 1), 0.2f, 1e-6f);
+  EXPECT_NEAR(got.at(0, 0, 2), 0.3f, 1e-6f);
+  EXPECT_NEAR(got.at(0, 0, 3), 0.5f, 1e-6f);
+}
+
 TEST_P(Compat, RegisterSamplerReadsTheDevicesTextureStage) {
   rt::Texture& tex = texture_4x4();
   auto e = effect(R"(sampler TextureSampler : register(s1);
