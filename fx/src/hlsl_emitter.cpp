@@ -1212,9 +1212,19 @@ bool flatten(const Effect& fx, const Type& type, const std::string& path,
     diags.error(loc, "a shader input or output must be numeric, not '" + type.name + "'");
     return false;
   }
+  // TEXCOORD0_centroid (ps_2_0 and later) is the varying TEXCOORD0 sampled at the centroid:
+  // the vertex shader writes plain TEXCOORD0.
+  std::string plain = semantic;
+  std::vector<std::string> mods = modifiers;
+  constexpr std::string_view kCentroid = "_centroid";
+  if (plain.size() > kCentroid.size() &&
+      iequals(plain.substr(plain.size() - kCentroid.size()), std::string(kCentroid))) {
+    plain.resize(plain.size() - kCentroid.size());
+    mods.push_back("centroid");
+  }
   // Arrays and matrices span consecutive registers: float2 t[4] : TEXCOORD0 is TEXCOORD0..3,
   // float3x3 m : TEXCOORD3 is TEXCOORD3..5 (a column each, or a row each when row_major).
-  std::string base = normalize_semantic(semantic);
+  std::string base = normalize_semantic(plain);
   size_t digits = base.size();
   while (digits > 0 && std::isdigit(static_cast<unsigned char>(base[digits - 1]))) --digits;
   auto semantic_index = parse_bounded_uint(base.substr(digits), 31);
@@ -1233,7 +1243,7 @@ bool flatten(const Effect& fx, const Type& type, const std::string& path,
   }
   uint32_t elements = 1;
   for (uint32_t d : array_dims) elements *= d;
-  bool row_major = std::find(modifiers.begin(), modifiers.end(), "row_major") != modifiers.end();
+  bool row_major = std::find(mods.begin(), mods.end(), "row_major") != mods.end();
   uint32_t registers = !type.is_matrix ? 1 : row_major ? type.rows : type.cols;
   if (first + elements * registers > 32) {
     diags.error(loc, "'" + semantic + "' spans " + std::to_string(elements * registers) +
@@ -1250,7 +1260,7 @@ bool flatten(const Effect& fx, const Type& type, const std::string& path,
       rest %= stride;
     }
     for (uint32_t r = 0; r < registers; ++r) {
-      InterfaceLeaf leaf{element, type, base + std::to_string(index++), modifiers, loc, {}};
+      InterfaceLeaf leaf{element, type, base + std::to_string(index++), mods, loc, {}};
       if (type.is_matrix) {
         leaf.type.is_matrix = false;
         leaf.type.rows = 1;

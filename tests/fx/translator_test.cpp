@@ -103,6 +103,22 @@ TEST(Translator, VposVfaceDepthAndMultipleRenderTargets) {
   expect_links(p);
 }
 
+TEST(Translator, CentroidSemanticSuffixReadsThePlainVarying) {
+  // ps_2_0+ `TEXCOORD0_centroid` is TEXCOORD0 sampled at the centroid; vertex shaders write the
+  // plain semantic (D3D9 has no _centroid on outputs).
+  auto t = translate(R"(
+    void VS(float4 p : POSITION, float2 t : TEXCOORD0, out float4 op : POSITION, out float2 ot : TEXCOORD0)
+    { op = p; ot = t; }
+    float4 PS(float2 t : TEXCOORD0_centroid) : COLOR { return float4(t, 0, 1); }
+    technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } })");
+  ASSERT_TRUE(t.result->ok()) << t.result->format_diagnostics();
+  EXPECT_EQ(t.result->format_diagnostics().find("does not write"), std::string::npos)
+      << t.result->format_diagnostics();
+  const auto& p = t.pass();
+  EXPECT_NE(p.pixel.glsl.find("centroid in vec4 v_TEXCOORD0;"), std::string::npos) << p.pixel.glsl;
+  expect_links(p);
+}
+
 TEST(Translator, MmdVertexIndexIsTheDrawsVertexNumber) {
   // MikuMikuEffect's `int id : _INDEX`: no vertex attribute, the vertex's number in the draw.
   auto t = translate(R"(
