@@ -847,6 +847,18 @@ class Emitter {
         w.token_text(emitted_name("main"), t.loc);
         return true;
       }
+      // Geometry-shader primitive words are plain names in D3D9 HLSL (float3 point = ...) but
+      // keywords to glslang: renamed where they name something (a primitive qualifier is
+      // followed by its type, a name); locals and parameters only (members and globals keep
+      // their names, which the interface and the reflection use).
+      static const std::set<std::string> kPrimitiveWords = {"point", "line", "triangle", "lineadj",
+                                                           "triangleadj"};
+      if (t.is_ident() && kPrimitiveWords.count(t.text) && i + 1 < f.tokens.end &&
+          !fx_.tokens[i + 1].is_ident() && !(i > f.tokens.begin && fx_.tokens[i - 1].is(".")) &&
+          !fx_.find_variable(t.text)) {
+        w.token_text("fx9_" + t.text, t.loc);
+        return true;
+      }
       if (uint32_t end = array_cast_end(i, f.tokens.end)) {
         // (float[4])v -> { (v)[0], (v)[1], (v)[2], (v)[3] }: glslang has no array casts.
         uint32_t n = parse_bounded_uint(fx_.tokens[i + 3].text, 65536, 0).value_or(0);
