@@ -4,14 +4,12 @@
 
 #include <algorithm>
 #include <memory>
-#include <mutex>
-#include <unordered_map>
 
 #include "asm/text_parser.h"
 #include "fixed_function.h"
-#include "load_caches.h"
 #include "fx/states.h"
 #include "fx/validate.h"
+#include "load_caches.h"
 
 namespace fx {
 
@@ -72,32 +70,25 @@ std::shared_ptr<const GeneratedUnit> parse_generated_text(std::string text) {
   return unit;
 }
 
-struct GeneratedParseCache {
-  std::mutex mutex;
-  std::unordered_map<std::string, std::shared_ptr<const GeneratedUnit>> entries;
-};
-GeneratedParseCache& generated_parse_cache() {
-  static GeneratedParseCache cache;
-  return cache;
-}
-
 // The same generated text parses the same way: shaders met again (an effect loaded again, the
 // same compiled effect in another process stage) reuse their parse, which was most of the cost
 // of loading a compiled effect whose stages are cached. Bounded: cleared when full.
+LoadCache<std::shared_ptr<const GeneratedUnit>>& generated_parse_cache() {
+  using Cache = LoadCache<std::shared_ptr<const GeneratedUnit>>;
+  static Cache cache(512, Cache::kUnbounded);
+  return cache;
+}
+
 std::shared_ptr<const GeneratedUnit> parse_generated(
     const std::vector<std::pair<std::string, SourceLoc>>& lines) {
   std::string text;
   for (const auto& line : lines) text += line.first + "\n";
-  GeneratedParseCache& c = generated_parse_cache();
-  {
-    std::lock_guard<std::mutex> lock(c.mutex);
-    if (auto it = c.entries.find(text); it != c.entries.end()) return it->second;
-  }
+  if (auto hit = generated_parse_cache().find(text)) return *hit;
   std::shared_ptr<const GeneratedUnit> unit = parse_generated_text(text);
-  if (!unit->error.empty()) return unit;
-  std::lock_guard<std::mutex> lock(c.mutex);
-  if (c.entries.size() >= 512) c.entries.clear();
-  c.entries.emplace(std::move(text), unit);
+  if (unit->error.empty()) {
+    size_t bytes = text.size();
+    generated_parse_cache().insert(std::move(text), unit, bytes);
+  }
   return unit;
 }
 
@@ -352,7 +343,6 @@ class AsmLowering {
   Diagnostics& diags_;
   int counter_ = 0;
   bool helpers_added_ = false;
-  // Shader-variable uses that get their own function: the pass state to point at it.
   // A copy of a shader variable's asm block lowered under other passes' states, and those
   // passes with the state that names the variable.
   struct PerPass {
@@ -364,11 +354,7 @@ class AsmLowering {
 
 }  // namespace
 
-void clear_generated_parse_cache() {
-  GeneratedParseCache& c = generated_parse_cache();
-  std::lock_guard<std::mutex> lock(c.mutex);
-  c.entries.clear();
-}
+void clear_generated_parse_cache() { generated_parse_cache().clear(); }
 
 void lower_asm_shaders(Effect& effect, Diagnostics& diags) {
   AsmLowering(effect, diags).run();

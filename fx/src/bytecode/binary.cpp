@@ -3,11 +3,9 @@
 #include "fx/binary.h"
 
 #include <cstring>
-#include <mutex>
-#include <unordered_map>
 
-#include "load_caches.h"
 #include "effect_binary.h"
+#include "load_caches.h"
 #include "shader_bytecode.h"
 
 namespace fx {
@@ -114,25 +112,14 @@ bool decompile(std::string_view bytes, const std::string& name, std::string& sou
   return false;
 }
 
-constexpr size_t kDecompileCacheBytes = size_t(64) << 20;
-struct DecompileCache {
-  std::mutex mutex;
-  std::unordered_map<std::string, std::string> entries;
-  size_t bytes = 0;
-};
-DecompileCache& decompile_cache() {
-  static DecompileCache cache;
+LoadCache<std::string>& decompile_cache() {
+  static LoadCache<std::string> cache(LoadCache<std::string>::kUnbounded, size_t(64) << 20);
   return cache;
 }
 
 }  // namespace
 
-void clear_decompile_cache() {
-  DecompileCache& c = decompile_cache();
-  std::lock_guard<std::mutex> lock(c.mutex);
-  c.entries.clear();
-  c.bytes = 0;
-}
+void clear_decompile_cache() { decompile_cache().clear(); }
 
 bool binary_to_effect_source(std::string_view bytes, const std::string& name, std::string& source,
                              std::string& error) {
@@ -142,23 +129,13 @@ bool binary_to_effect_source(std::string_view bytes, const std::string& name, st
   std::string key(bytes);
   key += '\0';
   key += name;
-  DecompileCache& c = decompile_cache();
-  {
-    std::lock_guard<std::mutex> lock(c.mutex);
-    if (auto it = c.entries.find(key); it != c.entries.end()) {
-      source = it->second;
-      return true;
-    }
+  if (auto hit = decompile_cache().find(key)) {
+    source = std::move(*hit);
+    return true;
   }
   if (!decompile(bytes, name, source, error)) return false;
-  std::lock_guard<std::mutex> lock(c.mutex);
   size_t size = key.size() + source.size();
-  if (c.bytes + size > kDecompileCacheBytes) {
-    c.entries.clear();
-    c.bytes = 0;
-  }
-  if (size <= kDecompileCacheBytes && c.entries.emplace(std::move(key), source).second)
-    c.bytes += size;
+  decompile_cache().insert(std::move(key), source, size);
   return true;
 }
 
