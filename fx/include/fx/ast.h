@@ -249,14 +249,13 @@ std::vector<TokenRange> call_arguments(const std::vector<Token>& tokens, uint32_
 // The identifiers a token range uses, each once, in order (a function body's references).
 std::vector<std::string> identifiers_in(const std::vector<Token>& tokens, TokenRange range);
 
-// The texture a sampler's sampler_state names (`Texture = <t>`, `(t)`, `t` or an element
-// `<t[1]>`): a Name or Index expression, or null when it names none.
 // The sampler_state of a sampler, or of element `element` of a sampler array initialised with a
 // list of them (sampler s[2] = { sampler_state { ... }, sampler_state { ... } }); null when none.
 const Expr* sampler_state_of(const Variable& sampler, uint32_t element = 0);
 // How many elements have a sampler_state of their own: the list's length, else 1.
 uint32_t sampler_state_count(const Variable& sampler);
-// The texture the sampler_state (of `element`) names: <tex>, <textures[1]>; null when none.
+// The texture that sampler_state names (`Texture = <t>`, `(t)`, `t` or an element `<t[1]>`): a
+// Name or Index expression, or null when it names none.
 const Expr* sampler_texture(const Variable& sampler, uint32_t element = 0);
 
 // The texture a pass binds to sampler stage `stage` with Texture[n] = <t>, or with
