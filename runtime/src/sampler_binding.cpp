@@ -28,10 +28,11 @@ std::string element_key(const std::string& name, uint32_t element, uint32_t coun
   return count > 1 ? name + "[" + std::to_string(element) + "]" : name;
 }
 
+// Its elements, up to D3D9's 16 sampler stages.
 uint32_t element_count(const fx::Variable& v) {
   uint32_t n = 1;
   for (uint32_t d : v.array_dims) n *= std::max(1u, d);
-  return std::max(n, fx::sampler_state_count(v));
+  return std::min(std::max(n, fx::sampler_state_count(v)), 16u);
 }
 
 }  // namespace
@@ -39,7 +40,7 @@ uint32_t element_count(const fx::Variable& v) {
 void SamplerBinder::create(const fx::Effect& fx) {
   for (const fx::Variable& v : fx.variables) {
     if (v.type.base != fx::BaseType::Sampler || v.is_static()) continue;
-    uint32_t n = std::min(element_count(v), 16u);
+    uint32_t n = element_count(v);
     for (uint32_t k = 0; k < n; ++k) {
       GLuint s = 0;
       g_.GenSamplers(1, &s);
@@ -57,7 +58,7 @@ void SamplerBinder::bind(const fx::Effect& fx, const ParameterStore& params, Ren
       const fx::Variable* var = fx.find_variable(b.name);
       if (!var) continue;
       // Element k of a sampler array is unit b.unit + k, with its own sampler_state.
-      uint32_t count = std::min(element_count(*var), 16u);
+      uint32_t count = element_count(*var);
       uint32_t elements = std::min(std::max(1u, b.array_size), count);
       for (uint32_t k = 0; k < elements; ++k) {
         auto so = samplers_.find(element_key(b.name, k, count));

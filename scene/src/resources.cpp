@@ -344,6 +344,8 @@ Resources load_resources(rt::Effect& effect, rt::Renderer& renderer,
     line.parameter = h;
     line.name = desc->name;
 
+    auto where = [&] { return effect_path + ": texture '" + desc->name + "': "; };
+
     // The type: an annotation, the declaration, the sampler that reads it; else 2D. Where the
     // annotation and the shader disagree the shader wins: D3D9 binds whatever the host loaded,
     // and a texture of another type than the sampler reads is a failed draw, not a picture
@@ -358,8 +360,8 @@ Resources load_resources(rt::Effect& effect, rt::Renderer& renderer,
               type = ts.type;
               line.note = std::string(a) + " = \"" + *t + "\"";
               if (read_as != sampled.end() && read_as->second != ts.type) {
-                out.warnings.push_back(effect_path + ": texture '" + desc->name + "': " + a +
-                                       " = \"" + *t + "\", but the shader reads it as a " +
+                out.warnings.push_back(where() + a + " = \"" + *t +
+                                       "\", but the shader reads it as a " +
                                        type_name(read_as->second) + " texture: loading that");
                 type = read_as->second;
                 line.note += ", read as " + std::string(type_name(*type));
@@ -372,7 +374,6 @@ Resources load_resources(rt::Effect& effect, rt::Renderer& renderer,
     }
     line.type = type.value_or(rt::TextureType::Tex2D);
 
-    auto where = [&] { return effect_path + ": texture '" + desc->name + "': "; };
     std::unique_ptr<rt::Texture> tex;
     std::string requested;
     for (const char* a : kFileAnnotations)
