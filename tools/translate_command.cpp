@@ -385,12 +385,8 @@ int run_check(const CheckArgs& a) {
       results[i] = fx::compile_effect_file(files[i], options);
       // A file of shaders with no technique is checked as fx9 run draws it (scene's
       // EffectScene): main() as a ps_3_0 pixel shader.
-      const fx::CompiledEffect& r = *results[i];
-      if (!options.standalone && r.ok() && r.techniques.empty() && r.effect &&
-          !r.effect->find_functions("main").empty()) {
-        fx::CompileOptions as_shader = options;
-        as_shader.standalone = fx::CompileOptions::StandAlone{"ps_3_0", "main"};
-        results[i] = fx::compile_effect_file(files[i], as_shader);
+      if (auto as_shader = fx::standalone_main_options(*results[i], options)) {
+        results[i] = fx::compile_effect_file(files[i], *as_shader);
         results[i]->diagnostics.note({}, files[i] + ": no technique: main() checked as a ps_3_0 "
                                                     "pixel shader, as fx9 run draws it (--profile "
                                                     "and --entry choose otherwise)");

@@ -189,6 +189,16 @@ std::string format_listing(const CompiledEffect& result, bool hlsl) {
   return text;
 }
 
+std::optional<CompileOptions> standalone_main_options(const CompiledEffect& result,
+                                                      const CompileOptions& options) {
+  if (options.standalone || !result.ok() || !result.effect || !result.techniques.empty() ||
+      result.effect->find_functions("main").empty())
+    return std::nullopt;
+  CompileOptions as_shader = options;
+  as_shader.standalone = CompileOptions::StandAlone{"ps_3_0", "main"};
+  return as_shader;
+}
+
 std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
                                                     const CompileOptions& options) {
   auto text =

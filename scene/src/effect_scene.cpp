@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "fx/ast.h"
+#include "fx/effect_compiler.h"
 #include "fx/token.h"
 #include "runtime/texture_file.h"
 #include "scene/mesh.h"
@@ -419,12 +420,9 @@ std::unique_ptr<EffectScene> EffectScene::load(rt::Renderer& renderer, const std
   if (!s.effect) return nullptr;
   // A file of shaders without techniques (a video player's pixel shader, an fxc /T /E file)
   // draws as fxc would compile it: main() as a ps_3_0 pixel shader over the screen quad.
-  if (s.effect->technique_count() == 0 && !compile.standalone &&
-      !s.effect->compiled().effect->find_functions("main").empty()) {
-    fx::CompileOptions standalone = compile;
-    standalone.standalone = fx::CompileOptions::StandAlone{"ps_3_0", "main"};
+  if (auto standalone = fx::standalone_main_options(s.effect->compiled(), compile)) {
     std::string again;
-    auto shader = rt::Effect::create_from_file(renderer, path, standalone, again);
+    auto shader = rt::Effect::create_from_file(renderer, path, *standalone, again);
     diagnostics += again;
     if (!shader) return nullptr;
     diagnostics += path +

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "fx/effect_compiler.h"
+#include "fixtures.h"
 #include "glsl_check.h"
 
 namespace {
@@ -101,6 +102,26 @@ TEST(Translator, VposVfaceDepthAndMultipleRenderTargets) {
   EXPECT_EQ(p.pixel.reflection.color_outputs, (std::vector<uint32_t>{0, 1}));
   EXPECT_TRUE(p.pixel.reflection.writes_depth);
   expect_links(p);
+}
+
+TEST(Translator, ATechniqueLessShaderFileCompilesItsMainAsPs30) {
+  fx::CompileOptions options;
+  const std::string file = fx9_test::source_path("tests/fx/standalone/blur.hlsl");
+  auto shader = fx::compile_effect_file(file, options);
+  ASSERT_TRUE(shader->ok()) << shader->format_diagnostics();
+  auto as_shader = fx::standalone_main_options(*shader, options);
+  ASSERT_TRUE(as_shader && as_shader->standalone);
+  EXPECT_EQ(as_shader->standalone->profile, "ps_3_0");
+  EXPECT_EQ(as_shader->standalone->entry, "main");
+  auto again = fx::compile_effect_file(file, *as_shader);
+  ASSERT_TRUE(again->ok()) << again->format_diagnostics();
+  EXPECT_EQ(again->techniques.size(), 1u);
+  // Not for an effect with a technique, a file without main(), or a stand-alone compile.
+  EXPECT_FALSE(fx::standalone_main_options(*again, *as_shader));
+  auto effect = translate(std::string(kQuad) + "technique T { pass P { VertexShader = compile vs_3_0 VS(); } }");
+  EXPECT_FALSE(fx::standalone_main_options(*effect.result, options));
+  auto no_main = fx::compile_effect_source("n.fx", "float4 other() : COLOR { return 1; }\n", options);
+  EXPECT_FALSE(fx::standalone_main_options(*no_main, options));
 }
 
 TEST(Translator, CentroidSemanticSuffixReadsThePlainVarying) {

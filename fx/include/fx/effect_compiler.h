@@ -67,6 +67,13 @@ std::unique_ptr<CompiledEffect> compile_effect_file(const std::string& path,
 std::unique_ptr<CompiledEffect> compile_effect_source(const std::string& name, std::string text,
                                                       const CompileOptions& options);
 
+// A file of shaders without a technique (a video player's pixel shader, an fxc /T /E file) is
+// taken as fxc compiles one by default: main() as a ps_3_0 pixel shader. The options that compile
+// it so; none when `result` failed, has a technique or no main(), or `options` already ask for a
+// stand-alone shader. fx9 run draws, and fx9 check checks, such files this way.
+std::optional<CompileOptions> standalone_main_options(const CompiledEffect& result,
+                                                      const CompileOptions& options);
+
 // TranslateOptions::annotate's "// source: #F:L" comments with F spelled as the file's path.
 std::string name_sources(const std::string& text, const SourceManager& sources);
 
