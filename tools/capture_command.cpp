@@ -19,8 +19,8 @@
 #include "capture/capture.h"
 #include "capture/frame_image.h"
 #include "commands.h"
-#include "rectify_mode_args.h"
 #include "hostmath/calibration_io.h"
+#include "rectify_mode_args.h"
 #include "runtime/device.h"
 #include "vision/stereo_rectifier.h"
 

@@ -387,9 +387,10 @@ int run_check(const CheckArgs& a) {
       // EffectScene): main() as a ps_3_0 pixel shader.
       if (auto as_shader = fx::standalone_main_options(*results[i], options)) {
         results[i] = fx::compile_effect_file(files[i], *as_shader);
-        results[i]->diagnostics.note({}, files[i] + ": no technique: main() checked as a ps_3_0 "
-                                                    "pixel shader, as fx9 run draws it (--profile "
-                                                    "and --entry choose otherwise)");
+        results[i]->diagnostics.note({}, files[i] +
+                                             ": no technique: main() checked as a ps_3_0 "
+                                             "pixel shader, as fx9 run draws it (--profile "
+                                             "and --entry choose otherwise)");
       }
     }
   };

@@ -5,10 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -31,8 +31,12 @@ namespace {
 // The child's exit status after a sanitizer report, and when `work` throws.
 constexpr int kChildFailed = 70;
 
-[[noreturn]] void leave_child(int status) { _exit(status); }
-void on_sanitizer_death() { leave_child(kChildFailed); }
+[[noreturn]] void leave_child(int status) {
+  _exit(status);
+}
+void on_sanitizer_death() {
+  leave_child(kChildFailed);
+}
 
 }  // namespace
 
@@ -55,8 +59,8 @@ std::string IsolatedRun::describe() const {
     case Outcome::crashed: {
       if (signal == 0) return "crashed";
       const char* name = sigabbrev_np(signal);
-      return "crashed (signal " + std::to_string(signal) + (name ? std::string(", SIG") + name : "") +
-             ")";
+      return "crashed (signal " + std::to_string(signal) +
+             (name ? std::string(", SIG") + name : "") + ")";
     }
     case Outcome::timed_out:
       return "did not finish in time";
@@ -102,9 +106,8 @@ IsolatedRun run_isolated(const std::function<void(ChildChannel&)>& work,
   close(fds[1]);
 
   using Clock = std::chrono::steady_clock;
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(options.timeout_seconds));
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(options.timeout_seconds));
   bool timed_out = false;
   char buffer[65536];
   for (;;) {

@@ -4,11 +4,11 @@
 // aravis:fake:IMAGES a fake camera of its own, in process, whose frames are those images.
 #include <arv.h>
 
-#include <atomic>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <vector>
 
@@ -140,23 +140,24 @@ class AravisSource : public FrameSource {
     if (std::string e = load_feed(pattern, feed_); !e.empty()) return e;
     static std::atomic<int> serial{0};
     GError* err = nullptr;
-    ArvDevice* device =
-        arv_fake_device_new(("fx9-fake-" + std::to_string(serial++)).c_str(), &err);
+    ArvDevice* device = arv_fake_device_new(("fx9-fake-" + std::to_string(serial++)).c_str(), &err);
     if (!device) return "no fake device: " + take(err);
     camera_ = arv_camera_new_with_device(device, &err);
     g_object_unref(device);  // the camera holds it
     if (!camera_) return "no fake camera: " + take(err);
     double rate = o.frame_rate > 0 ? o.frame_rate : 10;
     arv_camera_set_region(camera_, 0, 0, gint(feed_.width), gint(feed_.height), &err);
-    if (err) return std::to_string(feed_.width) + "x" + std::to_string(feed_.height) + ": " + take(err);
+    if (err)
+      return std::to_string(feed_.width) + "x" + std::to_string(feed_.height) + ": " + take(err);
     // The fake camera keeps its period in whole microseconds: the grid it wakes on.
     arv_camera_set_frame_rate(camera_, rate, &err);
     if (err) return "frame rate: " + take(err);
     rate = arv_camera_get_frame_rate(camera_, &err);
     if (err || !(rate > 0)) return "frame rate: " + (err ? take(err) : std::string("none"));
     feed_.period_ns = std::llround(1e6 / rate) * 1000;
-    arv_fake_camera_set_fill_pattern(arv_fake_device_get_fake_camera(ARV_FAKE_DEVICE(arv_camera_get_device(camera_))),
-                                     fill_from_feed, &feed_);
+    arv_fake_camera_set_fill_pattern(
+        arv_fake_device_get_fake_camera(ARV_FAKE_DEVICE(arv_camera_get_device(camera_))),
+        fill_from_feed, &feed_);
     SourceOptions rest = o;
     rest.frame_rate = rate;
     return configure_and_start(rest);
@@ -274,7 +275,7 @@ std::unique_ptr<FrameSource> open_aravis_source(const std::string& spec, const s
                                                 const SourceOptions& options, std::string& error) {
   auto source = std::make_unique<AravisSource>(spec, options.format);
   std::string e = name.rfind("fake:", 0) == 0 ? source->open_fed(name.substr(5), options)
-                                               : source->open(name, options);
+                                              : source->open(name, options);
   if (!e.empty()) {
     error = spec + ": " + e;
     return nullptr;

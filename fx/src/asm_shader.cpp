@@ -124,7 +124,8 @@ class AsmLowering {
     // Each variant lowered once; its passes' states name the generated function.
     for (PerPass& p : per_pass_) {
       lower(*p.block, p.passes[0].first);
-      for (size_t k = 1; k < p.passes.size(); ++k) p.passes[k].second->value = compile_copy(*p.block);
+      for (size_t k = 1; k < p.passes.size(); ++k)
+        p.passes[k].second->value = compile_copy(*p.block);
       p.passes[0].second->value = std::move(p.block);
     }
     // The samplers texture stages read (fixed-function passes and assembly): one per stage a
@@ -179,14 +180,16 @@ class AsmLowering {
   // coordinates, bump matrices, texture types) get a function of their own, as D3D9 applies each
   // pass's own states to the one shader object; passes whose code is the same share one. The
   // first pass's code stays the variable's.
-  void add_pass_variants(const Expr& block, const std::vector<std::pair<Pass*, StateAssignment*>>& users) {
+  void add_pass_variants(const Expr& block,
+                         const std::vector<std::pair<Pass*, StateAssignment*>>& users) {
     if (users.size() < 2) return;
     // The generated lines under a pass's states ("" when the block does not translate: the real
     // lowering reports its errors, once).
     auto code = [&](const Pass& pass) {
       AsmStageStates st = stage_states(pass);
       Diagnostics scratch;
-      auto shader = translate_asm(fx_.tokens, block.tokens, "fx9asm_probe", &st, block.loc, scratch);
+      auto shader =
+          translate_asm(fx_.tokens, block.tokens, "fx9asm_probe", &st, block.loc, scratch);
       std::string text;
       if (shader)
         for (const auto& line : shader->lines) text += line.first + "\n";
@@ -354,7 +357,9 @@ class AsmLowering {
 
 }  // namespace
 
-void clear_generated_parse_cache() { generated_parse_cache().clear(); }
+void clear_generated_parse_cache() {
+  generated_parse_cache().clear();
+}
 
 void lower_asm_shaders(Effect& effect, Diagnostics& diags) {
   AsmLowering(effect, diags).run();

@@ -93,7 +93,9 @@ const Expr* sampler_state_of(const Variable& sampler, uint32_t element) {
 
 uint32_t sampler_state_count(const Variable& sampler) {
   const Expr* init = sampler.initializer.get();
-  return init && init->kind == Expr::Kind::InitList ? std::max<uint32_t>(1, uint32_t(init->children.size())) : 1;
+  return init && init->kind == Expr::Kind::InitList
+             ? std::max<uint32_t>(1, uint32_t(init->children.size()))
+             : 1;
 }
 
 const Expr* sampler_texture(const Variable& sampler, uint32_t element) {

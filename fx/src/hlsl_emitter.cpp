@@ -730,8 +730,10 @@ class Emitter {
                 if (skip > 0) return --skip, true;
                 auto insert = inserts_.find(i);
                 std::string before = insert == inserts_.end() ? "" : insert->second;
-                if (std::vector<std::string> parts = matrix_swizzle_parts(i, v.tokens); !parts.empty()) {
-                  w.token_text(before + matrix_swizzle_read(fx_.tokens[i].text, parts), fx_.tokens[i].loc);
+                if (std::vector<std::string> parts = matrix_swizzle_parts(i, v.tokens);
+                    !parts.empty()) {
+                  w.token_text(before + matrix_swizzle_read(fx_.tokens[i].text, parts),
+                               fx_.tokens[i].loc);
                   skip = 2;
                   return true;
                 }
@@ -774,7 +776,8 @@ class Emitter {
     static const std::regex kMatrixSwizzle("^((_m[0-3][0-3]){2,4}|(_[1-4][1-4]){2,4})$");
     const Token& t = fx_.tokens[i];
     if (!t.is_ident() || i + 2 >= range.end || !fx_.tokens[i + 1].is(".") ||
-        !fx_.tokens[i + 2].is_ident() || !std::regex_match(fx_.tokens[i + 2].text, kMatrixSwizzle) ||
+        !fx_.tokens[i + 2].is_ident() ||
+        !std::regex_match(fx_.tokens[i + 2].text, kMatrixSwizzle) ||
         (i > range.begin && fx_.tokens[i - 1].is(".")))
       return {};
     const std::string& sw = fx_.tokens[i + 2].text;
@@ -852,7 +855,7 @@ class Emitter {
       // followed by its type, a name); locals and parameters only (members and globals keep
       // their names, which the interface and the reflection use).
       static const std::set<std::string> kPrimitiveWords = {"point", "line", "triangle", "lineadj",
-                                                           "triangleadj"};
+                                                            "triangleadj"};
       if (t.is_ident() && kPrimitiveWords.count(t.text) && i + 1 < f.tokens.end &&
           !fx_.tokens[i + 1].is_ident() && !(i > f.tokens.begin && fx_.tokens[i - 1].is(".")) &&
           !fx_.find_variable(t.text)) {

@@ -1004,7 +1004,8 @@ std::unique_ptr<Effect> parse(std::vector<Token> tokens, Diagnostics& diags,
   // matrix, vector and asm are keywords in any case in D3D9 HLSL (XNA-era files write Matrix);
   // glslang and the rest of fx9 take them in lower case. No name can be spelled so.
   for (Token& t : fx->tokens)
-    if (t.is_ident() && t.text.size() <= 6 && !std::islower(static_cast<unsigned char>(t.text[0])) &&
+    if (t.is_ident() && t.text.size() <= 6 &&
+        !std::islower(static_cast<unsigned char>(t.text[0])) &&
         (iequals(t.text, "matrix") || iequals(t.text, "vector") || iequals(t.text, "asm")))
       for (char& c : t.text) c = char(std::tolower(static_cast<unsigned char>(c)));
   Parser(*fx, diags, options).run();

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler_process.h"
+#include "fixed_function.h"
 #include "fx/preprocessor.h"
 #include "fx9/atomic_file.h"
 #include "hlsl_emitter.h"
 #include "load_caches.h"
-#include "fixed_function.h"
 #include "spirv_backends.h"
 
 namespace fx {

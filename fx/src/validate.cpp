@@ -320,8 +320,9 @@ class Validator {
       // D3DX compiles both (MikuMikuEffect files tell such techniques apart by annotations);
       // looked up by name, the first is found.
       if (!t.name.empty() && !technique_names.insert(t.name).second)
-        diags_.warning(t.loc, "technique '" + t.name +
-                                  "' is defined twice: both are kept, and its name finds the first");
+        diags_.warning(t.loc,
+                       "technique '" + t.name +
+                           "' is defined twice: both are kept, and its name finds the first");
       for (const Pass& p : t.passes)
         for (const StateAssignment& s : p.states) pass_state(s);
     }

@@ -263,7 +263,8 @@ std::string import_isolated(const std::function<const aiScene*(Assimp::Importer&
         channel.send(&kAssimpDone, 1);
         if (!scene) {
           std::string why = importer.GetErrorString();
-          channel.send(kError + ("cannot read the mesh: " + (why.empty() ? "unknown format" : why)));
+          channel.send(kError +
+                       ("cannot read the mesh: " + (why.empty() ? "unknown format" : why)));
           return;
         }
         Mesh mesh;
@@ -305,8 +306,8 @@ std::string load_mesh_file(const std::string& path, Mesh& out, double timeout_se
     return path + ": error: " + std::to_string(size) + " bytes (mesh files of at most " +
            std::to_string(kMaxMeshFileBytes) + " are read)";
   return import_isolated(
-      [&](Assimp::Importer& importer) { return importer.ReadFile(path, kImportFlags); }, size,
-      path, out, timeout_seconds);
+      [&](Assimp::Importer& importer) { return importer.ReadFile(path, kImportFlags); }, size, path,
+      out, timeout_seconds);
 }
 
 std::string load_mesh_memory(const void* data, size_t size, const std::string& format_hint,

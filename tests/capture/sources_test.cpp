@@ -5,11 +5,11 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <thread>
 

@@ -63,7 +63,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           return n;
         }())
       __builtin_trap();
-  } else if (error.rfind("fuzz: error: ", 0) != 0 || error.find("internal error") != std::string::npos) {
+  } else if (error.rfind("fuzz: error: ", 0) != 0 ||
+             error.find("internal error") != std::string::npos) {
     __builtin_trap();  // every error names the file; fx9's own failures are bugs
   }
   return 0;

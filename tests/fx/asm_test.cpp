@@ -76,8 +76,9 @@ TEST(AsmFrontEnd, GeneratedLinesPointAtTheirInstructions) {
 TEST(AsmFrontEnd, ReusedParsesPointAtTheirOwnInstructions) {
   // The parse of generated code is kept per process: the same block lower down in another
   // effect generates the same text, and its tokens must still point at its own lines.
-  const std::string block = "technique T { pass P { PixelShader = asm {\n  ps_2_0\n"
-                            "  def c0, 1, 2, 3, 4\n  mov r0, c0\n  mov oC0, r0.wzyx\n}; } }";
+  const std::string block =
+      "technique T { pass P { PixelShader = asm {\n  ps_2_0\n"
+      "  def c0, 1, 2, 3, 4\n  mov r0, c0\n  mov oC0, r0.wzyx\n}; } }";
   for (uint32_t shift : {0u, 3u, 0u}) {
     auto r = compile(std::string(shift, '\n') + block);
     ASSERT_TRUE(r->ok()) << r->format_diagnostics();

@@ -263,7 +263,8 @@ TEST(Bytecode, MalformedShadersAreLocatedErrors) {
                 "cmp.vso: byte 4 (0x4): cmp: instruction 'cmp' is not available in vs_1_1"),
             std::string::npos)
       << cmp->format_diagnostics();
-  EXPECT_EQ(cmp->format_diagnostics().find("decompiled"), std::string::npos) << cmp->format_diagnostics();
+  EXPECT_EQ(cmp->format_diagnostics().find("decompiled"), std::string::npos)
+      << cmp->format_diagnostics();
   // Not a binary at all, and a binary fx9 does not read.
   auto png = compile("picture.fx", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
   EXPECT_FALSE(png->ok());

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "fx/effect_compiler.h"
 #include "fixtures.h"
+#include "fx/effect_compiler.h"
 #include "glsl_check.h"
 
 namespace {
@@ -118,9 +118,11 @@ TEST(Translator, ATechniqueLessShaderFileCompilesItsMainAsPs30) {
   EXPECT_EQ(again->techniques.size(), 1u);
   // Not for an effect with a technique, a file without main(), or a stand-alone compile.
   EXPECT_FALSE(fx::standalone_main_options(*again, *as_shader));
-  auto effect = translate(std::string(kQuad) + "technique T { pass P { VertexShader = compile vs_3_0 VS(); } }");
+  auto effect = translate(std::string(kQuad) +
+                          "technique T { pass P { VertexShader = compile vs_3_0 VS(); } }");
   EXPECT_FALSE(fx::standalone_main_options(*effect.result, options));
-  auto no_main = fx::compile_effect_source("n.fx", "float4 other() : COLOR { return 1; }\n", options);
+  auto no_main =
+      fx::compile_effect_source("n.fx", "float4 other() : COLOR { return 1; }\n", options);
   EXPECT_FALSE(fx::standalone_main_options(*no_main, options));
 }
 

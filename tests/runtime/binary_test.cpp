@@ -50,38 +50,64 @@ std::string tint_shader() {
 // column j, dp4 per component) or row_major (MATRIX_ROWS: register j holds row j, mul + mad).
 std::string matrix_shader(bool row_major) {
   std::vector<uint8_t> t;
-  auto put32 = [&](uint32_t v) { for (int i = 0; i < 4; ++i) t.push_back(uint8_t(v >> (8 * i))); };
-  auto put16 = [&](uint16_t v) { t.push_back(uint8_t(v)); t.push_back(uint8_t(v >> 8)); };
-  put32(28); put32(0); put32(0xffff0200); put32(1); put32(28); put32(0); put32(0);
+  auto put32 = [&](uint32_t v) {
+    for (int i = 0; i < 4; ++i) t.push_back(uint8_t(v >> (8 * i)));
+  };
+  auto put16 = [&](uint16_t v) {
+    t.push_back(uint8_t(v));
+    t.push_back(uint8_t(v >> 8));
+  };
+  put32(28);
+  put32(0);
+  put32(0xffff0200);
+  put32(1);
+  put32(28);
+  put32(0);
+  put32(0);
   // constant info at 28: name 48, float4 set, c0, 4 registers, type 56, no default
-  put32(48); put16(2); put16(0); put16(4); put16(0); put32(56); put32(0);
+  put32(48);
+  put16(2);
+  put16(0);
+  put16(4);
+  put16(0);
+  put32(56);
+  put32(0);
   for (char c : std::string("M\0\0\0\0\0\0\0", 8)) t.push_back(uint8_t(c));
-  put16(row_major ? 2 : 3); put16(3); put16(4); put16(4); put16(1); put16(0); put32(0);  // float4x4
+  put16(row_major ? 2 : 3);
+  put16(3);
+  put16(4);
+  put16(4);
+  put16(1);
+  put16(0);
+  put32(0);  // float4x4
   std::vector<uint32_t> w = {0xffff0200, 0xfffe | uint32_t(1 + t.size() / 4) << 16, 0x42415443};
   for (size_t i = 0; i < t.size(); i += 4)
     w.push_back(uint32_t(t[i]) | t[i + 1] << 8 | t[i + 2] << 16 | uint32_t(t[i + 3]) << 24);
   for (uint32_t x : {0x05000051u, 0xa00f0004u, 0x3dcccccdu, 0x3e4ccccdu, 0x3e99999au, 0x3ecccccdu})
     w.push_back(x);  // def c4, 0.1, 0.2, 0.3, 0.4
   if (row_major) {
-    for (uint32_t x : {0x03000005u, 0x800f0000u, 0xa0000004u, 0xa0e40000u,                // mul r0, c4.x, c0
-                       0x04000004u, 0x800f0000u, 0xa0550004u, 0xa0e40001u, 0x80e40000u,   // mad r0, c4.y, c1, r0
-                       0x04000004u, 0x800f0000u, 0xa0aa0004u, 0xa0e40002u, 0x80e40000u,   // mad r0, c4.z, c2, r0
-                       0x04000004u, 0x800f0000u, 0xa0ff0004u, 0xa0e40003u, 0x80e40000u})  // mad r0, c4.w, c3, r0
+    for (uint32_t x :
+         {0x03000005u, 0x800f0000u, 0xa0000004u, 0xa0e40000u,                // mul r0, c4.x, c0
+          0x04000004u, 0x800f0000u, 0xa0550004u, 0xa0e40001u, 0x80e40000u,   // mad r0, c4.y, c1, r0
+          0x04000004u, 0x800f0000u, 0xa0aa0004u, 0xa0e40002u, 0x80e40000u,   // mad r0, c4.z, c2, r0
+          0x04000004u, 0x800f0000u, 0xa0ff0004u, 0xa0e40003u, 0x80e40000u})  // mad r0, c4.w, c3, r0
       w.push_back(x);
   } else {
     for (uint32_t k = 0; k < 4; ++k)  // dp4 r0.<k>, c4, c<k>
       for (uint32_t x : {0x03000009u, 0x80000000u | (1u << (16 + k)), 0xa0e40004u, 0xa0e40000u | k})
         w.push_back(x);
   }
-  for (uint32_t x : {0x02000001u, 0x800f0800u, 0x80e40000u, 0x0000ffffu}) w.push_back(x);  // mov oC0, r0
+  for (uint32_t x : {0x02000001u, 0x800f0800u, 0x80e40000u, 0x0000ffffu})
+    w.push_back(x);  // mov oC0, r0
   return bytes_of(w);
 }
 
 class Binary : public RenderTest {};
 
 TEST_P(Binary, MatrixConstantsReadTheirRegistersByClass) {
-  const char* body = "M;\nfloat4 main() : COLOR { return mul(float4(0.1, 0.2, 0.3, 0.4), M); }\n"
-                     "technique T { pass P { PixelShader = compile ps_2_0 main(); } }";
+  const char* body =
+      "M;\nfloat4 main() : COLOR { return mul(float4(0.1, 0.2, 0.3, 0.4), M); }\n"
+      "technique T { pass P { PixelShader = compile ps_2_0 main(); } }";
   auto column_source = effect(std::string("float4x4 ") + body);
   auto row_source = effect(std::string("row_major float4x4 ") + body);
   auto column_binary = effect(matrix_shader(false)), row_binary = effect(matrix_shader(true));
@@ -92,7 +118,8 @@ TEST_P(Binary, MatrixConstantsReadTheirRegistersByClass) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) want[c] += 0.1f * float(r + 1) * m[r * 4 + c];
   int n = 0;
-  for (rt::Effect* e : {column_source.get(), row_source.get(), column_binary.get(), row_binary.get()}) {
+  for (rt::Effect* e :
+       {column_source.get(), row_source.get(), column_binary.get(), row_binary.get()}) {
     SCOPED_TRACE(n++);
     ASSERT_TRUE(e->set_matrix(e->parameter_by_name(rt::kNoHandle, "M"), m).ok);
     rt::Image got = render(*e, 4, 4);

@@ -198,8 +198,10 @@ technique T { pass P { PixelShader = compile ps_3_0 PS(); } })");
     EXPECT_EQ(textures_.back()->upload(img), "");
     return textures_.back().get();
   };
-  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "TexA"), solid(0.2f, 0.4f, 0.6f)).ok);
-  ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "TexB"), solid(0.8f, 0.8f, 0.8f)).ok);
+  ASSERT_TRUE(
+      e->set_texture(e->parameter_by_name(rt::kNoHandle, "TexA"), solid(0.2f, 0.4f, 0.6f)).ok);
+  ASSERT_TRUE(
+      e->set_texture(e->parameter_by_name(rt::kNoHandle, "TexB"), solid(0.8f, 0.8f, 0.8f)).ok);
   rt::Image got = render(*e, 2, 2);
   // Samps[1] reads outside [0, 1] under BORDER: its border colour, red (0x00ff0000, alpha 0).
   EXPECT_NEAR(got.at(0, 0, 0), 0.1f + 0.25f, 1e-6f);

@@ -384,8 +384,8 @@ TEST_P(DriverFidelity, BumpEnvMapOffsetIsNotProjected) {
   ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Bump"), &bump).ok);
   ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
   auto data = quad([&](int x, int y, std::vector<float>& d) {
-    for (float f : {x * 4.0f - 0.5f, y * 4.0f - 0.5f, 0.5f, 1.0f, float(x), float(y), 2.0f * float(x),
-                    2.0f * float(y), 0.0f, 2.0f})
+    for (float f : {x * 4.0f - 0.5f, y * 4.0f - 0.5f, 0.5f, 1.0f, float(x), float(y),
+                    2.0f * float(x), 2.0f * float(y), 0.0f, 2.0f})
       d.push_back(f);
   });
   rt::Image got = draw(*e, {{"POSITION0", 4}, {"TEXCOORD0", 2}, {"TEXCOORD1", 4}}, data, 0);
@@ -611,10 +611,16 @@ TEST_P(DriverFidelity, SharedShaderVariableFollowsEachPassesStages) {
   rt::Texture& tex = grid();
   const std::string stage = "Texture[0] = <Tex>; MinFilter[0] = POINT; MagFilter[0] = POINT; AddressU[0] = CLAMP; "
                             "AddressV[0] = CLAMP; CullMode = NONE; ZEnable = FALSE; PixelShader = <ps>;";
-  auto e = effect("texture Tex; PixelShader ps = asm { ps_1_1\n tex t0\n mov r0, t0 };\n"
-                  "technique T { pass Projected { " + stage + " TextureTransformFlags[0] = COUNT3 | PROJECTED; }\n"
-                  "pass Plain { " + stage + " }\n"
-                  "pass PlainAgain { " + stage + " } }");
+  auto e = effect(
+      "texture Tex; PixelShader ps = asm { ps_1_1\n tex t0\n mov r0, t0 };\n"
+      "technique T { pass Projected { " +
+      stage +
+      " TextureTransformFlags[0] = COUNT3 | PROJECTED; }\n"
+      "pass Plain { " +
+      stage +
+      " }\n"
+      "pass PlainAgain { " +
+      stage + " } }");
   ASSERT_TRUE(e);
   ASSERT_TRUE(e->set_texture(e->parameter_by_name(rt::kNoHandle, "Tex"), &tex).ok);
   auto data = quad([&](int x, int y, std::vector<float>& d) {
@@ -633,7 +639,9 @@ TEST_P(DriverFidelity, SharedShaderVariableFollowsEachPassesStages) {
     EXPECT_TRUE(s.ok) << s.message;
     ASSERT_TRUE(e->end_pass().ok);
     ASSERT_TRUE(e->end().ok);
-    EXPECT_EQ(match(renderer_->read_target(0), 1, 1, pass == 0 ? grid_color(2, 0) : grid_color(3, 1), 1), "")
+    EXPECT_EQ(
+        match(renderer_->read_target(0), 1, 1, pass == 0 ? grid_color(2, 0) : grid_color(3, 1), 1),
+        "")
         << "pass " << pass;
   }
 }

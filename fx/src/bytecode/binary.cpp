@@ -119,7 +119,9 @@ LoadCache<std::string>& decompile_cache() {
 
 }  // namespace
 
-void clear_decompile_cache() { decompile_cache().clear(); }
+void clear_decompile_cache() {
+  decompile_cache().clear();
+}
 
 bool binary_to_effect_source(std::string_view bytes, const std::string& name, std::string& source,
                              std::string& error) {

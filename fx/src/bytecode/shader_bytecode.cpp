@@ -631,8 +631,9 @@ bool check_profile(const Shader& shader, Error& error) {
     if (shader_asm::check_opcode(shader.program.version, in, spelled, {}, diags) &&
         shader_asm::check_operands(shader.program.version, in, diags))
       continue;
-    error = {in.offset, spelled + ": " + (diags.list().empty() ? std::string("not valid here")
-                                                                 : diags.list().front().message)};
+    error = {in.offset, spelled + ": " +
+                            (diags.list().empty() ? std::string("not valid here")
+                                                  : diags.list().front().message)};
     return false;
   }
   return true;
